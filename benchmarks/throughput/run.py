@@ -3,12 +3,14 @@ second for 2D/3D gas and elastic scenes, 1 and 2 threads, 10^4 .. 10^6 particles
 scaling; and the cost of each optional term (strength, TKC, MUSCL) relative to the gas loop.
 
     python benchmarks/throughput/run.py [--quick] [--out benchmarks/results]
+    python benchmarks/throughput/run.py --scaling --steps 10 --repeat 5   # thread scaling only
 
 Scenes: a periodic jittered lattice (10% of the spacing) at rest with a small random velocity
 (1e-3 of the sound speed), so that the neighbour lists are rebuilt as in a slow flow; explicit
 Euler. Timing: the best of --repeat runs of --steps steps (CPU time of the process for one
 thread, wall time for two), after two warm-up steps; pairs are the neighbour-list entries within
-the kernel support.
+the kernel support. Parallel efficiency is wall(1 thread) / (2 wall(2 threads)), both wall
+times of the same run, printed after each two-thread line and stored in the table.
 """
 import argparse
 import csv
@@ -48,25 +50,68 @@ def pairs_in_support(sim):
 def measure(dim, n_side, scheme, solid, threads, steps, repeat):
     sim = cs.Simulation(lattice_scene(dim, n_side, scheme, solid), threads=threads, progress=False)
     sim.run(1e30, max_steps=2)
-    clock = time.process_time if threads == 1 else time.perf_counter
     best = float("inf")
+    best_wall = float("inf")
     for _ in range(repeat):
-        t0 = clock()
+        t0, w0 = time.process_time(), time.perf_counter()
         sim.run(1e30, max_steps=steps)
-        best = min(best, clock() - t0)
+        best = min(best, (time.process_time() - t0) if threads == 1 else (time.perf_counter() - w0))
+        best_wall = min(best_wall, time.perf_counter() - w0)
     st = sim.stats()
     n = sim.n
     return dict(dim=dim, solid=int(solid), n=n, threads=threads, steps=steps, seconds=best,
+                wall_seconds=best_wall,
                 us_per_particle_step=best / steps / n * 1e6, pairs_per_particle=st["pairs"] / n,
                 mpairs_per_s=st["pairs"] * steps / best / 1e6, rebuilds=st["rebuilds"])
 
 
+# every option spelled out: the throughput rows run the plain CSPH loop, whatever Scheme's defaults
 SCHEMES = {
-    "gas": dict(),
-    "tkc": dict(correction="tkc"),
-    "muscl": dict(reconstruction="muscl"),
+    "gas": dict(correction="none", reconstruction="none"),
+    "tkc": dict(correction="tkc", reconstruction="none"),
+    "muscl": dict(correction="none", reconstruction="muscl"),
     "tkc-muscl": dict(correction="tkc", reconstruction="muscl"),
 }
+
+
+def scaling(dim, n_side, solid, steps, rounds):
+    """Parallel efficiency wall(1) / (2 wall(2)) of the same scene: the two thread counts run
+    alternately, `rounds` times `steps` steps each, and the best wall time of each is kept, so a
+    burst of load on the shared machine hits both alike."""
+    sims = {t: cs.Simulation(lattice_scene(dim, n_side, cs.Scheme(integrator="euler", **SCHEMES["gas"]),
+                                           solid), threads=t, progress=False) for t in (1, 2)}
+    best = {1: float("inf"), 2: float("inf")}
+    for sim in sims.values():
+        sim.run(1e30, max_steps=2)
+    for _ in range(rounds):
+        for t, sim in sims.items():
+            w0 = time.perf_counter()
+            sim.run(1e30, max_steps=steps)
+            best[t] = min(best[t], time.perf_counter() - w0)
+    n = sims[1].n
+    return dict(dim=dim, solid=int(solid), n=n, steps=steps, rounds=rounds,
+                wall_1=best[1], wall_2=best[2], us_1=best[1] / steps / n * 1e6,
+                us_2=best[2] / steps / n * 1e6, efficiency=round(best[1] / (2 * best[2]), 3))
+
+
+def main_scaling(args):
+    sides = {2: [316, 1000], 3: [46, 100]}
+    rows = []
+    for dim, ns in sides.items():
+        for n_side in ns:
+            for solid in (False, True):
+                r = scaling(dim, n_side, solid, args.steps, args.repeat)
+                r["scheme"] = "elastic" if solid else "gas"
+                rows.append(r)
+                print(f"{dim}D {r['scheme']:8s} N={r['n']:8d}: 1 thread {r['us_1']:.3f}, 2 threads "
+                      f"{r['us_2']:.3f} us/particle-step (wall), efficiency {r['efficiency']:.2f}",
+                      flush=True)
+    path = os.path.join(args.out, "thread_scaling.csv")
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    print("wrote", path)
 
 
 def main():
@@ -75,8 +120,12 @@ def main():
     ap.add_argument("--out", default=os.path.join("benchmarks", "results"))
     ap.add_argument("--steps", type=int, default=5)
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--scaling", action="store_true",
+                    help="only the thread scaling at 10^5 and 10^6 particles (try --steps 10 --repeat 5)")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
+    if args.scaling:
+        return main_scaling(args)
     sides = {2: [100, 316, 1000], 3: [22, 46, 100]}
     if args.quick:
         sides = {2: [100], 3: [22]}
@@ -85,13 +134,17 @@ def main():
         for n_side in ns:
             for solid in (False, True):
                 for threads in (1, 2):
-                    r = measure(dim, n_side, cs.Scheme(integrator="euler"), solid, threads, args.steps, args.repeat)
+                    r = measure(dim, n_side, cs.Scheme(integrator="euler", **SCHEMES["gas"]), solid, threads,
+                                args.steps, args.repeat)
                     r["scheme"] = "gas" if not solid else "elastic"
+                    r["efficiency"] = ""
+                    if threads == 2:
+                        r["efficiency"] = round(rows[-1]["wall_seconds"] / (2 * r["wall_seconds"]), 3)
                     rows.append(r)
                     print(f"{dim}D {r['scheme']:8s} N={r['n']:8d} threads={threads}: "
                           f"{r['us_per_particle_step']:.3f} us/particle-step, "
-                          f"{r['mpairs_per_s']:.1f} M pairs/s ({r['pairs_per_particle']:.0f} per particle)",
-                          flush=True)
+                          f"{r['mpairs_per_s']:.1f} M pairs/s ({r['pairs_per_particle']:.0f} per particle)"
+                          + (f", efficiency {r['efficiency']:.2f}" if threads == 2 else ""), flush=True)
     # cost of each optional term relative to the plain loop, one thread, middle size
     for dim in (2, 3):
         n_side = sides[dim][min(1, len(sides[dim]) - 1)]
@@ -99,6 +152,7 @@ def main():
             for name, opts in SCHEMES.items():
                 r = measure(dim, n_side, cs.Scheme(integrator="euler", **opts), solid, 1, args.steps, args.repeat)
                 r["scheme"] = ("elastic-" if solid else "gas-") + name
+                r["efficiency"] = ""
                 rows.append(r)
                 print(f"{dim}D {r['scheme']:18s} N={r['n']:8d}: {r['us_per_particle_step']:.3f} us/particle-step",
                       flush=True)
