@@ -146,7 +146,8 @@ class TubeRun:
         lo, hi = self.tube.view
         spacing = "equal mass" if self.equal_mass else "equal spacing"
         return [
-            f"{self.title}: scheme {self.scheme}, h/dx = {self.h_over_dx:.3g}",
+            f"{self.title}: scheme {self.scheme}, h/dx = {self.h_over_dx:.3g}, "
+            f"cfl = {self.sim.core.config()['cfl']:g}",
             f"n = {self.n} ({spacing} {(hi - lo) / self.n:.4g} on the left) across "
             f"[{lo:g}, {hi:g}], {self.sim.n} particles, walls at {self.walls[0]:.6g} and "
             f"{self.walls[1]:.6g}, t = {self.t:.6g}",
@@ -165,11 +166,13 @@ class TubeRun:
 
 
 def run_tube(tube, n, scheme="tkc-muscl", equal_mass=False, t_end=None, threads=None,
-             progress=False):
+             progress=False, cfl=None):
     """Run a ShockTube with n spacings across its window and the named scheme
-    (see ``pycsph.cases.SCHEMES``); returns a :class:`TubeRun`."""
+    (see ``pycsph.cases.SCHEMES``), at its default Courant number or ``cfl``;
+    returns a :class:`TubeRun`."""
     t_end = tube.t_end if t_end is None else float(t_end)
-    sim = Simulation(tube.scene(n, named_scheme(scheme), equal_mass, t_end), threads=threads,
+    settings = named_scheme(scheme) if cfl is None else named_scheme(scheme, cfl=cfl)
+    sim = Simulation(tube.scene(n, settings, equal_mass, t_end), threads=threads,
                      progress=progress)
     h_over_dx = float(np.median(sim.h * sim.rho / sim.m))
     timing = timed_run(sim, t_end)

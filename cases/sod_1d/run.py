@@ -3,8 +3,8 @@
 Gas at rest between walls at x = -0.5 and 0.5, gamma = 1.4: rho = 1, p = 1
 for x < 0 and rho = 0.125, p = 0.1 for x > 0; compared at t = 0.2, before
 any wave reaches a wall. Usage: python run.py [--n 400] [--scheme tkc-muscl]
-[--equal-mass] [--out FILE.png]; python run.py --table prints the
-convergence table of README.md.
+[--equal-mass] [--cfl 0.7] [--out FILE.png]; python run.py --table prints the
+convergence table of README.md, python run.py --cfl-scan the Courant number scan.
 """
 
 import sys
@@ -17,9 +17,11 @@ SOD = ShockTube(left=(1.0, 0.0, 1.0), right=(0.125, 0.0, 0.1), x0=0.0, view=(-0.
 JUMP = {"rho": 1.0 - 0.125, "p": 1.0 - 0.1}
 
 
-def run(n=400, scheme="tkc-muscl", equal_mass=False, t_end=None, threads=None, progress=False):
+def run(n=400, scheme="tkc-muscl", equal_mass=False, t_end=None, threads=None, progress=False,
+        cfl=None):
     """Sod tube with n particle spacings across [-0.5, 0.5]; equal spacing 1/n, or
-    with ``equal_mass`` the right side at the left side's particle mass.
+    with ``equal_mass`` the right side at the left side's particle mass; ``cfl``
+    overrides the scheme's Courant number.
 
     Returns a ``pycsph.shocktube.TubeRun``; besides the L1 errors its metrics
     hold the smallest density and pressure and the largest spurious
@@ -27,7 +29,7 @@ def run(n=400, scheme="tkc-muscl", equal_mass=False, t_end=None, threads=None, p
     density and pressure are non-increasing in x, see
     ``pycsph.norms.oscillation``).
     """
-    result = run_tube(SOD, n, scheme, equal_mass, t_end, threads, progress)
+    result = run_tube(SOD, n, scheme, equal_mass, t_end, threads, progress, cfl)
     for key, jump in JUMP.items():
         result.metrics[f"oscillation {key}/jump"] = norms.oscillation(result.profile[key]) / jump
     result.title = "1D Sod shock tube" + (" (equal mass)" if equal_mass else "")
@@ -35,29 +37,43 @@ def run(n=400, scheme="tkc-muscl", equal_mass=False, t_end=None, threads=None, p
     return result
 
 
-def table(schemes=("csph", "muscl", "tkc-muscl"), resolutions=(200, 400, 800), threads=1):
-    """Print L1(rho), its observed order, oscillations, minima and run times (README.md)."""
-    print("| scheme | setup | n | particles | L1(rho) | order | L1(p) | oscillation rho | "
+def table(schemes=(("csph", None), ("csph", 0.7), ("muscl", None), ("tkc-muscl", None)),
+          resolutions=(200, 400, 800), threads=1):
+    """Print L1(rho), its observed order, oscillations, minima and run times (README.md);
+    schemes are (name, cfl) pairs, cfl None for the scheme's default."""
+    print("| scheme | cfl | setup | n | particles | L1(rho) | order | L1(p) | oscillation rho | "
           "oscillation p | min rho | min p | run time (s) |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
-    for name in schemes:
+    print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for name, cfl in schemes:
         for equal_mass in (False, True):
             previous = None
             for n in resolutions:
-                r = run(n, name, equal_mass, threads=threads)
+                r = run(n, name, equal_mass, threads=threads, cfl=cfl)
                 order = "" if previous is None else \
                     f"{norms.convergence_order(previous[0], previous[1], n, r.errors['rho']):.2f}"
                 previous = (n, r.errors["rho"])
                 m = r.metrics
-                print(f"| {name} | {'equal mass' if equal_mass else 'equal spacing'} | {n} | "
+                print(f"| {name} | {r.sim.core.config()['cfl']:g} | "
+                      f"{'equal mass' if equal_mass else 'equal spacing'} | {n} | "
                       f"{r.sim.n} | {r.errors['rho']:.3e} | {order} | {r.errors['p']:.3e} | "
                       f"{m['oscillation rho/jump']:.2%} | {m['oscillation p/jump']:.2%} | "
                       f"{m['min rho']:.5f} | {m['min p']:.5f} | {r.timing.wall:.2f} |", flush=True)
 
 
+def cfl_scan(cfls=(0.1, 0.2, 0.3, 0.5, 0.7, 0.85, 1.0), resolutions=(200, 400, 800), threads=1):
+    """Print L1(rho) of first-order CSPH (csph, equal spacing) against the Courant number."""
+    print("| cfl | " + " | ".join(f"L1(rho) n = {n}" for n in resolutions) + " |")
+    print("|---:|" + "---:|" * len(resolutions))
+    for cfl in cfls:
+        errors = [run(n, "csph", threads=threads, cfl=cfl).errors["rho"] for n in resolutions]
+        print(f"| {cfl:g} | " + " | ".join(f"{e:.3e}" for e in errors) + " |", flush=True)
+
+
 if __name__ == "__main__":
     if "--table" in sys.argv[1:]:
         table()
+    elif "--cfl-scan" in sys.argv[1:]:
+        cfl_scan()
     else:
         from pycsph.cli import script_main
         sys.exit(script_main(sys.modules[__name__]))

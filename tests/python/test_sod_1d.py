@@ -16,16 +16,19 @@ SOD = cases.load("sod_1d", pathlib.Path(__file__).resolve().parents[2] / "cases"
 RESOLUTIONS = (200, 400, 800)
 HEADROOM = 1.1
 
-# measured L1(rho) at 400 and the largest oscillation (rho, p) relative to the jump, any n
+# (scheme, cfl): measured L1(rho) at 400 and the largest oscillation (rho, p) relative to the
+# jump, any n; cfl None is the scheme's default (0.3 for csph's Euler, 0.5 for RK2)
 MEASURED = {
-    "csph": dict(l1_400=1.105e-2, oscillation=0.0422),
-    "tkc-muscl": dict(l1_400=2.977e-3, oscillation=0.0330),
+    ("csph", None): dict(l1_400=1.105e-2, oscillation=0.0422),
+    ("csph", 0.7): dict(l1_400=9.380e-3, oscillation=0.0388),
+    ("tkc-muscl", None): dict(l1_400=2.977e-3, oscillation=0.0330),
 }
 
 
-@pytest.fixture(scope="module", params=list(MEASURED))
+@pytest.fixture(scope="module", params=list(MEASURED), ids=lambda key: f"{key[0]}-cfl{key[1]}")
 def runs(request):
-    return request.param, {n: SOD.run(n, request.param, threads=1) for n in RESOLUTIONS}
+    name, cfl = request.param
+    return request.param, {n: SOD.run(n, name, threads=1, cfl=cfl) for n in RESOLUTIONS}
 
 
 def test_no_undershoot_below_the_undisturbed_states(runs):
@@ -45,6 +48,14 @@ def test_oscillations_bounded(runs):
 def test_l1_density_at_400(runs):
     name, by_n = runs
     assert by_n[400].errors["rho"] < HEADROOM * MEASURED[name]["l1_400"]
+
+
+def test_first_order_csph_target():
+    """The foundation issue's target, first-order CSPH L1(rho) <= 1e-2 at 400 (h = 1.45 dx),
+    met at a Courant number of 0.7 (measured 9.38e-3); no oscillation above 5 % of the jump."""
+    r = SOD.run(400, "csph", threads=1, cfl=0.7)
+    assert r.errors["rho"] <= 1e-2
+    assert r.metrics["oscillation rho/jump"] < 0.05 and r.metrics["oscillation p/jump"] < 0.05
 
 
 def test_l1_density_decreases_with_resolution(runs):
