@@ -28,6 +28,7 @@ RECONSTRUCTIONS = {"none": c.CSPH_RECON_NONE, "muscl": c.CSPH_RECON_MUSCL}
 LIMITERS = {"minmod": c.CSPH_LIM_MINMOD, "vanleer": c.CSPH_LIM_VANLEER}
 CORRECTIONS = {"none": c.CSPH_CORR_NONE, "tkc": c.CSPH_CORR_TKC}
 H_MODES = {"evolve": c.CSPH_H_EVOLVE, "constant": c.CSPH_H_CONSTANT}
+INTERFACES = {"open": c.CSPH_INTERFACE_OPEN, "bonded": c.CSPH_INTERFACE_BONDED}
 BOUNDARIES = {"free": c.CSPH_BC_FREE, "wall": c.CSPH_BC_WALL, "periodic": c.CSPH_BC_PERIODIC}
 EOS_KINDS = {"ideal": c.CSPH_EOS_IDEAL, "stiffened": c.CSPH_EOS_STIFFENED,
              "mie_gruneisen": c.CSPH_EOS_MIE_GRUNEISEN, "linear": c.CSPH_EOS_LINEAR}
@@ -43,7 +44,8 @@ _TYPENUMS = {c.CSPH_TYPE_REAL: cnp.NPY_FLOAT64, c.CSPH_TYPE_INT32: cnp.NPY_INT32
              c.CSPH_TYPE_INT64: cnp.NPY_INT64}
 
 _ENUM_SETTINGS = {"kernel": KERNELS, "integrator": INTEGRATORS, "reconstruction": RECONSTRUCTIONS,
-                  "limiter": LIMITERS, "correction": CORRECTIONS, "h_mode": H_MODES}
+                  "limiter": LIMITERS, "correction": CORRECTIONS, "h_mode": H_MODES,
+                  "interfaces": INTERFACES}
 _REAL_SETTINGS = ("k_h", "cfl", "dt_growth", "dt_min", "skin")
 
 _ERRORS = {
@@ -237,6 +239,8 @@ cdef int _set_config(c.csph_config *cfg, str key, object value) except -1:
         cfg.correction = value
     elif key == "h_mode":
         cfg.h_mode = value
+    elif key == "interfaces":
+        cfg.interfaces = value
     elif key == "k_h":
         cfg.k_h = value
     elif key == "cfl":
@@ -263,7 +267,7 @@ cdef class Simulation:
         Dimension, 1, 2 or 3.
     settings : dict, optional
         Overrides of the library defaults: ``kernel``, ``integrator``,
-        ``reconstruction``, ``limiter``, ``correction``, ``h_mode`` (names from
+        ``reconstruction``, ``limiter``, ``correction``, ``h_mode``, ``interfaces`` (names from
         the tables ``KERNELS``, ...), ``k_h``, ``cfl``, ``dt_growth``,
         ``dt_min``, ``skin`` (floats), ``bc_lo``, ``bc_hi`` (sequences of
         boundary names per axis), ``box_lo``, ``box_hi``, ``gravity``
@@ -337,7 +341,8 @@ cdef class Simulation:
             kernel=names["kernel"][cfg.kernel], integrator=names["integrator"][cfg.integrator],
             reconstruction=names["reconstruction"][cfg.reconstruction],
             limiter=names["limiter"][cfg.limiter], correction=names["correction"][cfg.correction],
-            h_mode=names["h_mode"][cfg.h_mode], k_h=cfg.k_h, cfl=cfg.cfl,
+            h_mode=names["h_mode"][cfg.h_mode], interfaces=names["interfaces"][cfg.interfaces],
+            k_h=cfg.k_h, cfl=cfg.cfl,
             dt_growth=cfg.dt_growth, dt_min=cfg.dt_min, skin=cfg.skin,
             bc_lo=tuple(bnames[cfg.bc_lo[k]] for k in range(d)),
             bc_hi=tuple(bnames[cfg.bc_hi[k]] for k in range(d)),

@@ -58,6 +58,9 @@ cdef extern from "csph.h" nogil:
     enum csph_hmode:
         CSPH_H_EVOLVE
         CSPH_H_CONSTANT
+    enum csph_interfaces:
+        CSPH_INTERFACE_BONDED
+        CSPH_INTERFACE_OPEN
 
     ctypedef struct csph_config:
         int geometry
@@ -67,6 +70,7 @@ cdef extern from "csph.h" nogil:
         int limiter
         int correction
         int h_mode
+        int interfaces
         double k_h
         double cfl
         double dt_growth

@@ -15,6 +15,7 @@ _CHOICES = {
     "correction": _core.CORRECTIONS,
     "kernel": _core.KERNELS,
     "h_mode": _core.H_MODES,
+    "interfaces": _core.INTERFACES,
 }
 
 
@@ -58,6 +59,12 @@ class Scheme:
         default, 0.5 for RK2 and 0.3 for Euler.
     h_mode : {"evolve", "constant"}
         Smoothing length recomputed from the density each step (default) or fixed.
+    interfaces : {"open", "bonded"}
+        Where particles of two different materials meet in a scene with strength:
+        "open" (default) lets the interface open, so a pair whose contact solution
+        is tensile exchanges nothing and bodies can separate; "bonded" carries
+        tension across it. Two bodies of one material that must be able to part
+        need two material objects (docs/theory/contact.md).
     skin : float
         Neighbour-list skin in units of the largest h, in (0, 2]. Default 0.25.
     dt_growth : float
@@ -75,6 +82,7 @@ class Scheme:
     k_h: Optional[float] = None
     cfl: Optional[float] = None
     h_mode: str = "evolve"
+    interfaces: str = "open"
     skin: float = 0.25
     dt_growth: float = 1.1
     dt_min: float = 0.0

@@ -30,6 +30,8 @@ T_END = 0.06              # contact at GAP / (2 SPEED) = 2.1e-3; see README for 
 SAMPLES = 30
 REBOUND = 0.1             # a bounce: both rings move apart at more than this fraction of SPEED
 RUBBER = cs.LinearElastic(rho0=RHO0, c0=C0, shear_modulus=G, name="rubber")
+# one material object per ring: two bodies, so the interface between them may open
+RINGS = (dataclasses.replace(RUBBER, name="left ring"), dataclasses.replace(RUBBER, name="right ring"))
 
 
 def ring_particles(layers, centre):
@@ -50,9 +52,9 @@ def scene(layers, scheme="tkc"):
     """Left ring (ids 0 .. n/2-1) moving +x, right ring moving -x."""
     sc = cs.Scene(dim=2, scheme=cases.scheme(scheme, limiter="minmod"))
     offset = R_OUT + GAP / 2.0
-    for side in (-1.0, 1.0):
+    for side, mat in zip((-1.0, 1.0), RINGS):
         x, area = ring_particles(layers, (side * offset, 0.0))
-        sc.add_particles(RUBBER, x=x, m=RHO0 * area, rho=RHO0, e=0.0, v=(-side * SPEED, 0.0))
+        sc.add_particles(mat, x=x, m=RHO0 * area, rho=RHO0, e=0.0, v=(-side * SPEED, 0.0))
     return sc
 
 

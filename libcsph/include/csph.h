@@ -62,6 +62,10 @@ enum csph_reconstruction { CSPH_RECON_NONE = 0, CSPH_RECON_MUSCL = 1 };
 enum csph_limiter { CSPH_LIM_MINMOD = 0, CSPH_LIM_VANLEER = 1 };
 enum csph_correction { CSPH_CORR_NONE = 0, CSPH_CORR_TKC = 1 };
 enum csph_hmode { CSPH_H_EVOLVE = 0, CSPH_H_CONSTANT = 1 };
+/* Pairs of particles of different materials in a scene with strength: bonded carries tension
+ * across the interface; open (default) lets the interface open: a pair whose contact solution
+ * is tensile exchanges nothing, as across a free surface (docs/theory/contact.md). */
+enum csph_interfaces { CSPH_INTERFACE_BONDED = 0, CSPH_INTERFACE_OPEN = 1 };
 
 /** Scheme and scene settings. Initialise with csph_config_default, then change fields. */
 typedef struct csph_config {
@@ -72,6 +76,7 @@ typedef struct csph_config {
   int limiter;         /* csph_limiter for MUSCL, default van Leer */
   int correction;      /* csph_correction, default none */
   int h_mode;          /* csph_hmode: h = k_h (m/rho)^(1/d) each step, or fixed */
+  int interfaces;      /* csph_interfaces between materials with strength, default open */
   double k_h;          /* smoothing length factor h = k_h (m/rho)^(1/d) (METHOD 2.3); 0 = per-dimension
                           default 1.45 (1D), 1.55 (2D), 1.3 (3D): where the lattice first-moment sum
                           is closest to 1 (docs/theory/smoothing-length.md) */

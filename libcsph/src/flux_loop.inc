@@ -83,6 +83,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
       }
       const double rho_b = rho[b], Z_b = rho_b * cw[b];
       const double wa = 2.0 * m[b] / rho_b * F; /* 2 V_b F_ab (METHOD 3.5) */
+      double wp = wa; /* weight of this pair's contributions (0 for an open interface) */
 
       /* states fed to the solver: particle values, or MUSCL reconstruction (METHOD 4.3) */
       double uar = ua, ubr = ub, par = p_a, pbr = p[b];
@@ -185,6 +186,9 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
         const double tLn = swap ? tbn : tan_, tRn = swap ? tan_ : tbn;
         const double us = sgn * (ZL * uL + ZR * uR + (tRn - tLn)) * inv_Zs;  /* U*.n in a's frame */
         const double tsn = (ZR * tLn + ZL * tRn + ZL * ZR * jump) * inv_Zs; /* T*.n in a's frame */
+        /* open interface: a tensile contact between two materials exchanges nothing, as across a
+         * free surface; tsn is the same number on both visits, so the pair stays conservative */
+        if ((T & CSPH_T_CONTACT) && mat[b] != mat_a && tsn > 0.0) wp = 0.0;
         /* tangential part: shear impedances, or the impedance-weighted fluid rule when both are fluids */
         const double Zt_b = rho_b * ct[b], ZtL = swap ? Zt_b : Zt_a, ZtR = swap ? Zt_a : Zt_b;
         const int solid = ZtL + ZtR > 0.0;
@@ -210,12 +214,12 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
           }
         }
         for (int i = 0; i < D; ++i) {
-          const double du = wa * (Ustar[i] - va[i]);
+          const double du = wp * (Ustar[i] - va[i]);
           dot_c += du * ca[i];
           for (int k = 0; k < D; ++k) Ga[i * D + k][l] += du * ca[k];
         }
         acc_eps[l] += dot_c;
-        acc_E[l] += wa * inv_rho_a * power;
+        acc_E[l] += wp * inv_rho_a * power;
       } else if (T & CSPH_T_TKC) {
         /* C2 traction normal n~ = (C_a + C_b)/2 n (METHOD 5.2); fluid tractions -p n~ */
         double nt[D], mu = 0.0;
@@ -256,7 +260,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
         acc_E[l] += wa * inv_rho_a * (-pstar * us); /* abstract (8) */
         (void)Ustar;
       }
-      for (int k = 0; k < D; ++k) acc_v[k][l] += wa * inv_rho_a * Tstar[k]; /* abstract (7) */
+      for (int k = 0; k < D; ++k) acc_v[k][l] += wp * inv_rho_a * Tstar[k]; /* abstract (7) */
 
       /* signal speed for the time step (METHOD 10.3), only pairs inside the support */
       const double approach = ua - ub > 0.0 ? ua - ub : 0.0;
@@ -272,7 +276,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
   }
 }
 
-/* One compiled loop per valid term mask (VANLEER only together with MUSCL). */
+/* One compiled loop per valid term mask (VANLEER only with MUSCL, CONTACT only with STRENGTH). */
 /* The particle loop of one term mask t. It is written out in each variant (not shared through
  * an inline function) because OpenMP outlines the parallel region before constants propagate:
  * only a literal mask inside the region gives the compiler a loop without run-time branches. */
@@ -288,6 +292,8 @@ CSPH_VARIANT(0) CSPH_VARIANT(1) CSPH_VARIANT(3) CSPH_VARIANT(4) CSPH_VARIANT(5) 
 CSPH_VARIANT(8) CSPH_VARIANT(9) CSPH_VARIANT(11) CSPH_VARIANT(12) CSPH_VARIANT(13) CSPH_VARIANT(15)
 CSPH_VARIANT(16) CSPH_VARIANT(17) CSPH_VARIANT(19) CSPH_VARIANT(20) CSPH_VARIANT(21) CSPH_VARIANT(23)
 CSPH_VARIANT(24) CSPH_VARIANT(25) CSPH_VARIANT(27) CSPH_VARIANT(28) CSPH_VARIANT(29) CSPH_VARIANT(31)
+CSPH_VARIANT(48) CSPH_VARIANT(49) CSPH_VARIANT(51) CSPH_VARIANT(52) CSPH_VARIANT(53) CSPH_VARIANT(55)
+CSPH_VARIANT(56) CSPH_VARIANT(57) CSPH_VARIANT(59) CSPH_VARIANT(60) CSPH_VARIANT(61) CSPH_VARIANT(63)
 #undef CSPH_VARIANT
 
 #define CSPH_V(t) CSPH_CAT(flux_variant_##t##_, D)
@@ -300,6 +306,14 @@ const csph_flux_fn CSPH_CAT(csph_flux_table_, D)[CSPH_T_ALL + 1] = {
     CSPH_V(20), CSPH_V(21), NULL, CSPH_V(23),
     CSPH_V(24), CSPH_V(25), NULL, CSPH_V(27),
     CSPH_V(28), CSPH_V(29), NULL, CSPH_V(31),
+    NULL, NULL, NULL, NULL,
+    NULL, NULL, NULL, NULL,
+    NULL, NULL, NULL, NULL,
+    NULL, NULL, NULL, NULL,
+    CSPH_V(48), CSPH_V(49), NULL, CSPH_V(51),
+    CSPH_V(52), CSPH_V(53), NULL, CSPH_V(55),
+    CSPH_V(56), CSPH_V(57), NULL, CSPH_V(59),
+    CSPH_V(60), CSPH_V(61), NULL, CSPH_V(63),
 };
 #undef CSPH_V
 

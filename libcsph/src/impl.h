@@ -34,7 +34,8 @@ enum {
   CSPH_T_TKC = 4,      /* total kernel correction, C in continuity, C2 in tractions (METHOD 5) */
   CSPH_T_WENDLAND = 8, /* Wendland C2 kernel instead of the cubic spline (METHOD 2.1) */
   CSPH_T_STRENGTH = 16, /* deviatoric stress, shear impedances, velocity gradient (METHOD 3.2-3.6) */
-  CSPH_T_ALL = 31
+  CSPH_T_CONTACT = 32,  /* open interfaces between materials (only with STRENGTH, docs/theory/contact.md) */
+  CSPH_T_ALL = 63
 };
 
 #define CSPH_KAPPA 2.0 /* kernel support radius in units of h */

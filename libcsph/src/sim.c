@@ -15,6 +15,7 @@ int csph_config_default(csph_config *cfg, int dim) {
   cfg->limiter = CSPH_LIM_VANLEER;
   cfg->correction = CSPH_CORR_NONE;
   cfg->h_mode = CSPH_H_EVOLVE;
+  cfg->interfaces = CSPH_INTERFACE_OPEN;
   cfg->k_h = 0.0;
   cfg->cfl = 0.0;
   cfg->dt_growth = 1.1;
@@ -36,6 +37,8 @@ static int config_check(csph_ctx *ctx, const csph_config *c) {
     return csph_error(ctx, CSPH_ERR_ARG, "limiter %d is unknown", c->limiter);
   if (c->correction != CSPH_CORR_NONE && c->correction != CSPH_CORR_TKC)
     return csph_error(ctx, CSPH_ERR_ARG, "correction %d is unknown", c->correction);
+  if (c->interfaces != CSPH_INTERFACE_BONDED && c->interfaces != CSPH_INTERFACE_OPEN)
+    return csph_error(ctx, CSPH_ERR_ARG, "interfaces %d is unknown", c->interfaces);
   if (c->h_mode != CSPH_H_EVOLVE && c->h_mode != CSPH_H_CONSTANT)
     return csph_error(ctx, CSPH_ERR_ARG, "h_mode %d is unknown", c->h_mode);
   if (c->k_h != 0.0 && !(c->k_h >= 0.8 && c->k_h <= 3.0))
@@ -158,7 +161,10 @@ int csph_sim_resize(csph_sim *sim, int64_t n) {
    * stress fields exist and the strength variant of the pair loop run */
   int strength = 0;
   for (int k = 0; k < sim->nmat; ++k) strength |= sim->mats[k].shear_modulus > 0.0;
-  sim->terms = (sim->terms & ~CSPH_T_STRENGTH) | (strength ? CSPH_T_STRENGTH : 0);
+  /* open interfaces need the contact variant only where two materials can meet */
+  const int contact = strength && sim->nmat > 1 && sim->cfg.interfaces == CSPH_INTERFACE_OPEN;
+  sim->terms = (sim->terms & ~(CSPH_T_STRENGTH | CSPH_T_CONTACT)) | (strength ? CSPH_T_STRENGTH : 0) |
+               (contact ? CSPH_T_CONTACT : 0);
   sim->need &= ~(CSPH_NEED_STRENGTH | CSPH_NEED_STRENGTH_RK2 | CSPH_NEED_STRENGTH_MUSCL);
   if (strength)
     sim->need |= CSPH_NEED_STRENGTH | (sim->cfg.integrator == CSPH_INT_RK2 ? CSPH_NEED_STRENGTH_RK2 : 0) |

@@ -50,7 +50,7 @@ class RunLog:
         self.write(f"build: {_core.build_info()}")
         self.write(f"particles: {sim.n} in {sim.dim}D, threads {sim.core.context.threads}")
         scheme = {k: config[k] for k in ("kernel", "integrator", "reconstruction", "limiter",
-                                         "correction", "h_mode", "k_h", "cfl", "dt_growth",
+                                         "correction", "h_mode", "interfaces", "k_h", "cfl", "dt_growth",
                                          "dt_min", "skin")}
         self.write("scheme: " + ", ".join(f"{k}={v}" for k, v in scheme.items()))
         for k in range(sim.dim):

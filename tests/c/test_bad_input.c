@@ -258,6 +258,7 @@ static void apply_setting(csph_config *c, const bad_setting *s) {
   else if (!strcmp(n, "limiter")) c->limiter = (int)v;
   else if (!strcmp(n, "correction")) c->correction = (int)v;
   else if (!strcmp(n, "h_mode")) c->h_mode = (int)v;
+  else if (!strcmp(n, "interfaces")) c->interfaces = (int)v;
   else if (!strcmp(n, "k_h")) c->k_h = v;
   else if (!strcmp(n, "cfl")) c->cfl = v;
   else if (!strcmp(n, "dt_growth")) c->dt_growth = v;
@@ -280,6 +281,7 @@ static void check_bad_settings(csph_ctx *ctx) {
       {"limiter", 2, CSPH_ERR_ARG, "limiter 2"},
       {"correction", 2, CSPH_ERR_ARG, "correction 2"},
       {"h_mode", 2, CSPH_ERR_ARG, "h_mode 2"},
+      {"interfaces", 2, CSPH_ERR_ARG, "interfaces 2 is unknown"},
       {"k_h", 0.5, CSPH_ERR_ARG, "k_h = 0.5"},
       {"k_h", 3.5, CSPH_ERR_ARG, "k_h = 3.5"},
       {"k_h", -1.0, CSPH_ERR_ARG, "k_h = -1"},

@@ -101,7 +101,9 @@ int main(void) {
     for (int w = 0; w < 2; ++w) sims[w] = two_material_box(ctx, dim, w, side[dim], 77u + 10u * (uint64_t)dim + w);
     for (int mask = 0; mask <= CSPH_T_ALL; ++mask) {
       csph_flux_fn fn = csph_flux_select(dim, mask);
-      const int valid = !(mask & CSPH_T_VANLEER) || (mask & CSPH_T_MUSCL); /* van Leer only with MUSCL */
+      /* van Leer only with MUSCL, open interfaces only with strength */
+      const int valid = (!(mask & CSPH_T_VANLEER) || (mask & CSPH_T_MUSCL)) &&
+                        (!(mask & CSPH_T_CONTACT) || (mask & CSPH_T_STRENGTH));
       CHECK((fn != NULL) == valid);
       if (!fn) continue;
       expected++;

@@ -149,13 +149,14 @@ def test_linear_elastic_material_pressure_depends_on_density_only():
 def test_scheme_settings_reach_the_library():
     scheme = cs.Scheme(integrator="euler", reconstruction="muscl", limiter="minmod",
                        correction="tkc", kernel="wendland", k_h=1.5, cfl=0.2, h_mode="constant",
-                       skin=0.5, dt_growth=1.2, dt_min=1e-12)
+                       interfaces="bonded", skin=0.5, dt_growth=1.2, dt_min=1e-12)
     scene = sod_scene(20, scheme)
     scene.set_boundary(0, "wall", "wall", bounds=(-0.5, 0.5))
     scene.gravity = (-1.0,)
     cfg = cs.Simulation(scene, threads=1, progress=False).core.config()
     expected = dict(integrator="euler", reconstruction="muscl", limiter="minmod", correction="tkc",
-                    kernel="wendland", k_h=1.5, cfl=0.2, h_mode="constant", skin=0.5,
+                    kernel="wendland", k_h=1.5, cfl=0.2, h_mode="constant", interfaces="bonded",
+                    skin=0.5,
                     dt_growth=1.2, dt_min=1e-12, bc_lo=("wall",), bc_hi=("wall",),
                     box_lo=(-0.5,), box_hi=(0.5,), gravity=(-1.0,))
     assert {k: cfg[k] for k in expected} == expected

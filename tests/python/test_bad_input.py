@@ -292,6 +292,7 @@ def test_non_numeric_material_parameter():
     (dict(limiter="superbee"), ["limiter", "'minmod'"]),
     (dict(correction="kgc"), ["correction", "'tkc'"]),
     (dict(h_mode="adaptive"), ["h_mode", "'evolve'"]),
+    (dict(interfaces="glued"), ["interfaces", "'open'", "'bonded'"]),
     (dict(k_h=5.0), ["k_h", "[0.8, 3]"]),
     (dict(cfl=0.0), ["cfl", "(0, 1]"]),
     (dict(cfl=1.5), ["cfl"]),
