@@ -107,7 +107,8 @@ def test_rings_stay_whole_and_conserve_energy(rings):
     assert abs(rings.errors["momentum drift"]) < DRIFT
 
 
-@pytest.mark.xfail(strict=True, reason="the rings do not bounce: the contact dissipates their "
-                   "kinetic energy (also with MUSCL reconstructing S and the tangential velocity)")
+@pytest.mark.xfail(strict=True, reason="the rings do not bounce: with open interfaces they could "
+                   "part, but the surface layers dissipate their kinetic energy first "
+                   "(cases/rings_2d/README.md)")
 def test_rings_bounce(rings):
     assert rings.metrics["reversed"]
