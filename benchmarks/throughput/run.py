@@ -94,6 +94,15 @@ def scaling(dim, n_side, solid, steps, rounds):
                 us_2=best[2] / steps / n * 1e6, efficiency=round(best[1] / (2 * best[2]), 3))
 
 
+def write_csv(rows, path):
+    """The rows (dicts with the same keys) as a CSV table; returns the path."""
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    return path
+
+
 def main_scaling(args):
     sides = {2: [316, 1000], 3: [46, 100]}
     rows = []
@@ -106,12 +115,7 @@ def main_scaling(args):
                 print(f"{dim}D {r['scheme']:8s} N={r['n']:8d}: 1 thread {r['us_1']:.3f}, 2 threads "
                       f"{r['us_2']:.3f} us/particle-step (wall), efficiency {r['efficiency']:.2f}",
                       flush=True)
-    path = os.path.join(args.out, "thread_scaling.csv")
-    with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        w.writerows(rows)
-    print("wrote", path)
+    print("wrote", write_csv(rows, os.path.join(args.out, "thread_scaling.csv")))
 
 
 def main():
@@ -156,11 +160,7 @@ def main():
                 rows.append(r)
                 print(f"{dim}D {r['scheme']:18s} N={r['n']:8d}: {r['us_per_particle_step']:.3f} us/particle-step",
                       flush=True)
-    path = os.path.join(args.out, "throughput.csv")
-    with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        w.writerows(rows)
+    path = write_csv(rows, os.path.join(args.out, "throughput.csv"))
     print("wrote", path, "on", platform.processor() or platform.machine(), cs.build_info()["flags"])
     plot(rows, os.path.join(args.out, "throughput.png"))
 
