@@ -33,9 +33,13 @@ csph_sources = files(
   'src/flux_dispatch.c')
 # The pair loops: -O3 for the loop vectoriser's full cost model. Their neighbour sums are
 # fixed-order lane sums (src/lanes.h) that vectorise without reassociation, so reassociation is
-# off here: every compiled variant then equals the generic loop bit for bit.
+# off here: every compiled variant then equals the generic loop bit for bit. The strength+MUSCL
+# pair body has more small loops than gcc unrolls by default; without complete unrolling the lane
+# loop is not vectorised ("two or more consecutive inner loops"), so the unrolling limits are
+# raised (gcc only; other compilers drop the flags).
 flux_sources = files('src/flux_1d.c', 'src/flux_2d.c', 'src/flux_3d.c')
-flux_flags = cc.get_supported_arguments('-O3', '-fno-associative-math')
+flux_flags = cc.get_supported_arguments('-O3', '-fno-associative-math',
+  '--param=max-completely-peeled-insns=2000', '--param=max-completely-peel-times=64')
 
 csph_c_args = hot_flags + ['-DCSPH_BUILD_FLAGS="' + ' '.join(hot_flags) + '"']
 csph_deps = [m_dep, omp_dep]

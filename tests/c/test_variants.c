@@ -7,7 +7,12 @@
  * The simulation's own scheme is TKC + MUSCL, so the pre-pass fields (kgc, grad_v, grad_p) exist
  * and are filled; one step is taken, then csph_rhs refreshes the whole state (EOS, ghosts,
  * pre-pass) and the two loops run on it in turn. Outputs: deps, dv, dE, vsig, and the contact
- * velocity gradient with strength. */
+ * velocity gradient with strength.
+ *
+ * Bitwise holds where the compiler cannot fuse a*b+c. A -Dnative=true build (hardware FMA on
+ * x86-64, -ffp-contract=fast) lets the vectorised variant and the scalar generic loop fuse
+ * different products, so there the values must agree to 64 ulps of the largest output instead. */
+#include <float.h>
 #include <stdlib.h>
 
 #include "flux_common.h"
@@ -91,6 +96,7 @@ static void take_outputs(csph_sim *sim, const output *out, int nout, double *buf
 }
 
 int main(void) {
+  const int bitwise = strstr(csph_build_info(), "-march=native") == NULL;
   csph_ctx *ctx;
   OK(ctx, csph_ctx_create(&ctx));
   OK(ctx, csph_ctx_set_threads(ctx, 2));
@@ -117,13 +123,16 @@ int main(void) {
       take_outputs(sim, out, nout, a);
       csph_flux_generic(sim, mask);
       take_outputs(sim, out, nout, b);
-      const int same = memcmp(a, b, len * sizeof(double)) == 0;
       int finite = 1;
-      double largest = 0.0;
+      double largest = 0.0, worst = 0.0;
       for (size_t i = 0; i < len; ++i) {
         finite &= isfinite(a[i]) != 0;
         largest = fmax(largest, fabs(a[i]));
+        worst = fmax(worst, fabs(a[i] - b[i]));
       }
+      /* portable build: bitwise; native build: 64 ulps of the largest output */
+      const int same = bitwise ? memcmp(a, b, len * sizeof(double)) == 0
+                                         : worst <= 64.0 * DBL_EPSILON * largest;
       if (!same) {
         size_t i = 0;
         while (memcmp(a + i, b + i, sizeof(double)) == 0) ++i;
@@ -141,7 +150,8 @@ int main(void) {
   }
   CHECK(csph_flux_select(0, 0) == NULL);
   CHECK(csph_flux_select(4, 0) == NULL);
-  printf("%d of %d compiled variants match the generic loop bitwise\n", compared, expected);
+  printf("%d of %d compiled variants match the generic loop %s\n", compared, expected,
+         bitwise ? "bitwise" : "to 64 ulps (native build)");
   csph_ctx_destroy(&ctx);
   CHECK_DONE();
 }
