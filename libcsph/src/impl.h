@@ -2,6 +2,7 @@
 #ifndef CSPH_IMPL_H
 #define CSPH_IMPL_H
 
+#include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -137,6 +138,12 @@ int csph_fields_permute(csph_sim *sim, const int64_t *perm);
 #define CSPH_R(sim, id) ((double *)(sim)->field[CSPH_F_##id])
 #define CSPH_I32(sim, id) ((int32_t *)(sim)->field[CSPH_F_##id])
 #define CSPH_I64(sim, id) ((int64_t *)(sim)->field[CSPH_F_##id])
+
+/* ---- smoothing length (METHOD 2.3) */
+/* h = k_h (m/rho)^(1/d): the d-th root by sqrt and cbrt, several times cheaper than pow */
+static inline double csph_smoothing_length(double k_h, double volume, int dim) {
+  return k_h * (dim == 1 ? volume : (dim == 2 ? sqrt(volume) : cbrt(volume)));
+}
 
 /* ---- memory (memory.c) */
 int csph_grow(csph_ctx *ctx, void **p, int64_t *cap, int64_t need, size_t elem, const char *what);

@@ -136,7 +136,7 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
     double v2 = 0.0;
     for (int k = 0; k < dim; ++k) v2 += v[k * st + i] * v[k * st + i];
     E[i] = e[i] + 0.5 * v2;
-    if (!h_given) h[i] = sim->cfg.k_h * pow(m[i] / rho[i], 1.0 / dim); /* METHOD 2.3 */
+    if (!h_given) h[i] = csph_smoothing_length(sim->cfg.k_h, m[i] / rho[i], dim); /* METHOD 2.3 */
   }
   CSPH_CALL(resolve_sound_floors(sim));
   CSPH_CALL(finish_setup(sim, 1));

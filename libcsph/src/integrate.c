@@ -9,7 +9,7 @@
 static void derive_state(csph_sim *sim) {
   const int64_t n = sim->n, st = sim->stride;
   const int dim = sim->dim, evolve_h = sim->cfg.h_mode == CSPH_H_EVOLVE;
-  const double k_h = sim->cfg.k_h, inv_dim = 1.0 / dim;
+  const double k_h = sim->cfg.k_h;
   const double *v = CSPH_R(sim, V), *m = CSPH_R(sim, M), *rho0 = CSPH_R(sim, RHO0), *eps = CSPH_R(sim, EPS);
   const double *E = CSPH_R(sim, E_TOT);
   double *rho = CSPH_R(sim, RHO), *e = CSPH_R(sim, E_INT), *h = CSPH_R(sim, H);
@@ -19,7 +19,7 @@ static void derive_state(csph_sim *sim) {
     double v2 = 0.0;
     for (int k = 0; k < dim; ++k) v2 += v[k * st + i] * v[k * st + i];
     e[i] = E[i] - 0.5 * v2;
-    if (evolve_h) h[i] = dim == 1 ? k_h * m[i] / rho[i] : k_h * pow(m[i] / rho[i], inv_dim);
+    if (evolve_h) h[i] = csph_smoothing_length(k_h, m[i] / rho[i], dim);
   }
 }
 
