@@ -27,6 +27,7 @@ start=$(date +%s)
 if [ ! -x "$venv/bin/python" ]; then
     "$python" -m venv "$venv"
 fi
+venv="$(cd "$venv" && pwd)"  # absolute: the check below runs from /
 # Keep the venv out of git wherever it is made (as Python 3.13's venv does itself).
 [ -f "$venv/.gitignore" ] || echo '*' > "$venv/.gitignore"
 pip=("$venv/bin/python" -m pip)
@@ -43,7 +44,8 @@ pip=("$venv/bin/python" -m pip)
 # csph from this repository (its own build isolation: meson-python, meson, cython, numpy).
 "${pip[@]}" install --quiet "$repo"
 
-"$venv/bin/python" - <<'EOF'
+# (from /, so that the repository's pycsph/ source folder does not shadow the installed package)
+(cd / && "$venv/bin/python" - <<'EOF'
 import importlib.metadata as md
 import pycsph
 import pysph
@@ -51,5 +53,6 @@ print("pysph", pysph.__version__, "| compyle", md.version("compyle"), "| cython"
       md.version("cython"), "| numpy", md.version("numpy"))
 print("pycsph", pycsph.__version__, pycsph.build_info())
 EOF
+)
 end=$(date +%s)
 echo "benchmark environment ready in $venv ($((end - start)) s, $(du -sh "$venv" | cut -f1))"
