@@ -71,6 +71,74 @@ def sod2d_errors(x, y, rho, m, p):
                 rho_max=float(np.max(rho)))
 
 
+def stable(res, ref, t_end, keys, tol=0.10):
+    """A step size is stable when its run finished, its measures ``keys`` are finite and none
+    exceeds the reference run's (the smallest step) by more than tol."""
+    if "error" in res or res["t"] < t_end * (1 - 1e-9):
+        return False
+    if not all(math.isfinite(res[k]) for k in keys):
+        return False
+    return all(res[k] <= (1 + tol) * ref[k] for k in keys)
+
+
+def scan_steps(code, schemes, sizes, values, run, keys, t_end, log=print,
+               size_key="nl", value_key="cfl", prepare=None):
+    """The largest stable step per scheme and resolution: run(scheme, size, value) for the
+    step settings ``values`` from the smallest (the reference) up, stopping at the first run
+    that is not :func:`stable`. ``prepare(scheme)`` runs once per scheme first (PySPH's
+    compilation). Returns (rows, best): one row per run, and per scheme the largest stable
+    value of each size (None when even the reference failed)."""
+    rows, best = [], {}
+    for scheme in schemes:
+        if prepare is not None:
+            prepare(scheme)
+        for size in sizes:
+            ref, keep = None, None
+            where = f"{code} {scheme} {size_key}={size}"
+            for value in values:
+                res = run(scheme, size, value)
+                if ref is None:
+                    if "error" in res or not math.isfinite(res.get(keys[0], math.nan)):
+                        log(f"{where}: reference {value_key}={value} failed: "
+                            f"{res.get('error', res)}")
+                        break
+                    ref = res
+                ok = stable(res, ref, t_end, keys)
+                if "error" in res:
+                    log(f"{where} {value_key}={value}: {res['error']}")
+                    res = dict(res, steps=0, wall_s=math.nan, rho_max=math.nan,
+                               **{k: math.nan for k in keys})
+                else:
+                    log(f"{where} {value_key}={value:<5g} dt={res['dt']:.3e} "
+                        f"steps={res['steps']:6d} wall={res['wall_s']:7.2f} "
+                        + " ".join(f"{k}={res[k]:.4e}" for k in keys)
+                        + f" rho_max={res['rho_max']:.4f} {'ok' if ok else 'REJECTED'}")
+                rows.append(dict(code=code, scheme=scheme, **{size_key: size, value_key: value},
+                                 dt=res.get("dt", math.nan), steps=res["steps"],
+                                 wall_s=res["wall_s"], **{k: res[k] for k in keys},
+                                 rho_max=res["rho_max"], accepted=ok))
+                if not ok:
+                    break
+                keep = value
+            best.setdefault(scheme, []).append(keep)
+    for scheme, kept in best.items():
+        log(f"{code} {scheme}: largest stable {value_key} per resolution {kept}")
+    return rows, best
+
+
+def write_scan(rows, path=None):
+    """The rows of :func:`scan_steps` as CSV, to a file or stdout."""
+    keys = list(rows[0]) if rows else []
+    out = open(path, "w") if path else sys.stdout
+    try:
+        print(",".join(keys), file=out)
+        for r in rows:
+            print(",".join(fmt(r[k]) for k in keys), file=out)
+    finally:
+        if path:
+            out.close()
+
+
 def finite(*arrays):
     return all(np.all(np.isfinite(np.asarray(a))) for a in arrays)
 

@@ -105,46 +105,6 @@ def benchmark(schemes, nls, cfls, log=print):
     return rows
 
 
-def acceptable(res, ref, tol=0.10):
-    """Same rule as pysph_sod.acceptable: finished, finite, L1(rho) and TV(rho)
-    within tol of the run with the smallest Courant number."""
-    if "error" in res or res["t"] < common.SOD1D["t_end"] * (1 - 1e-9):
-        return False
-    if not all(math.isfinite(res[k]) for k in ("L1_rho", "tv_rho")):
-        return False
-    return (res["L1_rho"] <= (1 + tol) * ref["L1_rho"]
-            and res["tv_rho"] <= (1 + tol) * ref["tv_rho"])
-
-
-def find_cfl(schemes, nls, log=print):
-    rows, best = [], {}
-    for name in schemes:
-        for nl in nls:
-            ref, keep = None, None
-            for cfl in SCAN_CFL:
-                res = run(name, nl, cfl)
-                ref = ref or res
-                ok = acceptable(res, ref)
-                if "error" in res:
-                    log(f"csph {name} nl={nl} cfl={cfl}: {res['error']}")
-                    res = dict(res, steps=0, wall_s=math.nan, dt=math.nan, L1_rho=math.nan,
-                               tv_rho=math.nan, rho_max=math.nan)
-                else:
-                    log(f"csph {name} nl={nl} cfl={cfl:<4g} steps={res['steps']:6d} "
-                        f"L1={res['L1_rho']:.4e} TV={res['tv_rho']:.4f} "
-                        f"rho_max={res['rho_max']:.4f} {'ok' if ok else 'REJECTED'}")
-                rows.append(dict(code="csph", scheme=name, nl=nl, cfl=cfl, dt=res["dt"],
-                                 steps=res["steps"], wall_s=res["wall_s"], L1_rho=res["L1_rho"],
-                                 tv_rho=res["tv_rho"], rho_max=res["rho_max"], accepted=ok))
-                if not ok:
-                    break
-                keep = cfl
-            best.setdefault(name, []).append(keep)
-    for name, values in best.items():
-        log(f"csph {name}: largest stable cfl per resolution {values}")
-    return rows, best
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--schemes", default="euler,muscl,tkc-muscl")
@@ -164,14 +124,10 @@ def main():
         cfls[k] = float(v)
     log = lambda msg: print(msg, file=sys.stderr, flush=True)  # noqa: E731
     if args.find_cfl:
-        rows, _ = find_cfl(schemes, nls, log)
-        keys = list(rows[0]) if rows else []
-        out = open(args.csv, "w") if args.csv else sys.stdout
-        print(",".join(keys), file=out)
-        for r in rows:
-            print(",".join(common.fmt(r[k]) for k in keys), file=out)
-        if args.csv:
-            out.close()
+        # same rule as pysph_sod.py: L1(rho) and TV(rho) within 10 % of the smallest step
+        rows, _ = common.scan_steps("csph", schemes, nls, SCAN_CFL, run, ("L1_rho", "tv_rho"),
+                                    common.SOD1D["t_end"], log, size_key="nl", value_key="cfl")
+        common.write_scan(rows, args.csv)
     else:
         common.write_csv(benchmark(schemes, nls, cfls, log), args.csv, append=args.append)
 

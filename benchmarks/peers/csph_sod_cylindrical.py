@@ -94,44 +94,6 @@ def benchmark(schemes, nxs, cfls, log=print):
     return rows
 
 
-def acceptable(res, ref, tol=0.10):
-    """Stable: finished, finite, L1(rho) and L2(p) within tol of the smallest-step run."""
-    if "error" in res or res["t"] < common.SOD2D["t_end"] * (1 - 1e-9):
-        return False
-    if not all(math.isfinite(res[k]) for k in ("L1_rho", "L2_p")):
-        return False
-    return res["L1_rho"] <= (1 + tol) * ref["L1_rho"] and res["L2_p"] <= (1 + tol) * ref["L2_p"]
-
-
-def find_cfl(schemes, nxs, log=print):
-    rows, best = [], {}
-    for name in schemes:
-        for nx in nxs:
-            ref, keep = None, None
-            for cfl in SCAN_CFL:
-                res = run(name, nx, cfl)
-                ref = ref or res
-                ok = acceptable(res, ref)
-                if "error" in res:
-                    log(f"csph 2D {name} nx={nx} cfl={cfl}: {res['error']}")
-                    res = dict(res, steps=0, wall_s=math.nan, dt=math.nan, L1_rho=math.nan,
-                               L2_p=math.nan, rho_max=math.nan)
-                else:
-                    log(f"csph 2D {name} nx={nx} cfl={cfl:<4g} steps={res['steps']:5d} "
-                        f"L1={res['L1_rho']:.4e} L2p={res['L2_p']:.4e} "
-                        f"rho_max={res['rho_max']:.4f} {'ok' if ok else 'REJECTED'}")
-                rows.append(dict(code="csph", scheme=name, nx=nx, cfl=cfl, dt=res["dt"],
-                                 steps=res["steps"], wall_s=res["wall_s"], L1_rho=res["L1_rho"],
-                                 L2_p=res["L2_p"], rho_max=res["rho_max"], accepted=ok))
-                if not ok:
-                    break
-                keep = cfl
-            best.setdefault(name, []).append(keep)
-    for name, values in best.items():
-        log(f"csph 2D {name}: largest stable cfl per resolution {values}")
-    return rows, best
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--schemes", default="euler,muscl,tkc-muscl")
@@ -150,14 +112,10 @@ def main():
         cfls[k] = float(v)
     log = lambda msg: print(msg, file=sys.stderr, flush=True)  # noqa: E731
     if args.find_cfl:
-        rows, _ = find_cfl(schemes, nxs, log)
-        keys = list(rows[0]) if rows else []
-        out = open(args.csv, "w") if args.csv else sys.stdout
-        print(",".join(keys), file=out)
-        for r in rows:
-            print(",".join(common.fmt(r[k]) for k in keys), file=out)
-        if args.csv:
-            out.close()
+        # same rule as pysph_sod_cylindrical.py: L1(rho) and L2(p) within 10 % of the smallest step
+        rows, _ = common.scan_steps("csph", schemes, nxs, SCAN_CFL, run, ("L1_rho", "L2_p"),
+                                    common.SOD2D["t_end"], log, size_key="nx", value_key="cfl")
+        common.write_scan(rows, args.csv)
     else:
         common.write_csv(benchmark(schemes, nxs, cfls, log), args.csv, append=args.append)
 

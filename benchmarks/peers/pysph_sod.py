@@ -39,7 +39,7 @@ import _common as common  # noqa: E402
 SCRIPT = pathlib.Path(__file__).resolve()
 C_LEFT = math.sqrt(1.4 * 1.0 / 1.0)  # sound speed of the dense side
 
-# Largest stable C = dt c_l / dx_l found with --find-dt (criteria in find_dt).
+# Largest stable C = dt c_l / dx_l found with --find-dt (criteria in _common.stable).
 LARGEST_STABLE_C = {"gsph": 1.0, "mpm": 0.6, "adke": 0.5, "crk": 1.0}
 
 # C values tried by --find-dt, smallest first (the smallest is the reference).
@@ -142,55 +142,6 @@ def benchmark(schemes, nls, c_values, cache_home, log=print):
     return rows
 
 
-# ---------------------------------------------------------------- largest stable step
-def acceptable(res, ref, tol=0.10):
-    """Stable: finished, finite, and neither L1(rho) nor the total variation of rho
-    more than tol above the run with the smallest step (the converged trend)."""
-    if "error" in res or res["t"] < common.SOD1D["t_end"] * (1 - 1e-9):
-        return False
-    if not all(math.isfinite(res[k]) for k in ("L1_rho", "tv_rho")):
-        return False
-    return (res["L1_rho"] <= (1 + tol) * ref["L1_rho"]
-            and res["tv_rho"] <= (1 + tol) * ref["tv_rho"])
-
-
-def find_dt(schemes, nls, cache_home, log=print):
-    """Try SCAN_C from small to large; the largest C before the first failure is kept."""
-    rows, best = [], {}
-    for scheme in schemes:
-        compile_scheme(scheme, nls[0], cache_home, log)
-        for nl in nls:
-            ref, keep = None, None
-            for c in SCAN_C:
-                res = run(dict(scheme=scheme, nl=nl, dt=time_step(nl, c)), cache_home)
-                if ref is None:
-                    if "error" in res or not math.isfinite(res.get("L1_rho", math.nan)):
-                        log(f"pysph {scheme} nl={nl}: reference C={c} failed: {res}")
-                        break
-                    ref = res
-                ok = acceptable(res, ref)
-                if "error" in res:
-                    log(f"pysph {scheme} nl={nl} C={c}: {res['error']}")
-                    res = dict(res, steps=0, wall_s=math.nan, L1_rho=math.nan, tv_rho=math.nan,
-                               rho_max=math.nan, dt=time_step(nl, c))
-                else:
-                    log(f"pysph {scheme} nl={nl} C={c:<5g} dt={res['dt']:.3e} "
-                        f"steps={res['steps']:6d} "
-                        f"wall={res['wall_s']:7.2f} L1={res['L1_rho']:.4e} TV={res['tv_rho']:.4f} "
-                        f"rho_max={res['rho_max']:.4f} {'ok' if ok else 'REJECTED'}")
-                rows.append(dict(code="pysph", scheme=scheme, nl=nl, C=c, dt=res["dt"],
-                                 steps=res["steps"], wall_s=res["wall_s"], L1_rho=res["L1_rho"],
-                                 tv_rho=res["tv_rho"], rho_max=res["rho_max"], accepted=ok))
-                if not ok:
-                    break
-                keep = c
-            best.setdefault(scheme, []).append(keep)
-    for scheme, values in best.items():
-        log(f"pysph {scheme}: largest stable C per resolution {values} -> "
-            f"{min(v for v in values if v is not None) if any(values) else None}")
-    return rows, best
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--child", help=argparse.SUPPRESS)
@@ -220,14 +171,15 @@ def main():
     cache_home = args.cache_home or tempfile.mkdtemp(prefix="pysph-home-")
     try:
         if args.find_dt:
-            rows, _ = find_dt(schemes, nls, cache_home, log)
-            keys = list(rows[0]) if rows else []
-            out = open(args.csv, "w") if args.csv else sys.stdout
-            print(",".join(keys), file=out)
-            for r in rows:
-                print(",".join(common.fmt(r[k]) for k in keys), file=out)
-            if args.csv:
-                out.close()
+            def scan_run(scheme, nl, c):
+                dt = time_step(nl, c)
+                return {"dt": dt, **run(dict(scheme=scheme, nl=nl, dt=dt), cache_home)}
+
+            rows, _ = common.scan_steps(
+                "pysph", schemes, nls, SCAN_C, scan_run, ("L1_rho", "tv_rho"),
+                common.SOD1D["t_end"], log, size_key="nl", value_key="C",
+                prepare=lambda scheme: compile_scheme(scheme, nls[0], cache_home, log))
+            common.write_scan(rows, args.csv)
         else:
             rows = benchmark(schemes, nls, c_values, cache_home, log)
             common.write_csv(rows, args.csv, append=args.append)

@@ -192,48 +192,6 @@ def benchmark(schemes, nxs, c_values, cache_home, log=print, budget_s=None):
     return rows
 
 
-def acceptable(res, ref, tol=0.10):
-    """Stable: finished, finite, L1(rho) and L2(p) within tol of the smallest-step run."""
-    if "error" in res or res["t"] < common.SOD2D["t_end"] * (1 - 1e-9):
-        return False
-    if not all(math.isfinite(res[k]) for k in ("L1_rho", "L2_p")):
-        return False
-    return res["L1_rho"] <= (1 + tol) * ref["L1_rho"] and res["L2_p"] <= (1 + tol) * ref["L2_p"]
-
-
-def find_dt(schemes, nxs, cache_home, log=print, scan=SCAN_C):
-    rows = []
-    for scheme in schemes:
-        compile_scheme(scheme, nxs[0], cache_home, log)
-        for nx in nxs:
-            ref, keep = None, None
-            for c in scan:
-                res = run(dict(scheme=scheme, nx=nx, dt=time_step(nx, c)), cache_home)
-                if ref is None:
-                    if "error" in res or not math.isfinite(res.get("L1_rho", math.nan)):
-                        log(f"pysph 2D {scheme} nx={nx}: reference C={c} failed: {res}")
-                        break
-                    ref = res
-                ok = acceptable(res, ref)
-                if "error" in res:
-                    log(f"pysph 2D {scheme} nx={nx} C={c}: {res['error']}")
-                    res = dict(res, steps=0, wall_s=math.nan, L1_rho=math.nan, L2_p=math.nan,
-                               rho_max=math.nan, dt=time_step(nx, c))
-                else:
-                    log(f"pysph 2D {scheme} nx={nx} C={c:<5g} dt={res['dt']:.3e} "
-                        f"steps={res['steps']:5d} wall={res['wall_s']:7.2f} "
-                        f"L1={res['L1_rho']:.4e} L2p={res['L2_p']:.4e} "
-                        f"rho_max={res['rho_max']:.4f} {'ok' if ok else 'REJECTED'}")
-                rows.append(dict(code="pysph", scheme=scheme, nx=nx, C=c, dt=res["dt"],
-                                 steps=res["steps"], wall_s=res["wall_s"], L1_rho=res["L1_rho"],
-                                 L2_p=res["L2_p"], rho_max=res["rho_max"], accepted=ok))
-                if not ok:
-                    break
-                keep = c
-            log(f"pysph 2D {scheme} nx={nx}: largest stable C {keep}")
-    return rows
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--child", help=argparse.SUPPRESS)
@@ -262,14 +220,15 @@ def main():
     cache_home = args.cache_home or tempfile.mkdtemp(prefix="pysph-home-")
     try:
         if args.find_dt:
-            rows = find_dt(schemes, nxs, cache_home, log)
-            keys = list(rows[0]) if rows else []
-            out = open(args.csv, "w") if args.csv else sys.stdout
-            print(",".join(keys), file=out)
-            for r in rows:
-                print(",".join(common.fmt(r[k]) for k in keys), file=out)
-            if args.csv:
-                out.close()
+            def scan_run(scheme, nx, c):
+                dt = time_step(nx, c)
+                return {"dt": dt, **run(dict(scheme=scheme, nx=nx, dt=dt), cache_home)}
+
+            rows, _ = common.scan_steps(
+                "pysph", schemes, nxs, SCAN_C, scan_run, ("L1_rho", "L2_p"),
+                common.SOD2D["t_end"], log, size_key="nx", value_key="C",
+                prepare=lambda scheme: compile_scheme(scheme, nxs[0], cache_home, log))
+            common.write_scan(rows, args.csv)
         else:
             rows = benchmark(schemes, nxs, c_values, cache_home, log, args.budget)
             common.write_csv(rows, args.csv, append=args.append)
