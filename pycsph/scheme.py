@@ -65,8 +65,11 @@ class Scheme:
         is tensile exchanges nothing and bodies can separate; "bonded" carries
         tension across it. Two bodies of one material that must be able to part
         need two material objects (docs/theory/contact.md).
-    skin : float
-        Neighbour-list skin in units of the largest h, in (0, 2]. Default 0.25.
+    skin : float or None
+        Neighbour-list skin in units of the pair's smoothing length h_ab, in
+        (0, 2]: the lists hold the pairs closer than (2 + skin) h_ab and are
+        rebuilt once a particle has moved skin h / 2. None (default) takes the
+        library's 1.0 in 1D (short lists, fewer rebuilds) and 0.25 in 2D and 3D.
     dt_growth : float
         Largest ratio of consecutive time steps, >= 1. Default 1.1.
     dt_min : float
@@ -83,7 +86,7 @@ class Scheme:
     cfl: Optional[float] = None
     h_mode: str = "evolve"
     interfaces: str = "open"
-    skin: float = 0.25
+    skin: Optional[float] = None
     dt_growth: float = 1.1
     dt_min: float = 0.0
 
@@ -108,9 +111,10 @@ class Scheme:
             cfl = _real("cfl", self.cfl)
             if not 0.0 < cfl <= 1.0:
                 raise ValueError(f"Scheme: cfl = {cfl!r} must be in (0, 1] (or None for the default)")
-        skin = _real("skin", self.skin)
-        if not 0.0 < skin <= 2.0:
-            raise ValueError(f"Scheme: skin = {skin!r} must be in (0, 2]")
+        if self.skin is not None:
+            skin = _real("skin", self.skin)
+            if not 0.0 < skin <= 2.0:
+                raise ValueError(f"Scheme: skin = {skin!r} must be in (0, 2] (or None for the default)")
         growth = _real("dt_growth", self.dt_growth)
         if not (growth >= 1.0 and math.isfinite(growth)):
             raise ValueError(f"Scheme: dt_growth = {growth!r} must be finite and >= 1")
@@ -125,8 +129,10 @@ class Scheme:
         out = {key: getattr(self, key) for key in _CHOICES}
         if out["limiter"] is None:
             out["limiter"] = "minmod" if has_strength else "vanleer"
-        for key in ("skin", "dt_growth", "dt_min"):
+        for key in ("dt_growth", "dt_min"):
             out[key] = float(getattr(self, key))
+        if self.skin is not None:  # else the library's per-dimension default
+            out["skin"] = float(self.skin)
         for key in ("k_h", "cfl"):  # 0 selects the library default
             value = getattr(self, key)
             out[key] = 0.0 if value is None else float(value)

@@ -83,7 +83,8 @@ typedef struct csph_config {
   double cfl;          /* Courant number C_CFL (METHOD 10.3); 0 = integrator default (0.3 Euler, 0.5 RK2) */
   double dt_growth;    /* max ratio dt^{n+1}/dt^n, default 1.1 */
   double dt_min;       /* run-time guard: the run stops with CSPH_ERR_PHYSICS if dt < dt_min (default 0 = off) */
-  double skin;         /* neighbour-list skin in units of the largest h, default 0.25 */
+  double skin;         /* neighbour-list skin in units of the pair's h_ab, in (0, 2]; default 1.0 in 1D,
+                          0.25 in 2D and 3D */
   int bc_lo[3];        /* csph_boundary at the lower end of each axis, default free */
   int bc_hi[3];        /* csph_boundary at the upper end of each axis, default free */
   double box_lo[3];    /* domain bounds, used by walls and periodic axes */

@@ -87,6 +87,8 @@ struct csph_sim {
   int32_t *cell_item;
   int64_t *cell_of;
   int64_t item_cap, cell_of_cap;
+  double *cell_hmax; /* largest reference h per cell of the neighbour search */
+  int64_t cell_hmax_cap;
   double *cand;      /* per-thread candidate buffers of the neighbour search */
   int64_t cand_cap;
   void *scratch;

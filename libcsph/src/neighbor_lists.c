@@ -1,43 +1,79 @@
 /* neighbor_lists.c - Verlet lists (CSR over real particles) from a cell grid (METHOD 13).
- * For each cell the candidates of its 3^d neighbour cells are gathered once into a contiguous
+ * For each cell the candidates of the cells it can reach are gathered once into a contiguous
  * buffer, and every real particle of the cell filters them with a branch-free distance test:
- * b is a neighbour of a when r_ab < (kappa + skin) h_ab at the reference positions x_ref. The
- * order of each list (neighbour cells in fixed order, members by index) does not depend on the
- * thread count, so the lists, and everything summed over them, are reproducible. */
+ * b is a neighbour of a when r_ab < (kappa + skin) h_ab at the reference positions x_ref.
+ * Cells are a fraction of the largest reach (kappa + skin) h_max, and a cell pair is visited only
+ * when its closest distance is below the reach of the largest h in either cell: where h varies
+ * strongly (an 8x density contrast in 1D gives 8x in h) the candidates follow the local h, not
+ * the global largest one. The order of each list (cells in fixed order, members by index) does
+ * not depend on the thread count, so the lists, and everything summed over them, are
+ * reproducible. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "grid.h"
 #include "impl.h"
 #include "lanes.h"
 
+/* cells per largest reach along an axis: finer cells follow h more closely but cost more
+ * cell visits, (2 R + 1)^dim per cell; in 3D the plain 27-cell stencil is kept */
+static const int CELLS_PER_REACH[4] = {1, 8, 2, 1};
+
+#define CSPH_MAX_REACH 16 /* R <= CELLS_PER_REACH + 1 */
+
+typedef struct search_grid {
+  csph_grid g;
+  int reach;                            /* R: cells per axis a pair can span */
+  double half_kh;                       /* (kappa + skin) / 2, with a margin against rounding */
+  const double *hcell;                  /* largest reference h per cell (0 in empty cells) */
+  double gap2[2 * CSPH_MAX_REACH + 1];  /* ((|dc| - 1) cell)^2 for dc = -R .. R, centred at R */
+} search_grid;
+
 typedef struct cand_buf {
   double *x[3], *h;
   int32_t *idx;
 } cand_buf;
 
-/* Candidates around cell c into buf; returns their number. */
-static int64_t gather(const csph_sim *sim, const csph_grid *g, const int c[3], const cand_buf *buf) {
-  const int dim = sim->dim;
+/* Candidates that the members of cell c can reach, into buf (NULL: only count); returns their
+ * number. Cell c2 is skipped when no point of it can lie within (kappa + skin) h_ab of a point
+ * of c: their distance is at least sqrt(sum_k gap2[dc_k]) and h_ab is at most the mean of the
+ * two cells' largest h. */
+static int64_t gather(const csph_sim *sim, const search_grid *s, const int c[3], const cand_buf *buf) {
+  const int dim = sim->dim, R = s->reach;
   const int64_t st = sim->stride;
-  const double *x = CSPH_R(sim, X_REF), *h = CSPH_R(sim, H_REF);
+  const csph_grid *g = &s->g;
+  const double *x = CSPH_R(sim, X_REF), *h = CSPH_R(sim, H_REF), *gap2 = s->gap2 + R;
+  const double hc = s->hcell[csph_grid_index(g, c)];
   int lo[3], hi[3], cc[3];
   for (int k = 0; k < 3; ++k) {
-    lo[k] = c[k] > 0 ? c[k] - 1 : 0;
-    hi[k] = c[k] + 1 < g->nc[k] ? c[k] + 1 : (int)g->nc[k] - 1;
+    const int r = k < dim ? R : 0;
+    lo[k] = c[k] - r > 0 ? c[k] - r : 0;
+    hi[k] = c[k] + r < g->nc[k] ? c[k] + r : (int)g->nc[k] - 1;
   }
   int64_t m = 0;
-  for (cc[2] = lo[2]; cc[2] <= hi[2]; ++cc[2])
-    for (cc[1] = lo[1]; cc[1] <= hi[1]; ++cc[1])
+  for (cc[2] = lo[2]; cc[2] <= hi[2]; ++cc[2]) {
+    const double g2 = gap2[cc[2] - c[2]];
+    for (cc[1] = lo[1]; cc[1] <= hi[1]; ++cc[1]) {
+      const double g1 = g2 + gap2[cc[1] - c[1]];
       for (cc[0] = lo[0]; cc[0] <= hi[0]; ++cc[0]) {
         const int64_t cell = csph_grid_index(g, cc);
-        for (int64_t j = sim->cell_start[cell]; j < sim->cell_start[cell + 1]; ++j, ++m) {
+        const double reach = s->half_kh * (hc + s->hcell[cell]);
+        if (g1 + gap2[cc[0] - c[0]] >= reach * reach) continue;
+        const int64_t j0 = sim->cell_start[cell], j1 = sim->cell_start[cell + 1];
+        if (!buf) {
+          m += j1 - j0;
+          continue;
+        }
+        for (int64_t j = j0; j < j1; ++j, ++m) {
           const int32_t b = sim->cell_item[j];
           for (int k = 0; k < dim; ++k) buf->x[k][m] = x[k * st + b];
           buf->h[m] = h[b];
           buf->idx[m] = b;
         }
       }
+    }
+  }
   return m;
 }
 
@@ -68,22 +104,26 @@ static int64_t filter(const csph_sim *sim, int64_t a, const cand_buf *buf, int64
   return cnt;
 }
 
+static void cell_coords(const csph_grid *g, int64_t cell, int c[3]) {
+  c[0] = (int)(cell % g->nc[0]);
+  c[1] = (int)((cell / g->nc[0]) % g->nc[1]);
+  c[2] = (int)(cell / (g->nc[0] * g->nc[1]));
+}
+
+/* Whether cell holds a real particle (members are sorted: ghosts come last). */
+static int has_real(const csph_sim *sim, int64_t cell) {
+  const int64_t j0 = sim->cell_start[cell];
+  return j0 < sim->cell_start[cell + 1] && sim->cell_item[j0] < sim->n;
+}
+
 /* Largest candidate count of any cell holding a real particle (sizes the buffers). */
-static int64_t max_candidates(const csph_sim *sim, const csph_grid *g) {
+static int64_t max_candidates(const csph_sim *sim, const search_grid *s) {
   int64_t best = 0;
-  for (int64_t cell = 0; cell < g->ncell; ++cell) {
-    if (sim->cell_start[cell] == sim->cell_start[cell + 1] || sim->cell_item[sim->cell_start[cell]] >= sim->n) continue;
-    int c[3] = {(int)(cell % g->nc[0]), (int)((cell / g->nc[0]) % g->nc[1]), (int)(cell / (g->nc[0] * g->nc[1]))};
-    int64_t m = 0;
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          int cc[3] = {c[0] + dx, c[1] + dy, c[2] + dz}, ok = 1;
-          for (int k = 0; k < 3; ++k) ok &= cc[k] >= 0 && cc[k] < g->nc[k];
-          if (!ok) continue;
-          int64_t ci = csph_grid_index(g, cc);
-          m += sim->cell_start[ci + 1] - sim->cell_start[ci];
-        }
+  for (int64_t cell = 0; cell < s->g.ncell; ++cell) {
+    if (!has_real(sim, cell)) continue;
+    int c[3];
+    cell_coords(&s->g, cell, c);
+    const int64_t m = gather(sim, s, c, NULL);
     best = m > best ? m : best;
   }
   return best;
@@ -99,17 +139,17 @@ static cand_buf thread_buffer(const csph_sim *sim, int64_t mcap) {
 }
 
 /* One pass over the cells: count (fill = 0) or fill the lists. Cells are independent. */
-static void scan_cells(csph_sim *sim, const csph_grid *g, int64_t mcap, int fill) {
+static void scan_cells(csph_sim *sim, const search_grid *s, int64_t mcap, int fill) {
   int64_t *start = sim->nb_start;
   const int64_t n = sim->n;
 #pragma omp parallel for schedule(dynamic, 8) num_threads(csph_team(sim->ctx, sim->n))
-  for (int64_t cell = 0; cell < g->ncell; ++cell) {
-    const int64_t j0 = sim->cell_start[cell], j1 = sim->cell_start[cell + 1];
-    if (j0 == j1 || sim->cell_item[j0] >= n) continue; /* members are sorted: ghosts come last */
+  for (int64_t cell = 0; cell < s->g.ncell; ++cell) {
+    if (!has_real(sim, cell)) continue;
     const cand_buf buf = thread_buffer(sim, mcap);
-    int c[3] = {(int)(cell % g->nc[0]), (int)((cell / g->nc[0]) % g->nc[1]), (int)(cell / (g->nc[0] * g->nc[1]))};
-    const int64_t m = gather(sim, g, c, &buf);
-    for (int64_t j = j0; j < j1 && sim->cell_item[j] < n; ++j) {
+    int c[3];
+    cell_coords(&s->g, cell, c);
+    const int64_t m = gather(sim, s, c, &buf);
+    for (int64_t j = sim->cell_start[cell]; j < sim->cell_start[cell + 1] && sim->cell_item[j] < n; ++j) {
       const int32_t a = sim->cell_item[j];
       if (fill) filter(sim, a, &buf, m, sim->nb_list + start[a]);
       else start[a + 1] = filter(sim, a, &buf, m, NULL);
@@ -117,28 +157,52 @@ static void scan_cells(csph_sim *sim, const csph_grid *g, int64_t mcap, int fill
   }
 }
 
+/* The search grid over real and ghost particles: cells, their largest h, the reach R. */
+static int make_search_grid(csph_sim *sim, search_grid *s) {
+  const int64_t all = sim->n + sim->ng;
+  const double *hr = CSPH_R(sim, H_REF);
+  double hmax = 0.0;
+  for (int64_t i = 0; i < all; ++i) hmax = hr[i] > hmax ? hr[i] : hmax;
+  const double reach = (CSPH_KAPPA + sim->cfg.skin) * hmax;
+  csph_grid_make(&s->g, CSPH_R(sim, X_REF), sim->stride, sim->dim, all, reach / CELLS_PER_REACH[sim->dim]);
+  CSPH_CALL(csph_grid_bin(sim, &s->g, CSPH_R(sim, X_REF), all));
+  s->reach = (int)ceil(reach / s->g.cell * (1.0 + 1e-12));
+  s->reach = s->reach < 1 ? 1 : s->reach;
+  s->half_kh = 0.5 * (CSPH_KAPPA + sim->cfg.skin) * (1.0 + 1e-12);
+  for (int dc = -s->reach; dc <= s->reach; ++dc) {
+    const double gap = abs(dc) > 1 ? (abs(dc) - 1) * s->g.cell : 0.0;
+    s->gap2[dc + s->reach] = gap * gap;
+  }
+  CSPH_CALL(csph_grow(sim->ctx, (void **)&sim->cell_hmax, &sim->cell_hmax_cap, s->g.ncell, sizeof(double), "cell h"));
+  double *hc = sim->cell_hmax;
+  for (int64_t cell = 0; cell < s->g.ncell; ++cell) {
+    hc[cell] = 0.0;
+    for (int64_t j = sim->cell_start[cell]; j < sim->cell_start[cell + 1]; ++j) {
+      const double hb = hr[sim->cell_item[j]];
+      hc[cell] = hb > hc[cell] ? hb : hc[cell];
+    }
+  }
+  s->hcell = hc;
+  return CSPH_OK;
+}
+
 int csph_neighbors_rebuild_lists(csph_sim *sim) {
   const int64_t n = sim->n;
-  double hmax = 0.0;
-  const double *hr = CSPH_R(sim, H_REF);
-  for (int64_t i = 0; i < n; ++i) hmax = hr[i] > hmax ? hr[i] : hmax;
   CSPH_CALL(csph_halo_build(sim));
-  const int64_t all = n + sim->ng;
-  csph_grid g;
-  csph_grid_make(&g, CSPH_R(sim, X_REF), sim->stride, sim->dim, all, (CSPH_KAPPA + sim->cfg.skin) * hmax);
-  CSPH_CALL(csph_grid_bin(sim, &g, CSPH_R(sim, X_REF), all));
-  const int64_t mcap = max_candidates(sim, &g) + 8;
+  search_grid s;
+  CSPH_CALL(make_search_grid(sim, &s));
+  const int64_t mcap = max_candidates(sim, &s) + 8;
   CSPH_CALL(csph_grow(sim->ctx, (void **)&sim->cand, &sim->cand_cap, (int64_t)csph_threads(sim->ctx) * mcap * 5,
                       sizeof(double), "neighbour candidates"));
   CSPH_CALL(csph_grow(sim->ctx, (void **)&sim->nb_start, &sim->nb_start_cap, n + 1, sizeof(int64_t), "neighbour offsets"));
   sim->nb_start[0] = 0;
-  scan_cells(sim, &g, mcap, 0);
+  scan_cells(sim, &s, mcap, 0);
   for (int64_t a = 0; a < n; ++a) sim->nb_start[a + 1] += sim->nb_start[a];
   /* slack: the lane loops read up to CSPH_LANES - 1 entries past the last list (lanes.h) */
   CSPH_CALL(csph_grow(sim->ctx, (void **)&sim->nb_list, &sim->nb_cap, sim->nb_start[n] + CSPH_LANES, sizeof(int32_t),
                       "neighbour lists"));
   memset(sim->nb_list + sim->nb_start[n], 0, CSPH_LANES * sizeof(int32_t));
-  scan_cells(sim, &g, mcap, 1);
+  scan_cells(sim, &s, mcap, 1);
   sim->rebuilds++;
   return CSPH_OK;
 }

@@ -20,7 +20,9 @@ int csph_config_default(csph_config *cfg, int dim) {
   cfg->cfl = 0.0;
   cfg->dt_growth = 1.1;
   cfg->dt_min = 0.0;
-  cfg->skin = 0.25;
+  /* 1D lists are short (about 6 entries at k_h 1.45, one block of CSPH_LANES): a wide skin adds
+   * no work to the pair loops there and saves rebuilds (docs/performance.md) */
+  cfg->skin = dim == 1 ? 1.0 : 0.25;
   return CSPH_OK;
 }
 
@@ -105,6 +107,7 @@ int csph_sim_destroy(csph_sim **sim) {
     free(s->cell_start);
     free(s->cell_item);
     free(s->cell_of);
+    free(s->cell_hmax);
     free(s->cand);
     free(s->scratch);
     free(s);

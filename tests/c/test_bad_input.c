@@ -153,7 +153,7 @@ static void check_bad_scenes(csph_ctx *ctx) {
   /* a valid particle exactly at the lower edge of a periodic box (x = box_lo = 0 is inside
    * [lo, hi)); the overlap check compares it with ghosts whose positions are not yet set */
   for (int dim = 1; dim <= 2; ++dim) {
-    csph_sim *sim = base_sim(ctx, dim, PERIODIC, 8);
+    csph_sim *sim = base_sim(ctx, dim, PERIODIC, 16);
     double *x = test_field(ctx, sim, "x", &st);
     for (int k = 0; k < dim; ++k) x[k * st] = 0.0;
     int rc = init_of(sim, PERIODIC);
