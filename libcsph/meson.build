@@ -15,6 +15,20 @@ if get_option('native')
   hot_flags += cc.get_supported_arguments('-march=native')
 endif
 
+# Run-time dispatch (x86-64, not with -Dnative): the pair loops are compiled twice, for the
+# baseline and for x86-64-v3 (AVX2), and the loader picks one for the CPU (target_clones, ifunc).
+# FMA contraction is off in the pair loops of such a build, so that the result does not depend
+# on which one runs and every variant still equals the generic loop bit for bit.
+dispatch = false
+if not get_option('native') and host_machine.cpu_family() == 'x86_64' and not get_option('dispatch').disabled()
+  dispatch = cc.links('''__attribute__((target_clones("default", "arch=x86-64-v3")))
+static int next(int x) { return x + 1; }
+int main(void) { return next(-1); }''', name : 'target_clones for x86-64-v3')
+endif
+if get_option('dispatch').enabled() and not dispatch
+  error('-Ddispatch=enabled needs x86-64, gcc or clang with target_clones and ifunc, and -Dnative=false')
+endif
+
 vs = meson.project_version().split('.')
 conf = configuration_data()
 conf.set('VERSION', meson.project_version())
@@ -42,6 +56,10 @@ flux_flags = cc.get_supported_arguments('-O3', '-fno-associative-math',
   '--param=max-completely-peeled-insns=2000', '--param=max-completely-peel-times=64')
 
 csph_c_args = hot_flags + ['-DCSPH_BUILD_FLAGS="' + ' '.join(hot_flags) + '"']
+if dispatch
+  csph_c_args += ['-DCSPH_DISPATCH_X86_64_V3']
+  flux_flags += ['-ffp-contract=off']
+endif
 csph_deps = [m_dep, omp_dep]
 
 flux_lib = static_library('csph_flux', flux_sources, config_h,

@@ -89,9 +89,15 @@ int csph_ctx_get_threads(const csph_ctx *ctx, int *nthreads) {
 #define CSPH_INFO_MPI "0"
 #endif
 
+#ifdef CSPH_DISPATCH_X86_64_V3
+#define CSPH_INFO_DISPATCH " dispatch=x86-64-v3"
+#else
+#define CSPH_INFO_DISPATCH ""
+#endif
+
 const char *csph_build_info(void) {
   return "version=" CSPH_VERSION_STRING " openmp=" CSPH_INFO_OMP " mpi=" CSPH_INFO_MPI
-         " precision=double flags=" CSPH_BUILD_FLAGS;
+         " precision=double" CSPH_INFO_DISPATCH " flags=" CSPH_BUILD_FLAGS;
 }
 
 const char *csph_status_name(int status) {

@@ -12,6 +12,28 @@
 #define CSPH_CAT_(a, b) a##b
 #define CSPH_CAT(a, b) CSPH_CAT_(a, b)
 
+/* Loops compiled once per instruction set and picked at load time (libcsph/meson.build) */
+#ifdef CSPH_DISPATCH_X86_64_V3
+#define CSPH_CLONES __attribute__((target_clones("default", "arch=x86-64-v3")))
+#else
+#define CSPH_CLONES
+#endif
+/* The parallel loop over the real particles of sim in blocks of CSPH_BLOCK: range(&fv, lo, hi,
+ * arg) for each block [lo, hi), fv the flux view of sim. The range functions hold the particle
+ * loops with a literal term mask (OpenMP outlines a parallel region before constants propagate,
+ * so a mask passed into the region would leave run-time branches) and are compiled once per
+ * instruction set (CSPH_CLONES). */
+#define CSPH_BLOCK 128
+#define CSPH_BLOCK_LOOP(range, arg)                                                      \
+  {                                                                                      \
+    csph_flux_view fv;                                                                   \
+    csph_flux_view_init(sim, &fv);                                                       \
+    const int64_t n_ = sim->n, blocks_ = (n_ + CSPH_BLOCK - 1) / CSPH_BLOCK;             \
+    _Pragma("omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))") \
+    for (int64_t c = 0; c < blocks_; ++c)                                                \
+      range(&fv, c * CSPH_BLOCK, (c + 1) * CSPH_BLOCK < n_ ? (c + 1) * CSPH_BLOCK : n_, arg); \
+  }
+
 #if defined(__GNUC__)
 #define CSPH_ALWAYS_INLINE __attribute__((always_inline))
 #else

@@ -276,18 +276,15 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
   }
 }
 
-/* One compiled loop per valid term mask (VANLEER only with MUSCL, CONTACT only with STRENGTH). */
-/* The particle loop of one term mask t. It is written out in each variant (not shared through
- * an inline function) because OpenMP outlines the parallel region before constants propagate:
- * only a literal mask inside the region gives the compiler a loop without run-time branches. */
-#define CSPH_PARTICLE_LOOP(t)                                                         \
-  csph_flux_view fv;                                                                  \
-  csph_flux_view_init(sim, &fv);                                                      \
-  const int64_t n = sim->n;                                                           \
-  _Pragma("omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))")    \
-  for (int64_t a = 0; a < n; ++a) CSPH_CAT(flux_particle_, D)(&fv, a, t);
-#define CSPH_VARIANT(t) \
-  static void CSPH_CAT(flux_variant_##t##_, D)(csph_sim * sim) { CSPH_PARTICLE_LOOP(t) }
+/* One compiled loop per valid term mask (VANLEER only with MUSCL, CONTACT only with STRENGTH),
+ * run in blocks by CSPH_BLOCK_LOOP (flux_common.h). */
+#define CSPH_VARIANT(t)                                                                                  \
+  CSPH_CLONES static void CSPH_CAT(flux_range_##t##_, D)(const csph_flux_view *fv, int64_t lo, int64_t hi, \
+                                                         int unused) {                                    \
+    (void)unused;                                                                                        \
+    for (int64_t a = lo; a < hi; ++a) CSPH_CAT(flux_particle_, D)(fv, a, t);                             \
+  }                                                                                                      \
+  static void CSPH_CAT(flux_variant_##t##_, D)(csph_sim * sim) CSPH_BLOCK_LOOP(CSPH_CAT(flux_range_##t##_, D), 0)
 CSPH_VARIANT(0) CSPH_VARIANT(1) CSPH_VARIANT(3) CSPH_VARIANT(4) CSPH_VARIANT(5) CSPH_VARIANT(7)
 CSPH_VARIANT(8) CSPH_VARIANT(9) CSPH_VARIANT(11) CSPH_VARIANT(12) CSPH_VARIANT(13) CSPH_VARIANT(15)
 CSPH_VARIANT(16) CSPH_VARIANT(17) CSPH_VARIANT(19) CSPH_VARIANT(20) CSPH_VARIANT(21) CSPH_VARIANT(23)
@@ -318,7 +315,9 @@ const csph_flux_fn CSPH_CAT(csph_flux_table_, D)[CSPH_T_ALL + 1] = {
 #undef CSPH_V
 
 /* The same body with the mask as a run-time value: the reference every variant must match. */
-void CSPH_CAT(csph_flux_generic_, D)(csph_sim *sim, int terms) { CSPH_PARTICLE_LOOP(terms) }
-#undef CSPH_PARTICLE_LOOP
+CSPH_CLONES static void CSPH_CAT(flux_range_generic_, D)(const csph_flux_view *fv, int64_t lo, int64_t hi, int terms) {
+  for (int64_t a = lo; a < hi; ++a) CSPH_CAT(flux_particle_, D)(fv, a, terms);
+}
+void CSPH_CAT(csph_flux_generic_, D)(csph_sim *sim, int terms) CSPH_BLOCK_LOOP(CSPH_CAT(flux_range_generic_, D), terms)
 
 #undef D

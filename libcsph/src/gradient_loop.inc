@@ -115,34 +115,44 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
   }
 }
 
-#define CSPH_GRADIENT_LOOP(t)                                                       \
-  {                                                                                 \
-    csph_flux_view fv;                                                              \
-    csph_flux_view_init(sim, &fv);                                                  \
-    const int64_t n = sim->n;                                                       \
-    _Pragma("omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))") \
-    for (int64_t a = 0; a < n; ++a) CSPH_CAT(gradient_particle_, D)(&fv, a, t);     \
+/* one compiled pre-pass per combination of the terms it depends on (CSPH_BLOCK_LOOP) */
+#define CSPH_GRADIENT_RANGE(id, t)                                                                         \
+  CSPH_CLONES static void CSPH_CAT(gradient_range_##id##_, D)(const csph_flux_view *fv, int64_t lo, int64_t hi, \
+                                                              int unused) {                                 \
+    (void)unused;                                                                                          \
+    for (int64_t a = lo; a < hi; ++a) CSPH_CAT(gradient_particle_, D)(fv, a, t);                           \
   }
+CSPH_GRADIENT_RANGE(0, CSPH_T_STRENGTH | CSPH_T_MUSCL)
+CSPH_GRADIENT_RANGE(1, CSPH_T_STRENGTH | CSPH_T_MUSCL | CSPH_T_TKC)
+CSPH_GRADIENT_RANGE(2, CSPH_T_STRENGTH | CSPH_T_MUSCL | CSPH_T_WENDLAND)
+CSPH_GRADIENT_RANGE(3, CSPH_T_STRENGTH | CSPH_T_MUSCL | CSPH_T_TKC | CSPH_T_WENDLAND)
+CSPH_GRADIENT_RANGE(4, CSPH_T_TKC)
+CSPH_GRADIENT_RANGE(5, CSPH_T_MUSCL)
+CSPH_GRADIENT_RANGE(6, CSPH_T_TKC | CSPH_T_MUSCL)
+CSPH_GRADIENT_RANGE(7, CSPH_T_WENDLAND | CSPH_T_TKC)
+CSPH_GRADIENT_RANGE(8, CSPH_T_WENDLAND | CSPH_T_MUSCL)
+CSPH_GRADIENT_RANGE(9, CSPH_T_WENDLAND | CSPH_T_TKC | CSPH_T_MUSCL)
+#undef CSPH_GRADIENT_RANGE
+#define CSPH_GRADIENT_LOOP(id) CSPH_BLOCK_LOOP(CSPH_CAT(gradient_range_##id##_, D), 0)
 
 void CSPH_CAT(csph_gradient_pass_, D)(csph_sim *sim, int terms) {
-  /* one compiled pre-pass per combination; it runs only when TKC or MUSCL is on */
+  /* it runs only when TKC or MUSCL is on */
   if ((terms & CSPH_T_STRENGTH) && (terms & CSPH_T_MUSCL)) {
     switch (terms & (CSPH_T_TKC | CSPH_T_WENDLAND)) {
-      case 0: CSPH_GRADIENT_LOOP(CSPH_T_STRENGTH | CSPH_T_MUSCL) break;
-      case CSPH_T_TKC: CSPH_GRADIENT_LOOP(CSPH_T_STRENGTH | CSPH_T_MUSCL | CSPH_T_TKC) break;
-      case CSPH_T_WENDLAND: CSPH_GRADIENT_LOOP(CSPH_T_STRENGTH | CSPH_T_MUSCL | CSPH_T_WENDLAND) break;
-      default: CSPH_GRADIENT_LOOP(CSPH_T_STRENGTH | CSPH_T_MUSCL | CSPH_T_TKC | CSPH_T_WENDLAND) break;
+      case 0: CSPH_GRADIENT_LOOP(0) break;
+      case CSPH_T_TKC: CSPH_GRADIENT_LOOP(1) break;
+      case CSPH_T_WENDLAND: CSPH_GRADIENT_LOOP(2) break;
+      default: CSPH_GRADIENT_LOOP(3) break;
     }
     return;
   }
   switch (terms & (CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_WENDLAND)) {
-    case CSPH_T_TKC: CSPH_GRADIENT_LOOP(CSPH_T_TKC) break;
-    case CSPH_T_MUSCL: CSPH_GRADIENT_LOOP(CSPH_T_MUSCL) break;
-    case CSPH_T_TKC | CSPH_T_MUSCL: CSPH_GRADIENT_LOOP(CSPH_T_TKC | CSPH_T_MUSCL) break;
-    case CSPH_T_WENDLAND | CSPH_T_TKC: CSPH_GRADIENT_LOOP(CSPH_T_WENDLAND | CSPH_T_TKC) break;
-    case CSPH_T_WENDLAND | CSPH_T_MUSCL: CSPH_GRADIENT_LOOP(CSPH_T_WENDLAND | CSPH_T_MUSCL) break;
-    case CSPH_T_WENDLAND | CSPH_T_TKC | CSPH_T_MUSCL:
-      CSPH_GRADIENT_LOOP(CSPH_T_WENDLAND | CSPH_T_TKC | CSPH_T_MUSCL) break;
+    case CSPH_T_TKC: CSPH_GRADIENT_LOOP(4) break;
+    case CSPH_T_MUSCL: CSPH_GRADIENT_LOOP(5) break;
+    case CSPH_T_TKC | CSPH_T_MUSCL: CSPH_GRADIENT_LOOP(6) break;
+    case CSPH_T_WENDLAND | CSPH_T_TKC: CSPH_GRADIENT_LOOP(7) break;
+    case CSPH_T_WENDLAND | CSPH_T_MUSCL: CSPH_GRADIENT_LOOP(8) break;
+    case CSPH_T_WENDLAND | CSPH_T_TKC | CSPH_T_MUSCL: CSPH_GRADIENT_LOOP(9) break;
     default: break;
   }
 }

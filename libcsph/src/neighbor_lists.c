@@ -166,7 +166,7 @@ static int make_search_grid(csph_sim *sim, search_grid *s) {
   const double reach = (CSPH_KAPPA + sim->cfg.skin) * hmax;
   csph_grid_make(&s->g, CSPH_R(sim, X_REF), sim->stride, sim->dim, all, reach / CELLS_PER_REACH[sim->dim]);
   CSPH_CALL(csph_grid_bin(sim, &s->g, CSPH_R(sim, X_REF), all));
-  s->reach = (int)ceil(reach / s->g.cell * (1.0 + 1e-12));
+  s->reach = (int)ceil(reach / s->g.cell);
   s->reach = s->reach < 1 ? 1 : s->reach;
   s->half_kh = 0.5 * (CSPH_KAPPA + sim->cfg.skin) * (1.0 + 1e-12);
   for (int dc = -s->reach; dc <= s->reach; ++dc) {
