@@ -11,11 +11,18 @@ Euler. Timing: the best of --repeat runs of --steps steps (CPU time of the proce
 thread, wall time for two), after two warm-up steps; pairs are the neighbour-list entries within
 the kernel support. Parallel efficiency is wall(1 thread) / (2 wall(2 threads)), both wall
 times of the same run, printed after each two-thread line and stored in the table.
+
+The scaling run also measures what the machine itself loses when both cores work: two separate
+one-thread processes step the same scene at the same time, and "pair_slowdown" is their wall
+time over that of one process alone. Two threads sharing the cores the same way cannot beat
+1 / pair_slowdown ("efficiency_bound"), whatever the code does.
 """
 import argparse
 import csv
 import os
 import platform
+import subprocess
+import sys
 import time
 
 import numpy as np
@@ -94,6 +101,33 @@ def scaling(dim, n_side, solid, steps, rounds):
                 us_2=best[2] / steps / n * 1e6, efficiency=round(best[1] / (2 * best[2]), 3))
 
 
+def solo(dim, n_side, solid, steps, rounds, start_at):
+    """Best wall time of `rounds` x `steps` steps on one thread, stepping from wall-clock time
+    start_at on (so that two processes started together step together)."""
+    sim = cs.Simulation(lattice_scene(dim, n_side, cs.Scheme(integrator="euler", **SCHEMES["gas"]), solid),
+                        threads=1, progress=False)
+    sim.run(1e30, max_steps=2)
+    while time.time() < start_at:
+        time.sleep(0.01)
+    best = float("inf")
+    for _ in range(rounds):
+        w0 = time.perf_counter()
+        sim.run(1e30, max_steps=steps)
+        best = min(best, time.perf_counter() - w0)
+    return best
+
+
+def pair_slowdown(dim, n_side, solid, steps, rounds, wall_alone):
+    """Wall time of two concurrent one-thread processes (each the scene of scaling()) over
+    wall_alone, the one-thread time of that scene alone."""
+    start_at = time.time() + 20.0 + 2e-5 * n_side ** dim  # after both have built their scene
+    cmd = [sys.executable, os.path.abspath(__file__), "--solo", f"{dim},{n_side},{int(solid)},{steps},{rounds},{start_at}"]
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    procs = [subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True, env=env) for _ in range(2)]
+    walls = [float(p.communicate()[0].split()[-1]) for p in procs]
+    return max(walls) / wall_alone
+
+
 def write_csv(rows, path):
     """The rows (dicts with the same keys) as a CSV table; returns the path."""
     with open(path, "w", newline="") as f:
@@ -111,10 +145,14 @@ def main_scaling(args):
             for solid in (False, True):
                 r = scaling(dim, n_side, solid, args.steps, args.repeat)
                 r["scheme"] = "elastic" if solid else "gas"
+                slow = pair_slowdown(dim, n_side, solid, args.steps, args.repeat, r["wall_1"])
+                r["pair_slowdown"] = round(slow, 3)
+                r["efficiency_bound"] = round(1.0 / slow, 3)
                 rows.append(r)
                 print(f"{dim}D {r['scheme']:8s} N={r['n']:8d}: 1 thread {r['us_1']:.3f}, 2 threads "
-                      f"{r['us_2']:.3f} us/particle-step (wall), efficiency {r['efficiency']:.2f}",
-                      flush=True)
+                      f"{r['us_2']:.3f} us/particle-step (wall), efficiency {r['efficiency']:.2f}; "
+                      f"two 1-thread processes at once: {slow:.2f}x slower each (bound "
+                      f"{1.0 / slow:.2f})", flush=True)
     print("wrote", write_csv(rows, os.path.join(args.out, "thread_scaling.csv")))
 
 
@@ -126,7 +164,12 @@ def main():
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--scaling", action="store_true",
                     help="only the thread scaling at 10^5 and 10^6 particles (try --steps 10 --repeat 5)")
+    ap.add_argument("--solo", help=argparse.SUPPRESS)  # dim,n_side,solid,steps,rounds,start (pair_slowdown)
     args = ap.parse_args()
+    if args.solo:
+        d, n_side, solid, steps, rounds, start_at = args.solo.split(",")
+        print(solo(int(d), int(n_side), bool(int(solid)), int(steps), int(rounds), float(start_at)))
+        return None
     os.makedirs(args.out, exist_ok=True)
     if args.scaling:
         return main_scaling(args)
