@@ -2,7 +2,8 @@
 # Cost of terms a gas scene does not use: instructions (valgrind callgrind, repeatable on a
 # shared machine) of the same gas workload built against this tree and against a revision from
 # before strength existed (BASE, default 62e7e7e). Reports total instructions and those of the
-# pair-loop function, and their ratio.
+# pair-loop function, and their ratio. The current tree is built with -Ddispatch=disabled (the
+# base has no run-time dispatch: both run the baseline x86-64 code).
 #   bash benchmarks/unused_terms/run.sh [BASE]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -11,20 +12,21 @@ base=${1:-62e7e7e}
 work=$(mktemp -d)
 trap 'git -C "$repo" worktree remove --force "$work/base" >/dev/null 2>&1 || true; rm -rf "$work"' EXIT
 git -C "$repo" worktree add --detach "$work/base" "$base" >/dev/null 2>&1
-count() { # $1 = source tree, $2 = label
+count() { # $1 = source tree, $2 = label, then extra meson options
   local tree=$1 label=$2
-  meson setup "$work/build-$label" "$tree" -Dpython=false --buildtype=release >/dev/null
+  shift 2
+  meson setup "$work/build-$label" "$tree" -Dpython=false --buildtype=release "$@" >/dev/null
   ninja -C "$work/build-$label" libcsph/libcsph.a >/dev/null
   cc -O2 -std=c99 -I"$repo/tests/c" -I"$tree/libcsph/include" -I"$work/build-$label/libcsph" \
      "$here/bench_gas_step.c" "$work/build-$label/libcsph/libcsph.a" -lm -fopenmp -o "$work/bench-$label"
   valgrind --tool=callgrind --callgrind-out-file="$work/cg-$label" "$work/bench-$label" 2>/dev/null
   local total pair
   total=$(callgrind_annotate "$work/cg-$label" 2>/dev/null | awk '/PROGRAM TOTALS/{gsub(",","",$1); print $1}')
-  pair=$(callgrind_annotate "$work/cg-$label" 2>/dev/null | awk '/flux_(variant_0_3|loop_3)/{gsub(",","",$1); print $1; exit}')
+  pair=$(callgrind_annotate "$work/cg-$label" 2>/dev/null | awk '/flux_(range_0_3|variant_0_3|loop_3)/{gsub(",","",$1); print $1; exit}')
   echo "$label total_Ir=$total pair_loop_Ir=$pair"
 }
 a=$(count "$work/base" base | tail -1)
-b=$(count "$repo" current | tail -1)
+b=$(count "$repo" current -Ddispatch=disabled | tail -1)
 echo "$a"; echo "$b"
 python3 - "$a" "$b" <<'PY'
 import sys
