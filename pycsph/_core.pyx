@@ -46,7 +46,7 @@ _TYPENUMS = {c.CSPH_TYPE_REAL: cnp.NPY_FLOAT64, c.CSPH_TYPE_INT32: cnp.NPY_INT32
 _ENUM_SETTINGS = {"kernel": KERNELS, "integrator": INTEGRATORS, "reconstruction": RECONSTRUCTIONS,
                   "limiter": LIMITERS, "correction": CORRECTIONS, "h_mode": H_MODES,
                   "interfaces": INTERFACES}
-_REAL_SETTINGS = ("k_h", "cfl", "dt_growth", "dt_min", "skin")
+_REAL_SETTINGS = ("k_h", "cfl", "dt_growth", "dt_min", "skin", "artificial_stress")
 
 _ERRORS = {
     c.CSPH_ERR_ARG: ValueError,
@@ -251,6 +251,8 @@ cdef int _set_config(c.csph_config *cfg, str key, object value) except -1:
         cfg.dt_min = value
     elif key == "skin":
         cfg.skin = value
+    elif key == "artificial_stress":
+        cfg.artificial_stress = value
     else:
         raise ValueError(f"unknown setting {key!r}")
     return 0
@@ -269,7 +271,7 @@ cdef class Simulation:
         Overrides of the library defaults: ``kernel``, ``integrator``,
         ``reconstruction``, ``limiter``, ``correction``, ``h_mode``, ``interfaces`` (names from
         the tables ``KERNELS``, ...), ``k_h``, ``cfl``, ``dt_growth``,
-        ``dt_min``, ``skin`` (floats), ``bc_lo``, ``bc_hi`` (sequences of
+        ``dt_min``, ``skin``, ``artificial_stress`` (floats), ``bc_lo``, ``bc_hi`` (sequences of
         boundary names per axis), ``box_lo``, ``box_hi``, ``gravity``
         (sequences of floats per axis).
 
@@ -344,6 +346,7 @@ cdef class Simulation:
             h_mode=names["h_mode"][cfg.h_mode], interfaces=names["interfaces"][cfg.interfaces],
             k_h=cfg.k_h, cfl=cfg.cfl,
             dt_growth=cfg.dt_growth, dt_min=cfg.dt_min, skin=cfg.skin,
+            artificial_stress=cfg.artificial_stress,
             bc_lo=tuple(bnames[cfg.bc_lo[k]] for k in range(d)),
             bc_hi=tuple(bnames[cfg.bc_hi[k]] for k in range(d)),
             box_lo=tuple(cfg.box_lo[k] for k in range(d)),

@@ -76,6 +76,7 @@ cdef extern from "csph.h" nogil:
         double dt_growth
         double dt_min
         double skin
+        double artificial_stress
         int bc_lo[3]
         int bc_hi[3]
         double box_lo[3]

@@ -75,6 +75,12 @@ class Scheme:
     dt_min : float
         Run-time guard in s: the run stops with PhysicsError when dt falls
         below it. Default 0 (off).
+    artificial_stress : float
+        Factor eps in [0, 5] of Monaghan's artificial stress against the
+        tensile instability in scenes with strength (Gray, Monaghan & Swift
+        2001): a pair repulsion f^4 (R_a + R_b)/2 from the tensile principal
+        stresses, R = -eps sigma_tensile, f = W(r)/W(dp). Default 0 (off); the
+        colliding rings need about 1 (docs/theory/artificial-stress.md).
     """
 
     integrator: str = "rk2"
@@ -89,6 +95,7 @@ class Scheme:
     skin: Optional[float] = None
     dt_growth: float = 1.1
     dt_min: float = 0.0
+    artificial_stress: float = 0.0
 
     def __post_init__(self):
         self.validate()
@@ -121,6 +128,9 @@ class Scheme:
         dt_min = _real("dt_min", self.dt_min)
         if not (dt_min >= 0.0 and math.isfinite(dt_min)):
             raise ValueError(f"Scheme: dt_min = {dt_min!r} must be finite and >= 0")
+        eps = _real("artificial_stress", self.artificial_stress)
+        if not 0.0 <= eps <= 5.0:
+            raise ValueError(f"Scheme: artificial_stress = {eps!r} must be in [0, 5]")
 
     def settings(self, has_strength=False):
         """The scheme as library settings (a dict for ``pycsph._core.Simulation``);
@@ -129,7 +139,7 @@ class Scheme:
         out = {key: getattr(self, key) for key in _CHOICES}
         if out["limiter"] is None:
             out["limiter"] = "minmod" if has_strength else "vanleer"
-        for key in ("dt_growth", "dt_min"):
+        for key in ("dt_growth", "dt_min", "artificial_stress"):
             out[key] = float(getattr(self, key))
         if self.skin is not None:  # else the library's per-dimension default
             out["skin"] = float(self.skin)

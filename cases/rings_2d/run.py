@@ -5,7 +5,8 @@ units), rho0 = 1, E = 1e7, nu = 0.4, a linear elastic solid without yield
 (cs.LinearElastic), each moving toward the other at 0.059 c0 (c0 the bulk
 sound speed). The rings should collide, bounce off and separate without
 tensile fracture. Usage: python run.py [--n 5] [--scheme tkc] [--out FILE.png];
-python run.py --table prints the README table.
+python run.py --table prints the README table; run(..., limiter="vanleer",
+artificial_stress=1.0) is the variant that bounces (README).
 """
 
 import dataclasses
@@ -48,9 +49,9 @@ def ring_particles(layers, centre):
     return np.vstack(xs), np.concatenate(areas)
 
 
-def scene(layers, scheme="tkc"):
+def scene(layers, scheme="tkc", limiter="minmod", artificial_stress=0.0):
     """Left ring (ids 0 .. n/2-1) moving +x, right ring moving -x."""
-    sc = cs.Scene(dim=2, scheme=cases.scheme(scheme, limiter="minmod"))
+    sc = cs.Scene(dim=2, scheme=cases.scheme(scheme, limiter=limiter, artificial_stress=artificial_stress))
     offset = R_OUT + GAP / 2.0
     for side, mat in zip((-1.0, 1.0), RINGS):
         x, area = ring_particles(layers, (side * offset, 0.0))
@@ -143,10 +144,12 @@ class RingsRun:
         return _save(fig, path)
 
 
-def run(n=5, scheme="tkc", t_end=None, threads=None, progress=False):
-    """Run the collision with n particle layers across each ring; returns a :class:`RingsRun`."""
+def run(n=5, scheme="tkc", t_end=None, threads=None, progress=False, limiter="minmod",
+        artificial_stress=0.0):
+    """Run the collision with n particle layers across each ring (MUSCL limiter and artificial
+    stress factor as given); returns a :class:`RingsRun`."""
     t_end = T_END if t_end is None else float(t_end)
-    sim = cs.Simulation(scene(n, scheme), threads=threads, progress=progress)
+    sim = cs.Simulation(scene(n, scheme, limiter, artificial_stress), threads=threads, progress=progress)
     half = sim.n // 2
     e0 = sim.stats()["kinetic"]
 
@@ -183,19 +186,24 @@ def run(n=5, scheme="tkc", t_end=None, threads=None, progress=False):
                "gap end": end[5]}
     errors = {"energy drift": drift["energy"], "momentum drift": drift["momentum"]}
     timing = cases.Timing(wall, int(steps), sim.n)
-    return RingsRun(n, scheme, sim.t, sim, timing, history[:, :5], snapshots, errors, metrics)
+    label = scheme + (f" ({limiter}, artificial stress {artificial_stress:g})" if artificial_stress else "")
+    return RingsRun(n, label, sim.t, sim, timing, history[:, :5], snapshots, errors, metrics)
+
+
+# rows of the README table besides the plain schemes: (scheme, limiter, artificial stress)
+REMEDY = ("tkc-muscl", "vanleer", 1.0)
 
 
 def table(schemes=("csph", "tkc", "tkc-muscl"), resolutions=(5, 8), threads=1):
-    """Print the README table."""
+    """Print the README table; the last row of each resolution is :data:`REMEDY`."""
     print("| scheme | layers | particles | u_left end | u_right end | kinetic | elastic | "
           "dissipated | nearest/h | pieces | energy drift | run time (s) |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for layers in resolutions:
-        for name in schemes:
-            r = run(layers, name, threads=threads)
+        for name, limiter, eps in [(s, "minmod", 0.0) for s in schemes] + [REMEDY]:
+            r = run(layers, name, threads=threads, limiter=limiter, artificial_stress=eps)
             m = r.metrics
-            print(f"| {name} | {layers} | {r.sim.n} | {m['u left']:+.3f} | {m['u right']:+.3f} | "
+            print(f"| {r.scheme} | {layers} | {r.sim.n} | {m['u left']:+.3f} | {m['u right']:+.3f} | "
                   f"{m['kinetic']:.2%} | {m['elastic']:.2%} | {m['dissipated']:.2%} | "
                   f"{m['nearest/h']:.2f} | {m['pieces left']}+{m['pieces right']} | "
                   f"{r.errors['energy drift']:.0e} | {r.timing.wall:.1f} |", flush=True)

@@ -85,6 +85,8 @@ typedef struct csph_config {
   double dt_min;       /* run-time guard: the run stops with CSPH_ERR_PHYSICS if dt < dt_min (default 0 = off) */
   double skin;         /* neighbour-list skin in units of the pair's h_ab, in (0, 2]; default 1.0 in 1D,
                           0.25 in 2D and 3D */
+  double artificial_stress; /* Monaghan's artificial stress factor eps in [0, 5] for scenes with strength
+                               (Gray, Monaghan & Swift 2001; docs/theory/artificial-stress.md); 0 = off (default) */
   int bc_lo[3];        /* csph_boundary at the lower end of each axis, default free */
   int bc_hi[3];        /* csph_boundary at the upper end of each axis, default free */
   double box_lo[3];    /* domain bounds, used by walls and periodic axes */

@@ -17,6 +17,8 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
   fv->gp = fv->gp_out = CSPH_R(sim, GRAD_P);
   fv->gS = fv->gS_out = CSPH_R(sim, GRAD_S);
   fv->S = CSPH_R(sim, S);
+  fv->Rart = CSPH_R(sim, R_ART);
+  fv->inv_w_dp = 1.0 / csph_kernel_w(sim->cfg.kernel == CSPH_KERNEL_WENDLAND_C2, sim->dim, 1.0 / sim->cfg.k_h);
   fv->id = CSPH_I64(sim, ID);
   fv->mat = CSPH_I32(sim, MAT);
   fv->start = sim->nb_start;

@@ -26,7 +26,7 @@ static inline double CSPH_CAT(limit_, D)(int vanleer, double dl, double dd) {
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flux_view *fv, const int64_t a, const int T) {
   const int64_t st = fv->st;
   const double *x = fv->x, *v = fv->v, *m = fv->m, *rho = fv->rho, *p = fv->p, *h = fv->h;
-  const double *kgc = fv->kgc, *gv = fv->gv, *gp = fv->gp, *gS = fv->gS, *S = fv->S, *ct = fv->ct;
+  const double *kgc = fv->kgc, *gv = fv->gv, *gp = fv->gp, *gS = fv->gS, *S = fv->S, *ct = fv->ct, *Rart = fv->Rart;
   /* wave speed of the solver: longitudinal C^l for strength scenes, else the bulk sound speed */
   const double *cw = (T & CSPH_T_STRENGTH) ? fv->cl : fv->cs;
   const int64_t *id = fv->id, *start = fv->start;
@@ -35,6 +35,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
   const double sigma = csph_kernel_sigma(wendland, D);
   {
     double xa[D], va[D], Ca[D * D] = {0}, gva[D * D] = {0}, gpa[D] = {0}, Sa[D * D] = {0}, gSa[6 * D] = {0};
+    double Ra[D * D] = {0};
     for (int k = 0; k < D; ++k) {
       xa[k] = x[k * st + a];
       va[k] = v[k * st + a];
@@ -50,6 +51,9 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
         for (int k = 0; k < D; ++k) Sa[i * D + k] = S[csph_sym_index(i, k) * st + a];
     if ((T & CSPH_T_STRENGTH) && (T & CSPH_T_MUSCL))
       for (int k = 0; k < 6 * D; ++k) gSa[k] = gS[k * st + a];
+    if (T & CSPH_T_ARTSTRESS)
+      for (int i = 0; i < D; ++i)
+        for (int k = 0; k < D; ++k) Ra[i * D + k] = Rart[csph_sym_index(i, k) * st + a];
     const double rho_a = rho[a], p_a = p[a], cs_a = cw[a], Z_a = rho_a * cs_a, h_a = h[a];
     const double Zt_a = (T & CSPH_T_STRENGTH) ? rho_a * ct[a] : 0.0;
     const double inv_rho_a = 1.0 / rho_a;
@@ -194,6 +198,14 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
         const int solid = ZtL + ZtR > 0.0;
         const double wL = solid ? ZtL : ZL, wR = solid ? ZtR : ZR, jf = solid ? 1.0 : 0.0;
         const double inv_w = 1.0 / (wL + wR);
+        /* artificial stress traction f_ab^4 (R_a + R_b)/2 n~, f_ab = W(r_ab)/W(dp) (Gray, Monaghan &
+         * Swift 2001, sec. 4): a repulsion between close particles in tension, odd in n like T* */
+        double tas[D] = {0};
+        if (T & CSPH_T_ARTSTRESS) {
+          const double f = csph_kernel_w(wendland, D, q) * fv->inv_w_dp, f4 = (f * f) * (f * f);
+          for (int i = 0; i < D; ++i)
+            for (int k = 0; k < D; ++k) tas[i] += 0.5 * f4 * (Ra[i * D + k] + Rart[csph_sym_index(i, k) * st + b]) * nt[k];
+        }
         double power = 0.0, dot_c = 0.0;
         for (int i = 0; i < D; ++i) {
           const double tat = sgn * (ta[i] - tan_ * nv[i]), tbt = sgn * (tb[i] - tbn * nv[i]); /* canonical frame */
@@ -203,6 +215,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
           const double tst = (wR * tLt + wL * tRt + jf * wL * wR * (vRt - vLt)) * inv_w;
           Ustar[i] = us * nv[i] + ust;
           Tstar[i] = tsn * nv[i] + sgn * tst;
+          if (T & CSPH_T_ARTSTRESS) Tstar[i] += tas[i]; /* T*.U* below: the work of R too (energy) */
           power += Tstar[i] * Ustar[i];
         }
         /* continuity and contact velocity gradient with C_a n (METHOD 3.6, 5.3) */
@@ -276,8 +289,8 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
   }
 }
 
-/* One compiled loop per valid term mask (VANLEER only with MUSCL, CONTACT only with STRENGTH),
- * run in blocks by CSPH_BLOCK_LOOP (flux_common.h). */
+/* One compiled loop per valid term mask (VANLEER only with MUSCL, CONTACT and ARTSTRESS only
+ * with STRENGTH), run in blocks by CSPH_BLOCK_LOOP (flux_common.h). */
 #define CSPH_VARIANT(t)                                                                                  \
   CSPH_CLONES static void CSPH_CAT(flux_range_##t##_, D)(const csph_flux_view *fv, int64_t lo, int64_t hi, \
                                                          int unused) {                                    \
@@ -291,6 +304,10 @@ CSPH_VARIANT(16) CSPH_VARIANT(17) CSPH_VARIANT(19) CSPH_VARIANT(20) CSPH_VARIANT
 CSPH_VARIANT(24) CSPH_VARIANT(25) CSPH_VARIANT(27) CSPH_VARIANT(28) CSPH_VARIANT(29) CSPH_VARIANT(31)
 CSPH_VARIANT(48) CSPH_VARIANT(49) CSPH_VARIANT(51) CSPH_VARIANT(52) CSPH_VARIANT(53) CSPH_VARIANT(55)
 CSPH_VARIANT(56) CSPH_VARIANT(57) CSPH_VARIANT(59) CSPH_VARIANT(60) CSPH_VARIANT(61) CSPH_VARIANT(63)
+CSPH_VARIANT(80) CSPH_VARIANT(81) CSPH_VARIANT(83) CSPH_VARIANT(84) CSPH_VARIANT(85) CSPH_VARIANT(87)
+CSPH_VARIANT(88) CSPH_VARIANT(89) CSPH_VARIANT(91) CSPH_VARIANT(92) CSPH_VARIANT(93) CSPH_VARIANT(95)
+CSPH_VARIANT(112) CSPH_VARIANT(113) CSPH_VARIANT(115) CSPH_VARIANT(116) CSPH_VARIANT(117) CSPH_VARIANT(119)
+CSPH_VARIANT(120) CSPH_VARIANT(121) CSPH_VARIANT(123) CSPH_VARIANT(124) CSPH_VARIANT(125) CSPH_VARIANT(127)
 #undef CSPH_VARIANT
 
 #define CSPH_V(t) CSPH_CAT(flux_variant_##t##_, D)
@@ -311,6 +328,22 @@ const csph_flux_fn CSPH_CAT(csph_flux_table_, D)[CSPH_T_ALL + 1] = {
     CSPH_V(52), CSPH_V(53), NULL, CSPH_V(55),
     CSPH_V(56), CSPH_V(57), NULL, CSPH_V(59),
     CSPH_V(60), CSPH_V(61), NULL, CSPH_V(63),
+    NULL, NULL, NULL, NULL,
+    NULL, NULL, NULL, NULL,
+    NULL, NULL, NULL, NULL,
+    NULL, NULL, NULL, NULL,
+    CSPH_V(80), CSPH_V(81), NULL, CSPH_V(83),
+    CSPH_V(84), CSPH_V(85), NULL, CSPH_V(87),
+    CSPH_V(88), CSPH_V(89), NULL, CSPH_V(91),
+    CSPH_V(92), CSPH_V(93), NULL, CSPH_V(95),
+    NULL, NULL, NULL, NULL,
+    NULL, NULL, NULL, NULL,
+    NULL, NULL, NULL, NULL,
+    NULL, NULL, NULL, NULL,
+    CSPH_V(112), CSPH_V(113), NULL, CSPH_V(115),
+    CSPH_V(116), CSPH_V(117), NULL, CSPH_V(119),
+    CSPH_V(120), CSPH_V(121), NULL, CSPH_V(123),
+    CSPH_V(124), CSPH_V(125), NULL, CSPH_V(127),
 };
 #undef CSPH_V
 

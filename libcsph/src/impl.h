@@ -25,7 +25,8 @@ enum {
   CSPH_NEED_MUSCL = 8,
   CSPH_NEED_STRENGTH = 16,
   CSPH_NEED_STRENGTH_RK2 = 32,  /* strength together with RK2 (stage copy of S) */
-  CSPH_NEED_STRENGTH_MUSCL = 64 /* strength together with MUSCL (gradient of S) */
+  CSPH_NEED_STRENGTH_MUSCL = 64, /* strength together with MUSCL (gradient of S) */
+  CSPH_NEED_ARTSTRESS = 128      /* strength with the artificial stress on (its tensor R) */
 };
 
 /* Compile-time term mask of the pair loops (DESIGN section 5). */
@@ -36,7 +37,8 @@ enum {
   CSPH_T_WENDLAND = 8, /* Wendland C2 kernel instead of the cubic spline (METHOD 2.1) */
   CSPH_T_STRENGTH = 16, /* deviatoric stress, shear impedances, velocity gradient (METHOD 3.2-3.6) */
   CSPH_T_CONTACT = 32,  /* open interfaces between materials (only with STRENGTH, docs/theory/contact.md) */
-  CSPH_T_ALL = 63
+  CSPH_T_ARTSTRESS = 64, /* Monaghan's artificial stress (only with STRENGTH, docs/theory/artificial-stress.md) */
+  CSPH_T_ALL = 127
 };
 
 #define CSPH_KAPPA 2.0 /* kernel support radius in units of h */
@@ -179,6 +181,8 @@ void csph_gradient_pass(csph_sim *sim);
 /* strength (pass_strength.c): Jaumann rate of S, and the radial return after a stage */
 void csph_strength_rates(csph_sim *sim);
 void csph_strength_return(csph_sim *sim, int final);
+/* artificial stress tensor R of every real and ghost particle from its p and S (after the halo) */
+void csph_artificial_stress(csph_sim *sim);
 
 
 #endif /* CSPH_IMPL_H */

@@ -55,6 +55,53 @@ static inline double csph_sym_inverse(int d, const double *a, double *inv) {
   return det;
 }
 
+/* Tensile part sum_i max(lambda_i, 0) e_i e_i^T of the symmetric d x d matrix a (row-major) into
+ * out, from the eigenpairs of cyclic Jacobi rotations (Golub & Van Loan, sec. 8.5). */
+static inline void csph_sym_tensile_part(int d, const double *a, double *out) {
+  double m[9], e[9];
+  for (int k = 0; k < d * d; ++k) {
+    m[k] = a[k];
+    e[k] = k % (d + 1) == 0 ? 1.0 : 0.0;
+  }
+  for (int sweep = 0; sweep < 12; ++sweep) {
+    double off = 0.0, diag = 0.0;
+    for (int i = 0; i < d; ++i)
+      for (int k = 0; k < d; ++k) {
+        const double sq = m[i * d + k] * m[i * d + k];
+        if (i == k) diag += sq;
+        else off += sq;
+      }
+    if (!(off > 1e-30 * diag)) break;
+    for (int p = 0; p < d; ++p)
+      for (int q = p + 1; q < d; ++q) {
+        const double apq = m[p * d + q];
+        if (apq == 0.0) continue;
+        /* rotation in the (p, q) plane that zeroes m_pq */
+        const double theta = (m[q * d + q] - m[p * d + p]) / (2.0 * apq);
+        const double t = (theta >= 0.0 ? 1.0 : -1.0) / (fabs(theta) + sqrt(theta * theta + 1.0));
+        const double c = 1.0 / sqrt(t * t + 1.0), s = t * c;
+        for (int k = 0; k < d; ++k) { /* columns p, q of m and e */
+          const double mp = m[k * d + p], mq = m[k * d + q], ep = e[k * d + p], eq = e[k * d + q];
+          m[k * d + p] = c * mp - s * mq;
+          m[k * d + q] = s * mp + c * mq;
+          e[k * d + p] = c * ep - s * eq;
+          e[k * d + q] = s * ep + c * eq;
+        }
+        for (int k = 0; k < d; ++k) { /* rows p, q of m */
+          const double mp = m[p * d + k], mq = m[q * d + k];
+          m[p * d + k] = c * mp - s * mq;
+          m[q * d + k] = s * mp + c * mq;
+        }
+      }
+  }
+  for (int i = 0; i < d; ++i)
+    for (int k = 0; k < d; ++k) {
+      double sum = 0.0;
+      for (int l = 0; l < d; ++l) sum += (m[l * d + l] > 0.0 ? m[l * d + l] : 0.0) * e[i * d + l] * e[k * d + l];
+      out[i * d + k] = sum;
+    }
+}
+
 /* Component of a symmetric 3x3 tensor stored as (xx, yy, zz, xy, xz, yz). */
 static inline int csph_sym_index(int i, int k) {
   static const int idx[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};

@@ -59,3 +59,25 @@ void csph_strength_return(csph_sim *sim, int final) {
     if (final) eps_p[a] += dep;
   }
 }
+
+/* Artificial stress of Monaghan (2000) and Gray, Monaghan & Swift (2001, sec. 4), in stress units:
+ * R = -eps sum_i max(sigma_i, 0) e_i e_i^T over the principal stresses sigma_i of the in-plane
+ * (dim x dim) block of sigma = -p I + S; zero in compression. For real and ghost particles, from
+ * the p and S the halo copied, so the pair loop reads R_b like any other state. */
+void csph_artificial_stress(csph_sim *sim) {
+  const int64_t n = sim->n + sim->ng, st = sim->stride;
+  const int dim = sim->dim;
+  const double eps = sim->cfg.artificial_stress;
+  const double *p = CSPH_R(sim, P), *S = CSPH_R(sim, S);
+  double *R = CSPH_R(sim, R_ART);
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, n))
+  for (int64_t a = 0; a < n; ++a) {
+    double sig[9], ten[9];
+    for (int i = 0; i < dim; ++i)
+      for (int k = 0; k < dim; ++k) sig[i * dim + k] = S[csph_sym_index(i, k) * st + a] - (i == k ? p[a] : 0.0);
+    csph_sym_tensile_part(dim, sig, ten);
+    for (int c = 0; c < 6; ++c) R[c * st + a] = 0.0;
+    for (int i = 0; i < dim; ++i)
+      for (int k = i; k < dim; ++k) R[csph_sym_index(i, k) * st + a] = -eps * ten[i * dim + k];
+  }
+}

@@ -23,6 +23,7 @@ int csph_config_default(csph_config *cfg, int dim) {
   /* 1D lists are short (about 6 entries at k_h 1.45, one block of CSPH_LANES): a wide skin adds
    * no work to the pair loops there and saves rebuilds (docs/performance.md) */
   cfg->skin = dim == 1 ? 1.0 : 0.25;
+  cfg->artificial_stress = 0.0;
   return CSPH_OK;
 }
 
@@ -51,6 +52,8 @@ static int config_check(csph_ctx *ctx, const csph_config *c) {
   if (!(c->dt_min >= 0.0) || !isfinite(c->dt_min))
     return csph_error(ctx, CSPH_ERR_ARG, "dt_min = %g must be finite and >= 0", c->dt_min);
   if (!(c->skin > 0.0 && c->skin <= 2.0)) return csph_error(ctx, CSPH_ERR_ARG, "skin = %g outside (0, 2]", c->skin);
+  if (!(c->artificial_stress >= 0.0 && c->artificial_stress <= 5.0))
+    return csph_error(ctx, CSPH_ERR_ARG, "artificial_stress = %g outside [0, 5]", c->artificial_stress);
   for (int k = 0; k < 3; ++k) {
     if (!isfinite(c->gravity[k])) return csph_error(ctx, CSPH_ERR_ARG, "gravity[%d] = %g is not finite", k, c->gravity[k]);
     int lo = c->bc_lo[k], hi = c->bc_hi[k];
@@ -166,12 +169,14 @@ int csph_sim_resize(csph_sim *sim, int64_t n) {
   for (int k = 0; k < sim->nmat; ++k) strength |= sim->mats[k].shear_modulus > 0.0;
   /* open interfaces need the contact variant only where two materials can meet */
   const int contact = strength && sim->nmat > 1 && sim->cfg.interfaces == CSPH_INTERFACE_OPEN;
-  sim->terms = (sim->terms & ~(CSPH_T_STRENGTH | CSPH_T_CONTACT)) | (strength ? CSPH_T_STRENGTH : 0) |
-               (contact ? CSPH_T_CONTACT : 0);
-  sim->need &= ~(CSPH_NEED_STRENGTH | CSPH_NEED_STRENGTH_RK2 | CSPH_NEED_STRENGTH_MUSCL);
+  /* the artificial stress exists only with strength (docs/theory/artificial-stress.md) */
+  const int artstress = strength && sim->cfg.artificial_stress > 0.0;
+  sim->terms = (sim->terms & ~(CSPH_T_STRENGTH | CSPH_T_CONTACT | CSPH_T_ARTSTRESS)) | (strength ? CSPH_T_STRENGTH : 0) |
+               (contact ? CSPH_T_CONTACT : 0) | (artstress ? CSPH_T_ARTSTRESS : 0);
+  sim->need &= ~(CSPH_NEED_STRENGTH | CSPH_NEED_STRENGTH_RK2 | CSPH_NEED_STRENGTH_MUSCL | CSPH_NEED_ARTSTRESS);
   if (strength)
     sim->need |= CSPH_NEED_STRENGTH | (sim->cfg.integrator == CSPH_INT_RK2 ? CSPH_NEED_STRENGTH_RK2 : 0) |
-                 (sim->terms & CSPH_T_MUSCL ? CSPH_NEED_STRENGTH_MUSCL : 0);
+                 (sim->terms & CSPH_T_MUSCL ? CSPH_NEED_STRENGTH_MUSCL : 0) | (artstress ? CSPH_NEED_ARTSTRESS : 0);
   csph_fields_free(sim);
   sim->cap = 0;
   sim->n = n;

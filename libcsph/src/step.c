@@ -34,6 +34,7 @@ int csph_rhs(csph_sim *sim) {
   int64_t bad = csph_eos_update(sim);
   if (bad >= 0) return csph_guard_error(sim, bad, "pressure or sound speed", "equation of state");
   csph_halo_update(sim, CSPH_HALO_STATE);
+  if (sim->terms & CSPH_T_ARTSTRESS) csph_artificial_stress(sim);
   if (sim->terms & (CSPH_T_TKC | CSPH_T_MUSCL)) {
     csph_gradient_pass(sim);
     csph_halo_update(sim, CSPH_HALO_GRADIENTS);

@@ -264,6 +264,7 @@ static void apply_setting(csph_config *c, const bad_setting *s) {
   else if (!strcmp(n, "dt_growth")) c->dt_growth = v;
   else if (!strcmp(n, "dt_min")) c->dt_min = v;
   else if (!strcmp(n, "skin")) c->skin = v;
+  else if (!strcmp(n, "artificial_stress")) c->artificial_stress = v;
   else if (!strcmp(n, "gravity[0]")) c->gravity[0] = v;
   else if (!strcmp(n, "bc_lo[0]")) c->bc_lo[0] = (int)v;
   else if (!strcmp(n, "bc_lo[1]")) c->bc_lo[1] = (int)v; /* an axis 1D does not have */
@@ -297,6 +298,9 @@ static void check_bad_settings(csph_ctx *ctx) {
       {"skin", 0.0, CSPH_ERR_ARG, "skin = 0"},
       {"skin", 2.5, CSPH_ERR_ARG, "skin = 2.5"},
       {"skin", NAN, CSPH_ERR_ARG, "skin = nan"},
+      {"artificial_stress", -0.5, CSPH_ERR_ARG, "artificial_stress = -0.5 outside [0, 5]"},
+      {"artificial_stress", 6.0, CSPH_ERR_ARG, "artificial_stress = 6"},
+      {"artificial_stress", NAN, CSPH_ERR_ARG, "artificial_stress = nan"},
       {"gravity[0]", NAN, CSPH_ERR_ARG, "gravity[0] = nan"},
       {"gravity[0]", -INFINITY, CSPH_ERR_ARG, "gravity[0] = -inf"},
       {"bc_lo[0]", 3, CSPH_ERR_ARG, "axis 0: unknown boundary kind (3, 0)"},

@@ -29,6 +29,7 @@ static csph_sim *two_material_box(csph_ctx *ctx, int dim, int wendland, int n, u
   cfg.kernel = wendland ? CSPH_KERNEL_WENDLAND_C2 : CSPH_KERNEL_CUBIC;
   cfg.reconstruction = CSPH_RECON_MUSCL;
   cfg.correction = CSPH_CORR_TKC;
+  cfg.artificial_stress = 0.3; /* the field R_art exists for the ARTSTRESS variants */
   for (int k = 0; k < dim; ++k) {
     cfg.bc_lo[k] = cfg.bc_hi[k] = CSPH_BC_PERIODIC;
     cfg.box_hi[k] = 1.0;
@@ -67,19 +68,28 @@ static csph_sim *two_material_box(csph_ctx *ctx, int dim, int wendland, int n, u
   }
   OK(ctx, csph_sim_init(sim, CSPH_INIT_FROM_PRESSURE));
   OK(ctx, csph_sim_advance(sim, 1e30, 1, 0.0));
-  /* a random deviatoric stress (|S| < 0.2) in the solid */
+  /* a random deviatoric stress (|S| < 2) in the solid, in tension where it exceeds p */
   double *S = test_field(ctx, sim, "S", &st);
   mat = test_field(ctx, sim, "mat", NULL);
   for (int64_t i = 0; i < total; ++i)
     if (mat[i] == 1) {
       double s[6];
-      for (int k = 0; k < 6; ++k) s[k] = 0.4 * (test_rand(&seed) - 0.5);
+      for (int k = 0; k < 6; ++k) s[k] = 4.0 * (test_rand(&seed) - 0.5);
       double tr = (s[0] + s[1] + s[2]) / 3.0;
       for (int k = 0; k < 3; ++k) s[k] -= tr;
       for (int k = 0; k < 6; ++k) S[k * st + i] = s[k];
     }
   OK(ctx, csph_rhs(sim));
   return sim;
+}
+
+/* 1 if the artificial stress R_art of some particle is non-zero (the ARTSTRESS variants have work). */
+static int has_artificial_stress(const csph_sim *sim) {
+  const double *R = sim->field[CSPH_F_R_ART];
+  for (int c = 0; c < 6; ++c)
+    for (int64_t i = 0; i < sim->n; ++i)
+      if (R[c * sim->stride + i] != 0.0) return 1;
+  return 0;
 }
 
 /* Copy the outputs of the real particles into buf, then poison them so that the next loop
@@ -104,12 +114,16 @@ int main(void) {
   int compared = 0, expected = 0;
   for (int dim = 1; dim <= 3; ++dim) {
     csph_sim *sims[2];
-    for (int w = 0; w < 2; ++w) sims[w] = two_material_box(ctx, dim, w, side[dim], 77u + 10u * (uint64_t)dim + w);
+    for (int w = 0; w < 2; ++w) {
+      sims[w] = two_material_box(ctx, dim, w, side[dim], 77u + 10u * (uint64_t)dim + w);
+      CHECK(has_artificial_stress(sims[w]));
+    }
     for (int mask = 0; mask <= CSPH_T_ALL; ++mask) {
       csph_flux_fn fn = csph_flux_select(dim, mask);
-      /* van Leer only with MUSCL, open interfaces only with strength */
+      /* van Leer only with MUSCL, open interfaces and the artificial stress only with strength */
       const int valid = (!(mask & CSPH_T_VANLEER) || (mask & CSPH_T_MUSCL)) &&
-                        (!(mask & CSPH_T_CONTACT) || (mask & CSPH_T_STRENGTH));
+                        (!(mask & CSPH_T_CONTACT) || (mask & CSPH_T_STRENGTH)) &&
+                        (!(mask & CSPH_T_ARTSTRESS) || (mask & CSPH_T_STRENGTH));
       CHECK((fn != NULL) == valid);
       if (!fn) continue;
       expected++;

@@ -299,6 +299,9 @@ def test_non_numeric_material_parameter():
     (dict(skin=0.0), ["skin"]),
     (dict(dt_growth=0.9), ["dt_growth"]),
     (dict(dt_min=-1.0), ["dt_min"]),
+    (dict(artificial_stress=-0.1), ["artificial_stress", "[0, 5]"]),
+    (dict(artificial_stress=float("nan")), ["artificial_stress"]),
+    (dict(artificial_stress=6.0), ["artificial_stress"]),
 ])
 def test_bad_scheme(kwargs, words):
     with pytest.raises(ValueError) as err:

@@ -107,8 +107,22 @@ def test_rings_stay_whole_and_conserve_energy(rings):
     assert abs(rings.errors["momentum drift"]) < DRIFT
 
 
-@pytest.mark.xfail(strict=True, reason="the rings do not bounce: with open interfaces they could "
-                   "part, but the surface layers dissipate their kinetic energy first "
+@pytest.mark.xfail(strict=True, reason="without the artificial stress the rings do not bounce: the "
+                   "tensile instability of the bent rings turns their elastic energy into heat "
                    "(cases/rings_2d/README.md)")
 def test_rings_bounce(rings):
     assert rings.metrics["reversed"]
+
+
+def test_rings_bounce_with_artificial_stress():
+    """The remedy of the README: 5 layers, TKC-MUSCL with van Leer and artificial stress 1."""
+    scheme, limiter, eps = RINGS.REMEDY
+    r = RINGS.run(5, scheme, threads=1, limiter=limiter, artificial_stress=eps)
+    m = r.metrics
+    assert m["reversed"]                             # measured -0.122 / +0.122
+    assert m["u left"] < -0.11 and m["u right"] > 0.11
+    assert m["gap end"] > 0.5                        # apart at the end (measured 1.15)
+    assert m["pieces left"] == 1 and m["pieces right"] == 1
+    assert m["nearest/h"] < 0.73 * HEADROOM
+    assert abs(r.errors["energy drift"]) < DRIFT
+    assert abs(r.errors["momentum drift"]) < DRIFT

@@ -1,6 +1,7 @@
 """Momentum and total energy of a closed periodic box of an elastic-plastic solid are
 conserved to round-off through the Python API (METHOD sec. 3.7: every stage is a sum of
-antisymmetric pair terms, with shear tractions, TKC and MUSCL too), in 1D, 2D and 3D.
+antisymmetric pair terms, with shear tractions, TKC, MUSCL and the artificial stress too), in
+1D, 2D and 3D.
 
 The random state is violent enough that the Jaumann-rate deviator reaches the von Mises
 yield surface (METHOD sec. 1.3-1.4) within the run: the test checks that plastic strain
@@ -19,6 +20,9 @@ SCHEMES = {
     "tkc": dict(correction="tkc"),
     "muscl": dict(reconstruction="muscl", limiter="minmod"),
     "tkc-muscl": dict(correction="tkc", reconstruction="muscl", limiter="minmod"),
+    # Monaghan's artificial stress: a pair term of T* with its work in T*.U*
+    "csph-as": dict(integrator="euler", artificial_stress=1.0),
+    "tkc-muscl-as": dict(correction="tkc", reconstruction="muscl", limiter="vanleer", artificial_stress=1.0),
 }
 # Steel-like Mie-Grueneisen solid with linear hardening; the yield stress is small against
 # the random stresses (|p| ~ 1 GPa, random velocities ~ 50 m/s) so the box yields at once.
