@@ -196,7 +196,8 @@ def environment():
         pass
     info = pycsph.build_info()
     lines.append(f"pycsph {pycsph.__version__}: openmp={info.get('openmp')} "
-                 f"precision={info.get('precision')} flags: {info.get('flags')}")
+                 f"precision={info.get('precision')} dispatch={info.get('dispatch', 'none')} "
+                 f"flags: {info.get('flags')}")
     try:
         from importlib.metadata import version
         lines.append("pysph " + ", ".join(f"{p} {version(p)}" for p in
