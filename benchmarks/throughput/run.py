@@ -12,10 +12,10 @@ thread, wall time for two), after two warm-up steps; pairs are the neighbour-lis
 the kernel support. Parallel efficiency is wall(1 thread) / (2 wall(2 threads)), both wall
 times of the same run, printed after each two-thread line and stored in the table.
 
-The scaling run also measures what the machine itself loses when both cores work: two separate
-one-thread processes step the same scene at the same time, and "pair_slowdown" is their wall
-time over that of one process alone. Two threads sharing the cores the same way cannot beat
-1 / pair_slowdown ("efficiency_bound"), whatever the code does.
+The scaling run also measures how much the machine slows one core down when the other works:
+two separate one-thread processes step the same scene at the same time, and "pair_slowdown" is
+their wall time over that of one process alone (each has its own copy of the data, twice the
+working set of a two-thread run).
 """
 import argparse
 import csv
@@ -147,12 +147,10 @@ def main_scaling(args):
                 r["scheme"] = "elastic" if solid else "gas"
                 slow = pair_slowdown(dim, n_side, solid, args.steps, args.repeat, r["wall_1"])
                 r["pair_slowdown"] = round(slow, 3)
-                r["efficiency_bound"] = round(1.0 / slow, 3)
                 rows.append(r)
                 print(f"{dim}D {r['scheme']:8s} N={r['n']:8d}: 1 thread {r['us_1']:.3f}, 2 threads "
                       f"{r['us_2']:.3f} us/particle-step (wall), efficiency {r['efficiency']:.2f}; "
-                      f"two 1-thread processes at once: {slow:.2f}x slower each (bound "
-                      f"{1.0 / slow:.2f})", flush=True)
+                      f"two 1-thread processes at once: {slow:.2f}x slower each", flush=True)
     print("wrote", write_csv(rows, os.path.join(args.out, "thread_scaling.csv")))
 
 

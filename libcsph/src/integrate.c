@@ -46,8 +46,9 @@ static void euler_stage(csph_sim *sim, double dt, int symplectic) {
   if (sim->terms & CSPH_T_STRENGTH) {
     double *S = CSPH_R(sim, S);
     const double *dS = CSPH_R(sim, DS);
-    for (int c = 0; c < 6; ++c)
-      for (int64_t i = 0; i < n; ++i) S[c * st + i] += dt * dS[c * st + i]; /* METHOD 10.1 step 2 */
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))
+    for (int64_t i = 0; i < n; ++i)
+      for (int c = 0; c < 6; ++c) S[c * st + i] += dt * dS[c * st + i]; /* METHOD 10.1 step 2 */
   }
 }
 
@@ -62,10 +63,13 @@ static void copy_state(csph_sim *sim, int to_stage) {
   for (int f = 0; f < NSTAGE; ++f) {
     int src = stage_fields[f][to_stage ? 0 : 1], dst = stage_fields[f][to_stage ? 1 : 0];
     if (!sim->field[src]) continue; /* S exists only with strength */
-    int nc = csph_fields_ncomp(sim, src);
-    for (int k = 0; k < nc; ++k)
-      memcpy((double *)sim->field[dst] + k * sim->stride, (double *)sim->field[src] + k * sim->stride,
-             (size_t)sim->n * sizeof(double));
+    const int nc = csph_fields_ncomp(sim, src);
+    const int64_t n = sim->n, st = sim->stride;
+    const double *from = sim->field[src];
+    double *to = sim->field[dst];
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))
+    for (int64_t i = 0; i < n; ++i)
+      for (int k = 0; k < nc; ++k) to[k * st + i] = from[k * st + i];
   }
 }
 
@@ -90,8 +94,9 @@ static void rk2_average(csph_sim *sim, double dt) {
   if (sim->terms & CSPH_T_STRENGTH) {
     double *S = CSPH_R(sim, S);
     const double *S0 = CSPH_R(sim, S0), *dS = CSPH_R(sim, DS);
-    for (int c = 0; c < 6; ++c)
-      for (int64_t i = 0; i < n; ++i) S[c * st + i] = 0.5 * (S0[c * st + i] + S[c * st + i] + dt * dS[c * st + i]);
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))
+    for (int64_t i = 0; i < n; ++i)
+      for (int c = 0; c < 6; ++c) S[c * st + i] = 0.5 * (S0[c * st + i] + S[c * st + i] + dt * dS[c * st + i]);
   }
 }
 
@@ -101,18 +106,36 @@ static double choose_dt(csph_sim *sim, double t_end, double dt_max) {
   const double *h = CSPH_R(sim, H), *vsig = CSPH_R(sim, VSIG), *dv = CSPH_R(sim, DV);
   double cfl_min = INFINITY, acc_min = INFINITY;
   int64_t cfl_i = -1, acc_i = -1;
-  for (int64_t i = 0; i < n; ++i) {
-    double tc = h[i] / vsig[i];
-    if (tc < cfl_min) {
-      cfl_min = tc;
-      cfl_i = i;
+  /* per-thread minima, merged by (value, then lowest index): the same particle on any thread count */
+#pragma omp parallel num_threads(csph_team(sim->ctx, sim->n))
+  {
+    double cm = INFINITY, am = INFINITY;
+    int64_t ci = -1, ai = -1;
+#pragma omp for schedule(static) nowait
+    for (int64_t i = 0; i < n; ++i) {
+      double tc = h[i] / vsig[i];
+      if (tc < cm) {
+        cm = tc;
+        ci = i;
+      }
+      double a2 = 0.0;
+      for (int k = 0; k < sim->dim; ++k) a2 += dv[k * st + i] * dv[k * st + i];
+      double ta = a2 > 0.0 ? h[i] / sqrt(a2) : INFINITY; /* squared time scale h/|a| */
+      if (ta < am) {
+        am = ta;
+        ai = i;
+      }
     }
-    double a2 = 0.0;
-    for (int k = 0; k < sim->dim; ++k) a2 += dv[k * st + i] * dv[k * st + i];
-    double ta = a2 > 0.0 ? h[i] / sqrt(a2) : INFINITY; /* squared time scale h/|a| */
-    if (ta < acc_min) {
-      acc_min = ta;
-      acc_i = i;
+#pragma omp critical(csph_choose_dt)
+    {
+      if (ci >= 0 && (cm < cfl_min || (cm == cfl_min && ci < cfl_i))) {
+        cfl_min = cm;
+        cfl_i = ci;
+      }
+      if (ai >= 0 && (am < acc_min || (am == acc_min && ai < acc_i))) {
+        acc_min = am;
+        acc_i = ai;
+      }
     }
   }
   double dt = sim->cfg.cfl * cfl_min;

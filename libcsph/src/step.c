@@ -46,8 +46,9 @@ int csph_rhs(csph_sim *sim) {
     double *dv = CSPH_R(sim, DV), *dE = CSPH_R(sim, DE);
     const double *v = CSPH_R(sim, V);
     const int64_t n = sim->n, st = sim->stride;
-    for (int k = 0; k < sim->dim; ++k)
-      for (int64_t i = 0; i < n; ++i) {
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))
+    for (int64_t i = 0; i < n; ++i)
+      for (int k = 0; k < sim->dim; ++k) {
         dv[k * st + i] += g[k];
         dE[i] += g[k] * v[k * st + i]; /* METHOD 1.1: dE/dt gets g.U */
       }
