@@ -35,7 +35,9 @@ __all__ = [
 
 def build_info():
     """Build description of the compiled library: dict of version, openmp, mpi,
-    precision and flags (the compiler flags of the particle loops)."""
+    precision, flags (the compiler flags of the particle loops) and, in a build with
+    run-time dispatch, dispatch (the extra instruction set of the pair loops,
+    "x86-64-v3")."""
     text = _core.build_info()
     head, _, flags = text.partition(" flags=")
     info = dict(item.split("=", 1) for item in head.split())

@@ -99,6 +99,7 @@ def _cmd_info(args):
     print(f"pycsph {__version__} (libcsph {info['version']})")
     print(f"build: OpenMP {'yes' if info['openmp'] == '1' else 'no'}, "
           f"MPI {'yes' if info['mpi'] == '1' else 'no'}, precision {info['precision']}")
+    print(f"dispatch: {info.get('dispatch', 'none (one instruction set)')}")
     print(f"compiler flags: {info['flags']}")
     print("materials:")
     for name in materials.__all__:

@@ -58,7 +58,7 @@ def test_info(tmp_path):
     text = done.stdout
     assert re.search(r"pycsph \d+\.\d+\.\d+", text)
     assert re.search(r"OpenMP (yes|no), MPI (yes|no), precision \w+", text)
-    assert "compiler flags:" in text and "IdealGas" in text
+    assert "compiler flags:" in text and "dispatch:" in text and "IdealGas" in text
     for name in ("csph", "csph-rk2", "muscl", "tkc", "tkc-muscl", "sod_1d", "toro_1d",
                  "sod_cylindrical_2d"):
         assert re.search(rf"^  {name} ", text, re.M), name
