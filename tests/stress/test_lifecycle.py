@@ -44,7 +44,7 @@ def test_no_growth_over_many_simulations():
 @pytest.mark.parametrize("dim", [1, 2])
 def test_particle_on_lower_edge_of_periodic_box(dim):
     scene = cs.Scene(dim=dim)
-    n = 8
+    n = 16  # the box must be longer than twice the list reach (2 + skin) h_max
     axes = [np.arange(n) / n] * dim  # the first particle sits exactly at the origin
     x = np.stack([g.ravel() for g in np.meshgrid(*axes, indexing="ij")], axis=1)
     for k in range(dim):
@@ -59,7 +59,7 @@ def test_particle_on_lower_edge_of_shifted_periodic_box():
     """The same edge case in a box [0.5, 1.5): accepted (the bug above needs x = 0 exactly)."""
     scene = cs.Scene(dim=1)
     scene.set_boundary(0, "periodic", "periodic", bounds=(0.5, 1.5))
-    scene.add_particles(cs.IdealGas(), x=0.5 + np.arange(8) / 8, m=1.0 / 8, rho=1.0, p=1.0)
+    scene.add_particles(cs.IdealGas(), x=0.5 + np.arange(16) / 16, m=1.0 / 16, rho=1.0, p=1.0)
     sim = sl.start(scene)
     sim.run(0.1)
     sl.assert_finite(sim)
