@@ -119,6 +119,7 @@ static int has_real(const csph_sim *sim, int64_t cell) {
 /* Largest candidate count of any cell holding a real particle (sizes the buffers). */
 static int64_t max_candidates(const csph_sim *sim, const search_grid *s) {
   int64_t best = 0;
+#pragma omp parallel for schedule(dynamic, 64) num_threads(csph_team(sim->ctx, sim->n)) reduction(max : best)
   for (int64_t cell = 0; cell < s->g.ncell; ++cell) {
     if (!has_real(sim, cell)) continue;
     int c[3];
@@ -175,6 +176,7 @@ static int make_search_grid(csph_sim *sim, search_grid *s) {
   }
   CSPH_CALL(csph_grow(sim->ctx, (void **)&sim->cell_hmax, &sim->cell_hmax_cap, s->g.ncell, sizeof(double), "cell h"));
   double *hc = sim->cell_hmax;
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, s->g.ncell))
   for (int64_t cell = 0; cell < s->g.ncell; ++cell) {
     hc[cell] = 0.0;
     for (int64_t j = sim->cell_start[cell]; j < sim->cell_start[cell + 1]; ++j) {
