@@ -71,6 +71,23 @@ int csph_material_sound_speed(const csph_material *mat, double rho, double e, do
   return CSPH_OK;
 }
 
+/* One compiled copy (never inlined), used by the EOS pass here and by the per-step state pass
+ * (integrate.c), so that a restart recomputes the outputs bit for bit: the library is built with
+ * reassociation allowed, under which two inlined copies may round differently. */
+CSPH_NOINLINE int csph_eos_store(const csph_material *m, double rho, double e, int64_t i, double *p, double *cs,
+                                 double *cl, double *ct) {
+  double pi = csph_eos_p(m, rho, e);
+  double ci = csph_eos_cs(m, rho, pi);
+  p[i] = pi;
+  cs[i] = ci;
+  if (cl) {
+    double g_rho = m->shear_modulus / rho;
+    cl[i] = sqrt(ci * ci + 4.0 / 3.0 * g_rho);
+    ct[i] = sqrt(g_rho);
+  }
+  return isfinite(pi) && isfinite(ci) && isfinite(e);
+}
+
 int64_t csph_eos_update(csph_sim *sim) {
   const int64_t n = sim->n;
   const double *rho = CSPH_R(sim, RHO), *e = CSPH_R(sim, E_INT);
@@ -79,18 +96,7 @@ int64_t csph_eos_update(csph_sim *sim) {
   const csph_material *mats = sim->mats;
   int64_t bad = n;
 #pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n)) reduction(min : bad)
-  for (int64_t i = 0; i < n; ++i) {
-    const csph_material *m = &mats[mat[i]];
-    double pi = csph_eos_p(m, rho[i], e[i]);
-    p[i] = pi;
-    cs[i] = csph_eos_cs(m, rho[i], pi);
-    if (cl) {
-      /* C^l = sqrt(c_b^2 + 4G/(3 rho)), C^t = sqrt(G/rho) (METHOD 1.6) */
-      double g_rho = m->shear_modulus / rho[i];
-      cl[i] = sqrt(cs[i] * cs[i] + 4.0 / 3.0 * g_rho);
-      ct[i] = sqrt(g_rho);
-    }
-    if (!isfinite(pi) || !isfinite(cs[i]) || !isfinite(e[i])) bad = i < bad ? i : bad; /* the floor hides NaN */
-  }
+  for (int64_t i = 0; i < n; ++i)
+    if (!csph_eos_store(&mats[mat[i]], rho[i], e[i], i, p, cs, cl, ct)) bad = i < bad ? i : bad;
   return bad < n ? bad : -1;
 }

@@ -130,16 +130,19 @@ int csph_fields_permute(csph_sim *sim, const int64_t *perm) {
     for (int k = 0; k < nc; ++k) {
       char *row = (char *)sim->field[f] + (size_t)k * sim->stride * es;
       char *tmp = (char *)sim->scratch;
+      const int team = csph_team(sim->ctx, n);
       if (es == sizeof(uint64_t)) {
         const uint64_t *src = (const uint64_t *)row;
         uint64_t *dst = (uint64_t *)tmp;
+#pragma omp parallel for schedule(static) num_threads(team)
         for (int64_t i = 0; i < n; ++i) dst[i] = src[perm[i]];
       } else if (es == sizeof(int32_t)) {
         const int32_t *src = (const int32_t *)row;
         int32_t *dst = (int32_t *)tmp;
+#pragma omp parallel for schedule(static) num_threads(team)
         for (int64_t i = 0; i < n; ++i) dst[i] = src[perm[i]];
       }
-      memcpy(row, tmp, (size_t)n * es);
+      csph_copy_parallel(sim->ctx, row, tmp, (size_t)n * es);
     }
   }
   sim->generation++;

@@ -6,16 +6,18 @@
 #include "impl.h"
 
 /* A grid of cubic cells of edge >= cell over the points [0, count) of the rows x. */
-void csph_grid_make(csph_grid *g, const double *x, int64_t st, int dim, int64_t count, double cell) {
+void csph_grid_make(const csph_ctx *ctx, csph_grid *g, const double *x, int64_t st, int dim, int64_t count, double cell) {
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   for (int k = 0; k < dim; ++k) {
-    lo[k] = INFINITY;
-    hi[k] = -INFINITY;
+    double l = INFINITY, h = -INFINITY;
+    const double *xk = x + k * st;
+#pragma omp parallel for schedule(static) num_threads(csph_team(ctx, count)) reduction(min : l) reduction(max : h)
     for (int64_t i = 0; i < count; ++i) {
-      double v = x[k * st + i];
-      lo[k] = v < lo[k] ? v : lo[k];
-      hi[k] = v > hi[k] ? v : hi[k];
+      l = xk[i] < l ? xk[i] : l;
+      h = xk[i] > h ? xk[i] : h;
     }
+    lo[k] = l;
+    hi[k] = h;
   }
   /* keep the number of cells below about 2 per point, whatever the extent */
   for (;;) {
@@ -46,12 +48,13 @@ int csph_grid_bin(csph_sim *sim, const csph_grid *g, const double *x, int64_t co
   CSPH_CALL(csph_grow(sim->ctx, (void **)&sim->cell_of, &sim->cell_of_cap, count, sizeof(int64_t), "cell index"));
   int64_t *start = sim->cell_start, *cof = sim->cell_of;
   memset(start, 0, (size_t)(g->ncell + 1) * sizeof(int64_t));
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, count))
   for (int64_t i = 0; i < count; ++i) {
     int c[3];
     csph_grid_coords(g, x, sim->stride, sim->dim, i, c);
     cof[i] = csph_grid_index(g, c);
-    start[cof[i] + 1]++;
   }
+  for (int64_t i = 0; i < count; ++i) start[cof[i] + 1]++;
   for (int64_t c = 0; c < g->ncell; ++c) start[c + 1] += start[c];
   for (int64_t i = 0; i < count; ++i) sim->cell_item[start[cof[i]]++] = (int32_t)i;
   for (int64_t c = g->ncell; c > 0; --c) start[c] = start[c - 1];

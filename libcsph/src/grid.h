@@ -6,14 +6,16 @@
 #include <stdint.h>
 
 struct csph_sim;
+struct csph_ctx;
 
 typedef struct csph_grid {
   double lo[3], cell;
   int64_t nc[3], ncell;
 } csph_grid;
 
-/* Cells of edge >= cell over the points [0, count) of the component rows x (stride st). */
-void csph_grid_make(csph_grid *g, const double *x, int64_t st, int dim, int64_t count, double cell);
+/* Cells of edge >= cell over the points [0, count) of the component rows x (stride st); ctx sets
+ * the threads. */
+void csph_grid_make(const struct csph_ctx *ctx, csph_grid *g, const double *x, int64_t st, int dim, int64_t count, double cell);
 /* Cell coordinates of point i (clamped into the grid). */
 void csph_grid_coords(const csph_grid *g, const double *x, int64_t st, int dim, int64_t i, int c[3]);
 /* Counting sort of the points into cells: sim->cell_start (ncell + 1) and sim->cell_item; members of

@@ -151,10 +151,22 @@ static inline double csph_smoothing_length(double k_h, double volume, int dim) {
 
 /* ---- memory (memory.c) */
 int csph_grow(csph_ctx *ctx, void **p, int64_t *cap, int64_t need, size_t elem, const char *what);
+void csph_copy_parallel(const csph_ctx *ctx, void *dst, const void *src, size_t bytes);
 
 /* ---- equation of state (eos.c) */
 int csph_material_check(csph_ctx *ctx, const csph_material *mat, int id);
-/* p and cs of particles [0, n) from rho and e; returns the first particle below the EOS range or -1 */
+#if defined(__GNUC__)
+#define CSPH_NOINLINE __attribute__((noinline))
+#else
+#define CSPH_NOINLINE
+#endif
+/* The EOS outputs of particle i from its rho and e: p, c_s and, where the arrays exist (strength),
+ * C^l = sqrt(c_b^2 + 4G/(3 rho)) and C^t = sqrt(G/rho) (METHOD 1.6); 0 when p, c_s or e is not
+ * finite (the floors would hide a NaN). */
+int csph_eos_store(const csph_material *m, double rho, double e, int64_t i, double *p, double *cs, double *cl,
+                   double *ct);
+/* The EOS outputs (p, c_s, C^l, C^t) of particles [0, n) from rho and e, at init and resume (every
+ * step derives them with the state); returns the first particle where they are not finite, or -1 */
 int64_t csph_eos_update(csph_sim *sim);
 
 /* ---- ghosts and halos (comm.h / ghosts.c) */

@@ -3,24 +3,43 @@
 #include <math.h>
 #include <string.h>
 
+#include "eos.h"
 #include "impl.h"
 
-/* rho = rho0 exp(-eps) (METHOD 1.1), e = E - v^2/2, h = k_h (m/rho)^(1/d) (METHOD 2.3). */
-static void derive_state(csph_sim *sim) {
+/* The state derived from the evolved one: rho = rho0 exp(-eps) (METHOD 1.1), e = E - v^2/2,
+ * h = k_h (m/rho)^(1/d) (METHOD 2.3) and the EOS outputs (METHOD 11), in one pass that also checks
+ * them: returns the first particle whose state is not finite (what names the quantity), or -1. */
+static int64_t derive_state(csph_sim *sim, const char **what) {
   const int64_t n = sim->n, st = sim->stride;
   const int dim = sim->dim, evolve_h = sim->cfg.h_mode == CSPH_H_EVOLVE;
   const double k_h = sim->cfg.k_h;
-  const double *v = CSPH_R(sim, V), *m = CSPH_R(sim, M), *rho0 = CSPH_R(sim, RHO0), *eps = CSPH_R(sim, EPS);
-  const double *E = CSPH_R(sim, E_TOT);
+  const double *x = CSPH_R(sim, X), *v = CSPH_R(sim, V), *m = CSPH_R(sim, M), *rho0 = CSPH_R(sim, RHO0);
+  const double *eps = CSPH_R(sim, EPS), *E = CSPH_R(sim, E_TOT);
   double *rho = CSPH_R(sim, RHO), *e = CSPH_R(sim, E_INT), *h = CSPH_R(sim, H);
-#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))
+  double *p = CSPH_R(sim, P), *cs = CSPH_R(sim, CS), *cl = CSPH_R(sim, CL), *ct = CSPH_R(sim, CT);
+  const int32_t *mat = CSPH_I32(sim, MAT);
+  int64_t bad = n;
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n)) reduction(min : bad)
   for (int64_t i = 0; i < n; ++i) {
     rho[i] = rho0[i] * exp(-eps[i]);
-    double v2 = 0.0;
-    for (int k = 0; k < dim; ++k) v2 += v[k * st + i] * v[k * st + i];
+    double v2 = 0.0, s = E[i];
+    for (int k = 0; k < dim; ++k) {
+      v2 += v[k * st + i] * v[k * st + i];
+      s += x[k * st + i] + v[k * st + i];
+    }
     e[i] = E[i] - 0.5 * v2;
     if (evolve_h) h[i] = csph_smoothing_length(k_h, m[i] / rho[i], dim);
+    int ok = csph_eos_store(&sim->mats[mat[i]], rho[i], e[i], i, p, cs, cl, ct);
+    if (!ok || !isfinite(s) || !(rho[i] > 0.0) || !isfinite(rho[i])) bad = i < bad ? i : bad;
   }
+  if (bad == n) return -1;
+  int ok_x = 1;
+  for (int k = 0; k < dim; ++k) ok_x &= isfinite(x[k * st + bad]) && isfinite(v[k * st + bad]);
+  *what = !isfinite(E[bad]) ? "energy E"
+          : !(rho[bad] > 0.0) || !isfinite(rho[bad]) ? "density"
+          : !ok_x ? "position or velocity"
+                  : "pressure or sound speed";
+  return bad;
 }
 
 /* q <- q + dt * rate for the evolved state (one forward-Euler stage). */
@@ -170,22 +189,6 @@ static double choose_dt(csph_sim *sim, double t_end, double dt_max) {
   return dt;
 }
 
-/* First real particle whose evolved state is not finite, or -1. */
-static int64_t first_bad_state(const csph_sim *sim, const char **what) {
-  const int64_t n = sim->n, st = sim->stride;
-  const double *x = CSPH_R(sim, X), *v = CSPH_R(sim, V), *E = CSPH_R(sim, E_TOT), *rho = CSPH_R(sim, RHO);
-  int64_t bad = n;
-#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n)) reduction(min : bad)
-  for (int64_t i = 0; i < n; ++i) {
-    double s = E[i];
-    for (int k = 0; k < sim->dim; ++k) s += x[k * st + i] + v[k * st + i];
-    if (!isfinite(s) || !(rho[i] > 0.0) || !isfinite(rho[i])) bad = i < bad ? i : bad;
-  }
-  if (bad == n) return -1;
-  *what = !isfinite(E[bad]) ? "energy E" : (!(rho[bad] > 0.0) || !isfinite(rho[bad]) ? "density" : "position or velocity");
-  return bad;
-}
-
 static int one_step(csph_sim *sim, double t_end, double dt_max) {
   CSPH_CALL(csph_neighbors_refresh(sim, 1, sim->dt_prev * sim->cfg.dt_growth));
   CSPH_CALL(csph_rhs(sim));
@@ -201,33 +204,28 @@ static int one_step(csph_sim *sim, double t_end, double dt_max) {
   }
   const char *what = "";
   const int strength = (sim->terms & CSPH_T_STRENGTH) != 0;
-  if (sim->cfg.integrator == CSPH_INT_EULER) {
-    euler_stage(sim, dt, 1);
-    if (strength) csph_strength_return(sim, 1);
-    csph_halo_reflect(sim);
-    derive_state(sim);
-  } else {
+  if (sim->cfg.integrator == CSPH_INT_RK2) {
     copy_state(sim, 1);
     euler_stage(sim, dt, 0);
     if (strength) csph_strength_return(sim, 0);
     csph_halo_reflect(sim);
-    derive_state(sim);
-    int64_t bad = first_bad_state(sim, &what);
+    int64_t bad = derive_state(sim, &what);
     int rc = bad >= 0 ? csph_guard_error(sim, bad, what, "RK2 predictor") : CSPH_OK;
     if (rc == CSPH_OK) rc = csph_neighbors_refresh(sim, 0, 0.0);
     if (rc == CSPH_OK) rc = csph_rhs(sim);
     if (rc != CSPH_OK) {
       copy_state(sim, 0); /* back to the last good step */
-      derive_state(sim);
+      derive_state(sim, &what);
       sim->dt_prev = saved_dt_prev;
       return rc;
     }
     rk2_average(sim, dt);
-    if (strength) csph_strength_return(sim, 1);
-    csph_halo_reflect(sim);
-    derive_state(sim);
+  } else {
+    euler_stage(sim, dt, 1);
   }
-  int64_t bad = first_bad_state(sim, &what);
+  if (strength) csph_strength_return(sim, 1);
+  csph_halo_reflect(sim);
+  int64_t bad = derive_state(sim, &what);
   if (bad >= 0) return csph_guard_error(sim, bad, what, "state update");
   sim->t = sim->dt_limit == CSPH_DT_END && dt == t_end - sim->t ? t_end : sim->t + dt;
   sim->dt_last = dt;
@@ -243,9 +241,12 @@ int csph_sim_advance(csph_sim *sim, double t_end, int64_t max_steps, double dt_m
   if (!(dt_max >= 0.0)) return csph_error(sim->ctx, CSPH_ERR_ARG, "dt_max = %g must be >= 0", dt_max);
   for (int64_t taken = 0; sim->t < t_end && (max_steps <= 0 || taken < max_steps); ++taken)
     CSPH_CALL(one_step(sim, t_end, dt_max));
-  if (csph_eos_update(sim) >= 0) return csph_error(sim->ctx, CSPH_ERR_PHYSICS, "non-finite pressure after the step");
   return CSPH_OK;
 }
+
+/* The sums of csph_sim_stats are taken over this many fixed blocks of particles and the block
+ * sums added in block order: the same bits on any thread count. */
+enum { STATS_BLOCKS = 256, STATS_SUMS = 7 };
 
 int csph_sim_stats(csph_sim *sim, csph_stats *s) {
   CSPH_CHECK_HANDLE(sim);
@@ -260,18 +261,34 @@ int csph_sim_stats(csph_sim *sim, csph_stats *s) {
   s->pairs = sim->nb_start && sim->initialized ? sim->nb_start[sim->n] : 0;
   s->ghosts = sim->ng;
   if (!sim->initialized) return CSPH_OK;
-  const int64_t n = sim->n, st = sim->stride;
+  const int64_t n = sim->n, st = sim->stride, per_block = (n + STATS_BLOCKS - 1) / STATS_BLOCKS;
+  const int dim = sim->dim;
   const double *x = CSPH_R(sim, X), *v = CSPH_R(sim, V), *m = CSPH_R(sim, M), *E = CSPH_R(sim, E_TOT);
-  for (int64_t i = 0; i < n; ++i) {
-    double v2 = 0.0;
-    s->mass += m[i];
-    for (int k = 0; k < sim->dim; ++k) {
-      s->momentum[k] += m[i] * v[k * st + i];
-      v2 += v[k * st + i] * v[k * st + i];
-      s->potential -= m[i] * sim->cfg.gravity[k] * x[k * st + i];
+  const double *g = sim->cfg.gravity;
+  double part[STATS_BLOCKS][STATS_SUMS]; /* mass, energy, kinetic, potential, momentum */
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, n))
+  for (int b = 0; b < STATS_BLOCKS; ++b) {
+    double sum[STATS_SUMS] = {0, 0, 0, 0, 0, 0, 0};
+    const int64_t end = (b + 1) * per_block < n ? (b + 1) * per_block : n;
+    for (int64_t i = b * per_block; i < end; ++i) {
+      double v2 = 0.0;
+      sum[0] += m[i];
+      sum[1] += m[i] * E[i];
+      for (int k = 0; k < dim; ++k) {
+        sum[4 + k] += m[i] * v[k * st + i];
+        v2 += v[k * st + i] * v[k * st + i];
+        sum[3] -= m[i] * g[k] * x[k * st + i];
+      }
+      sum[2] += 0.5 * m[i] * v2;
     }
-    s->energy += m[i] * E[i];
-    s->kinetic += 0.5 * m[i] * v2;
+    memcpy(part[b], sum, sizeof(sum));
+  }
+  for (int b = 0; b < STATS_BLOCKS; ++b) {
+    s->mass += part[b][0];
+    s->energy += part[b][1];
+    s->kinetic += part[b][2];
+    s->potential += part[b][3];
+    for (int k = 0; k < 3; ++k) s->momentum[k] += part[b][4 + k];
   }
   return CSPH_OK;
 }

@@ -165,7 +165,7 @@ static int make_search_grid(csph_sim *sim, search_grid *s) {
   double hmax = 0.0;
   for (int64_t i = 0; i < all; ++i) hmax = hr[i] > hmax ? hr[i] : hmax;
   const double reach = (CSPH_KAPPA + sim->cfg.skin) * hmax;
-  csph_grid_make(&s->g, CSPH_R(sim, X_REF), sim->stride, sim->dim, all, reach / CELLS_PER_REACH[sim->dim]);
+  csph_grid_make(sim->ctx, &s->g, CSPH_R(sim, X_REF), sim->stride, sim->dim, all, reach / CELLS_PER_REACH[sim->dim]);
   CSPH_CALL(csph_grid_bin(sim, &s->g, CSPH_R(sim, X_REF), all));
   s->reach = (int)ceil(reach / s->g.cell);
   s->reach = s->reach < 1 ? 1 : s->reach;

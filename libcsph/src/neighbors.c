@@ -1,6 +1,5 @@
 /* neighbors.c - cell lists, spatial reordering and Verlet lists with a skin (METHOD 13). */
 #include <math.h>
-#include <string.h>
 
 #include "grid.h"
 #include "impl.h"
@@ -8,7 +7,7 @@
 /* Reorder the real particles along the cells (PERFORMANCE.md: unsorted particles are ~10x slower). */
 static int sort_particles(csph_sim *sim, double cell) {
   csph_grid g;
-  csph_grid_make(&g, CSPH_R(sim, X), sim->stride, sim->dim, sim->n, cell);
+  csph_grid_make(sim->ctx, &g, CSPH_R(sim, X), sim->stride, sim->dim, sim->n, cell);
   CSPH_CALL(csph_grid_bin(sim, &g, CSPH_R(sim, X), sim->n));
   int64_t *perm = sim->cell_of; /* reuse: perm[i] = old index of new particle i */
   for (int64_t i = 0; i < sim->n; ++i) perm[i] = sim->cell_item[i];
@@ -19,6 +18,7 @@ int csph_neighbors_build(csph_sim *sim, int sort) {
   const int64_t n = sim->n, st = sim->stride;
   double hmax = 0.0;
   const double *h = CSPH_R(sim, H);
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, n)) reduction(max : hmax)
   for (int64_t i = 0; i < n; ++i) hmax = h[i] > hmax ? h[i] : hmax;
   const double cell = (CSPH_KAPPA + sim->cfg.skin) * hmax;
   if (sort) {
@@ -28,8 +28,8 @@ int csph_neighbors_build(csph_sim *sim, int sort) {
   {
     const double *x = CSPH_R(sim, X);
     double *xr = CSPH_R(sim, X_REF), *hr = CSPH_R(sim, H_REF);
-    for (int k = 0; k < sim->dim; ++k) memcpy(xr + k * st, x + k * st, (size_t)n * sizeof(double));
-    memcpy(hr, CSPH_R(sim, H), (size_t)n * sizeof(double));
+    for (int k = 0; k < sim->dim; ++k) csph_copy_parallel(sim->ctx, xr + k * st, x + k * st, (size_t)n * sizeof(double));
+    csph_copy_parallel(sim->ctx, hr, CSPH_R(sim, H), (size_t)n * sizeof(double));
   }
   return csph_neighbors_rebuild_lists(sim);
 }

@@ -31,9 +31,7 @@ int csph_guard_error(csph_sim *sim, int64_t i, const char *what, const char *whe
 }
 
 int csph_rhs(csph_sim *sim) {
-  int64_t bad = csph_eos_update(sim);
-  if (bad >= 0) return csph_guard_error(sim, bad, "pressure or sound speed", "equation of state");
-  csph_halo_update(sim, CSPH_HALO_STATE);
+  csph_halo_update(sim, CSPH_HALO_STATE); /* the EOS outputs are derived with the state (integrate.c) */
   if (sim->terms & CSPH_T_ARTSTRESS) csph_artificial_stress(sim);
   if (sim->terms & (CSPH_T_TKC | CSPH_T_MUSCL)) {
     csph_gradient_pass(sim);
@@ -54,7 +52,7 @@ int csph_rhs(csph_sim *sim) {
       }
   }
   const char *what = "";
-  bad = first_bad_rate(sim, &what);
+  int64_t bad = first_bad_rate(sim, &what);
   if (bad >= 0) return csph_guard_error(sim, bad, what, "pair loop");
   return CSPH_OK;
 }
