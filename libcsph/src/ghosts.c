@@ -33,6 +33,7 @@ int csph_halo_build(csph_sim *sim) {
   const double *xr = CSPH_R(sim, X_REF), *hr = CSPH_R(sim, H_REF);
   const int64_t st = sim->stride;
   double hmax = 0.0;
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, n)) reduction(max : hmax)
   for (int64_t i = 0; i < n; ++i) hmax = hr[i] > hmax ? hr[i] : hmax;
   sim->ng = 0;
   for (int k = 0; k < sim->dim; ++k) {
@@ -40,6 +41,7 @@ int csph_halo_build(csph_sim *sim) {
     if (lo == CSPH_BC_FREE && hi == CSPH_BC_FREE) continue;
     /* particles may have left a periodic box since the last wrap: widen the opposite range */
     double out_lo = 0.0, out_hi = 0.0;
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, n)) reduction(max : out_lo, out_hi)
     for (int64_t i = 0; i < n; ++i) {
       out_lo = fmax(out_lo, cfg->box_lo[k] - xr[k * st + i]);
       out_hi = fmax(out_hi, xr[k * st + i] - cfg->box_hi[k]);
@@ -132,6 +134,7 @@ void csph_halo_wrap(csph_sim *sim) {
     if (cfg->bc_lo[k] != CSPH_BC_PERIODIC) continue;
     double lo = cfg->box_lo[k], hi = cfg->box_hi[k], len = hi - lo;
     double *xk = x + k * sim->stride;
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))
     for (int64_t i = 0; i < sim->n; ++i) {
       if (xk[i] < lo) xk[i] += len;
       else if (xk[i] >= hi) xk[i] -= len;
@@ -147,6 +150,7 @@ void csph_halo_reflect(csph_sim *sim) {
     double lo = cfg->box_lo[k], hi = cfg->box_hi[k], g = cfg->gravity[k];
     int wlo = cfg->bc_lo[k] == CSPH_BC_WALL, whi = cfg->bc_hi[k] == CSPH_BC_WALL;
     if (!wlo && !whi) continue;
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))
     for (int64_t i = 0; i < sim->n; ++i) {
       double xold = xk[i];
       if (wlo && xk[i] < lo) xk[i] = 2.0 * lo - xk[i];

@@ -12,8 +12,8 @@ from pycsph import cases
 SIDE = 72  # 5184 particles: above the 4096 items below which a loop runs on one thread
 
 
-def shear_box(scheme, strength, threads):
-    """A 2D periodic box, jittered, with a shear flow and a pressure bump, fast enough that the
+def shear_box(scheme, strength, threads, walls=False):
+    """A 2D box (periodic, or with walls in y), jittered, with a shear flow and a pressure bump, fast enough that the
     neighbour lists are rebuilt (and the particles re-sorted) during the run."""
     rng = np.random.default_rng(2024)
     cells = np.stack(np.meshgrid(np.arange(SIDE), np.arange(SIDE), indexing="ij"), axis=-1).reshape(-1, 2)
@@ -28,14 +28,16 @@ def shear_box(scheme, strength, threads):
         state = dict(rho=np.ones(len(x)), p=1.0 + 2.0 * np.exp(-50 * r2))
     scene = cs.Scene(dim=2, scheme=cases.scheme(scheme))
     scene.add_particles(mat, x=x, m=np.full(len(x), SIDE ** -2.0), v=v, **state)
-    for axis in range(2):
-        scene.set_boundary(axis, "periodic", "periodic", bounds=(0.0, 1.0))
+    scene.set_boundary(0, "periodic", "periodic", bounds=(0.0, 1.0))
+    kind = "wall" if walls else "periodic"
+    scene.set_boundary(1, kind, kind, bounds=(0.0, 1.0))
     return cs.Simulation(scene, threads=threads, progress=False)
 
 
-@pytest.mark.parametrize("scheme,strength", [("csph", False), ("tkc-muscl", False), ("tkc-muscl", True)])
-def test_one_and_two_threads_agree_bitwise(scheme, strength):
-    runs = [shear_box(scheme, strength, t) for t in (1, 2)]
+@pytest.mark.parametrize("scheme,strength,walls", [("csph", False, False), ("tkc-muscl", False, False),
+                                                   ("tkc-muscl", True, False), ("tkc-muscl", False, True)])
+def test_one_and_two_threads_agree_bitwise(scheme, strength, walls):
+    runs = [shear_box(scheme, strength, t, walls) for t in (1, 2)]
     ends = [sim.run(1e30, max_steps=40) for sim in runs]
     assert ends[0]["rebuilds"] >= 2  # the run re-sorted the particles at least once
     assert ends[0] == ends[1]
