@@ -158,6 +158,11 @@ class RunReport:
     def _elapsed(self):
         return time.perf_counter() - self._text.wall_start
 
+    def due(self):
+        """Whether :meth:`update` would show or write anything now (the caller may skip
+        gathering the diagnostics otherwise)."""
+        return self.line is not None or time.perf_counter() - self._last_log >= self.log_interval
+
     def update(self, stats, drift):
         """After a chunk of steps: refresh the live line; a log line when the interval is up."""
         if self.line:

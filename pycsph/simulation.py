@@ -413,8 +413,9 @@ class Simulation:
             chunk = max(1, min(4 * chunk, int(_CHUNK_SECONDS / per_step) if per_step > 0 else 4 * chunk))
             for s in series:
                 s.after_advance(self)
-            stats = self.stats()
-            report.update(stats, self.drift(stats))
+            if report.due():  # a pass over the particles: only when shown or logged
+                stats = self.stats()
+                report.update(stats, self.drift(stats))
 
     def _finish(self, series, reason, error, report, log):
         """End of a run: final outputs, report and log. A failed write propagates after a

@@ -59,6 +59,15 @@ def test_quiet_writes_nothing_to_the_terminal_verbose_tells_each_file(tmp_path, 
         cs.Simulation(sod(), progress="loud")
 
 
+def test_a_quiet_report_within_its_interval_needs_no_diagnostics():
+    report = RunReport("quiet", io.StringIO(), None, n=10, t_start=0.0, t_end=1.0, step_start=0,
+                       log_interval=3600.0)
+    assert not report.due()  # the run loop then skips its pass over the particles
+    live = RunReport(True, io.StringIO(), None, n=10, t_start=0.0, t_end=1.0, step_start=0,
+                     log_interval=3600.0)
+    assert live.due()
+
+
 def test_report_writes_periodic_progress_lines_to_the_log():
     lines = []
 
@@ -71,6 +80,7 @@ def test_report_writes_periodic_progress_lines_to_the_log():
     stats = dict(step=3, t=0.5, dt=0.1, dt_limit="cfl", mass=1.0, energy=2.0, momentum=(0.0,),
                  rebuilds=1)
     drift = dict(momentum=0.0, energy=0.0)
+    assert report.due()
     report.update(stats, drift)
     report.event("snapshot written")
     report.close(stats, drift, error=RuntimeError("boom"))
