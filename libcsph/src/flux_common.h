@@ -24,12 +24,21 @@
  * so a mask passed into the region would leave run-time branches) and are compiled once per
  * instruction set (CSPH_CLONES). */
 #define CSPH_BLOCK 128
+/* OpenMP schedule of the blocks: static (each thread one contiguous half of the particles); a
+ * build with -DCSPH_PAIR_SCHEDULE=dynamic balances scenes with dense regions but gathers more
+ * neighbour data on each core (benchmarks/schedule/run.sh, docs/performance.md "Threads").
+ * Results do not depend on it: each particle's sums have a fixed order. */
+#ifndef CSPH_PAIR_SCHEDULE
+#define CSPH_PAIR_SCHEDULE static
+#endif
+#define CSPH_PRAGMA_(text) _Pragma(#text)
+#define CSPH_PRAGMA(text) CSPH_PRAGMA_(text)
 #define CSPH_BLOCK_LOOP(range, arg)                                                      \
   {                                                                                      \
     csph_flux_view fv;                                                                   \
     csph_flux_view_init(sim, &fv);                                                       \
     const int64_t n_ = sim->n, blocks_ = (n_ + CSPH_BLOCK - 1) / CSPH_BLOCK;             \
-    _Pragma("omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))") \
+    CSPH_PRAGMA(omp parallel for schedule(CSPH_PAIR_SCHEDULE) num_threads(csph_team(sim->ctx, sim->n))) \
     for (int64_t c = 0; c < blocks_; ++c)                                                \
       range(&fv, c * CSPH_BLOCK, (c + 1) * CSPH_BLOCK < n_ ? (c + 1) * CSPH_BLOCK : n_, arg); \
   }
