@@ -32,12 +32,7 @@ static csph_sim *clustered_box(csph_ctx *ctx, int side) {
     cfg.box_lo[k] = 0.0;
     cfg.box_hi[k] = 1.0;
   }
-  csph_sim *sim;
-  OK(ctx, csph_sim_create(ctx, &cfg, &sim));
-  csph_material gas;
-  csph_material_default(&gas);
-  int id;
-  OK(ctx, csph_sim_add_material(sim, &gas, &id));
+  csph_sim *sim = test_sim_of(ctx, &cfg, NULL);
   const int dense_layers = side / 4;
   const int64_t n = (int64_t)dense_layers * 4 * side * side + (int64_t)(side - dense_layers) * side * side;
   OK(ctx, csph_sim_resize(sim, n));

@@ -31,6 +31,17 @@ TEST_MAYBE_UNUSED static void *test_field(csph_ctx *ctx, csph_sim *sim, const ch
   return p;
 }
 
+/* A simulation of cfg with one material (NULL: ideal gas, gamma 1.4) and no particles yet. */
+TEST_MAYBE_UNUSED static csph_sim *test_sim_of(csph_ctx *ctx, const csph_config *cfg, const csph_material *material) {
+  csph_sim *sim;
+  OK(ctx, csph_sim_create(ctx, cfg, &sim));
+  csph_material gas;
+  csph_material_default(&gas);
+  int id;
+  OK(ctx, csph_sim_add_material(sim, material ? material : &gas, &id));
+  return sim;
+}
+
 /*
  * A periodic box of side 1 with n^dim particles on a jittered lattice and a random state
  * (rho in [0.8, 1.2], p in [0.5, 1.5], |v_k| < 0.3): the "random-state periodic box" of the
@@ -45,12 +56,7 @@ TEST_MAYBE_UNUSED static csph_sim *test_random_box_of(csph_ctx *ctx, csph_config
     cfg->box_lo[k] = 0.0;
     cfg->box_hi[k] = 1.0;
   }
-  csph_sim *sim;
-  OK(ctx, csph_sim_create(ctx, cfg, &sim));
-  csph_material gas;
-  csph_material_default(&gas);
-  int id;
-  OK(ctx, csph_sim_add_material(sim, material ? material : &gas, &id));
+  csph_sim *sim = test_sim_of(ctx, cfg, material);
   int64_t total = 1;
   for (int k = 0; k < dim; ++k) total *= n;
   OK(ctx, csph_sim_resize(sim, total));
