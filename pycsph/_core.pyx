@@ -25,7 +25,8 @@ cnp.import_array()
 KERNELS = {"cubic": c.CSPH_KERNEL_CUBIC, "wendland": c.CSPH_KERNEL_WENDLAND_C2}
 INTEGRATORS = {"euler": c.CSPH_INT_EULER, "rk2": c.CSPH_INT_RK2}
 RECONSTRUCTIONS = {"none": c.CSPH_RECON_NONE, "muscl": c.CSPH_RECON_MUSCL}
-LIMITERS = {"minmod": c.CSPH_LIM_MINMOD, "vanleer": c.CSPH_LIM_VANLEER}
+LIMITERS = {"minmod": c.CSPH_LIM_MINMOD, "vanleer": c.CSPH_LIM_VANLEER,
+            "vanleer-shock": c.CSPH_LIM_VANLEER_SHOCK}
 CORRECTIONS = {"none": c.CSPH_CORR_NONE, "tkc": c.CSPH_CORR_TKC}
 H_MODES = {"evolve": c.CSPH_H_EVOLVE, "constant": c.CSPH_H_CONSTANT}
 INTERFACES = {"open": c.CSPH_INTERFACE_OPEN, "bonded": c.CSPH_INTERFACE_BONDED}
@@ -46,7 +47,7 @@ _TYPENUMS = {c.CSPH_TYPE_REAL: cnp.NPY_FLOAT64, c.CSPH_TYPE_INT32: cnp.NPY_INT32
 _ENUM_SETTINGS = {"kernel": KERNELS, "integrator": INTEGRATORS, "reconstruction": RECONSTRUCTIONS,
                   "limiter": LIMITERS, "correction": CORRECTIONS, "h_mode": H_MODES,
                   "interfaces": INTERFACES}
-_REAL_SETTINGS = ("k_h", "cfl", "dt_growth", "dt_min", "skin", "artificial_stress")
+_REAL_SETTINGS = ("k_h", "cfl", "dt_growth", "dt_min", "skin", "artificial_stress", "conduction")
 
 _ERRORS = {
     c.CSPH_ERR_ARG: ValueError,
@@ -253,6 +254,8 @@ cdef int _set_config(c.csph_config *cfg, str key, object value) except -1:
         cfg.skin = value
     elif key == "artificial_stress":
         cfg.artificial_stress = value
+    elif key == "conduction":
+        cfg.conduction = value
     else:
         raise ValueError(f"unknown setting {key!r}")
     return 0
@@ -271,7 +274,7 @@ cdef class Simulation:
         Overrides of the library defaults: ``kernel``, ``integrator``,
         ``reconstruction``, ``limiter``, ``correction``, ``h_mode``, ``interfaces`` (names from
         the tables ``KERNELS``, ...), ``k_h``, ``cfl``, ``dt_growth``,
-        ``dt_min``, ``skin``, ``artificial_stress`` (floats), ``bc_lo``, ``bc_hi`` (sequences of
+        ``dt_min``, ``skin``, ``artificial_stress``, ``conduction`` (floats), ``bc_lo``, ``bc_hi`` (sequences of
         boundary names per axis), ``box_lo``, ``box_hi``, ``gravity``
         (sequences of floats per axis).
 
@@ -346,7 +349,7 @@ cdef class Simulation:
             h_mode=names["h_mode"][cfg.h_mode], interfaces=names["interfaces"][cfg.interfaces],
             k_h=cfg.k_h, cfl=cfg.cfl,
             dt_growth=cfg.dt_growth, dt_min=cfg.dt_min, skin=cfg.skin,
-            artificial_stress=cfg.artificial_stress,
+            artificial_stress=cfg.artificial_stress, conduction=cfg.conduction,
             bc_lo=tuple(bnames[cfg.bc_lo[k]] for k in range(d)),
             bc_hi=tuple(bnames[cfg.bc_hi[k]] for k in range(d)),
             box_lo=tuple(cfg.box_lo[k] for k in range(d)),

@@ -52,6 +52,7 @@ cdef extern from "csph.h" nogil:
     enum csph_limiter:
         CSPH_LIM_MINMOD
         CSPH_LIM_VANLEER
+        CSPH_LIM_VANLEER_SHOCK
     enum csph_correction:
         CSPH_CORR_NONE
         CSPH_CORR_TKC
@@ -77,6 +78,7 @@ cdef extern from "csph.h" nogil:
         double dt_min
         double skin
         double artificial_stress
+        double conduction
         int bc_lo[3]
         int bc_hi[3]
         double box_lo[3]

@@ -32,6 +32,10 @@ SCHEMES = {
     "tkc": dict(integrator="rk2", reconstruction="none", correction="tkc"),
     "tkc-muscl": dict(integrator="rk2", reconstruction="muscl", limiter="vanleer",
                       correction="tkc"),
+    # fluids: minmod for the normal velocity of approaching pairs and heat conduction at half
+    # Price's alpha_u = 1 (docs/theory/sod-oscillation.md, "What was shipped")
+    "tkc-muscl-shock": dict(integrator="rk2", reconstruction="muscl", limiter="vanleer-shock",
+                            correction="tkc", conduction=0.5),
 }
 
 

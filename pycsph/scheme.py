@@ -39,10 +39,13 @@ class Scheme:
     reconstruction : {"muscl", "none"}
         Limited linear reconstruction of the states fed to the pair Riemann
         solvers (default; METHOD 4), or first-order CSPH.
-    limiter : {None, "vanleer", "minmod"}
+    limiter : {None, "vanleer", "minmod", "vanleer-shock"}
         Slope limiter of the MUSCL reconstruction. Default None: van Leer for
         fluid scenes, minmod when a material has strength (van Leer's plateau bias
         in the copper impact does not converge away; docs/verification.md sec. 6).
+        "vanleer-shock" is van Leer with minmod for the normal velocity of
+        approaching pairs, the compressive side of a shock (fluid scenes only;
+        docs/theory/sod-oscillation.md).
     correction : {"none", "tkc"}
         Total kernel-gradient correction (default; METHOD 5) or none. The default
         scheme, TKC-MUSCL with van Leer and RK2, is the most accurate one that runs
@@ -82,6 +85,12 @@ class Scheme:
         2001): a pair repulsion f^4 (R_a + R_b)/2 from the tensile principal
         stresses, R = -eps sigma_tensile, f = W(r)/W(dp). Default 0 (off); the
         colliding rings need about 1 (docs/theory/artificial-stress.md).
+    conduction : float
+        Coefficient alpha_u in [0, 2] of an artificial heat conduction between
+        particles of one material (Price 2008), alpha_u (m_b / rho-bar) v_sig
+        (e_b - e_a) F_ab with v_sig = sqrt(|p_a - p_b| / rho-bar): it removes the
+        start-up entropy error at contact discontinuities and conserves total
+        energy exactly. Fluid scenes only. Default 0 (off).
     """
 
     integrator: str = "rk2"
@@ -97,6 +106,7 @@ class Scheme:
     dt_growth: float = 1.1
     dt_min: float = 0.0
     artificial_stress: float = 0.0
+    conduction: float = 0.0
 
     def __post_init__(self):
         self.validate()
@@ -132,6 +142,9 @@ class Scheme:
         eps = _real("artificial_stress", self.artificial_stress)
         if not 0.0 <= eps <= 5.0:
             raise ValueError(f"Scheme: artificial_stress = {eps!r} must be in [0, 5]")
+        alpha = _real("conduction", self.conduction)
+        if not 0.0 <= alpha <= 2.0:
+            raise ValueError(f"Scheme: conduction = {alpha!r} must be in [0, 2]")
 
     def settings(self, has_strength=False):
         """The scheme as library settings (a dict for ``pycsph._core.Simulation``);
@@ -140,7 +153,7 @@ class Scheme:
         out = {key: getattr(self, key) for key in _CHOICES}
         if out["limiter"] is None:
             out["limiter"] = "minmod" if has_strength else "vanleer"
-        for key in ("dt_growth", "dt_min", "artificial_stress"):
+        for key in ("dt_growth", "dt_min", "artificial_stress", "conduction"):
             out[key] = float(getattr(self, key))
         if self.skin is not None:  # else the library's per-dimension default
             out["skin"] = float(self.skin)

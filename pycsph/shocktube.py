@@ -20,6 +20,7 @@ from .analytic import riemann
 from .cases import scheme as named_scheme, timed_run
 from .materials import IdealGas
 from .scene import Scene
+from .scheme import Scheme
 from .simulation import Simulation
 
 __all__ = ["ShockTube", "TubeRun", "run_tube"]
@@ -166,12 +167,16 @@ class TubeRun:
 
 
 def run_tube(tube, n, scheme="tkc-muscl", equal_mass=False, t_end=None, threads=None,
-             progress=False, cfl=None):
-    """Run a ShockTube with n spacings across its window and the named scheme
-    (see ``pycsph.cases.SCHEMES``), at its default Courant number or ``cfl``;
-    returns a :class:`TubeRun`."""
+             progress=False, cfl=None, k_h=None):
+    """Run a ShockTube with n spacings across its window and a scheme, a name of
+    ``pycsph.cases.SCHEMES`` or a :class:`~pycsph.Scheme`, at its Courant number
+    and smoothing length factor or at ``cfl`` and ``k_h``; returns a :class:`TubeRun`."""
     t_end = tube.t_end if t_end is None else float(t_end)
-    settings = named_scheme(scheme) if cfl is None else named_scheme(scheme, cfl=cfl)
+    overrides = {key: value for key, value in (("cfl", cfl), ("k_h", k_h)) if value is not None}
+    if isinstance(scheme, Scheme):
+        settings, scheme = dataclasses.replace(scheme, **overrides), "custom scheme"
+    else:
+        settings = named_scheme(scheme, **overrides)
     sim = Simulation(tube.scene(n, settings, equal_mass, t_end), threads=threads,
                      progress=progress)
     h_over_dx = float(np.median(sim.h * sim.rho / sim.m))

@@ -5,6 +5,8 @@ for x < 0 and rho = 0.125, p = 0.1 for x > 0; compared at t = 0.2, before
 any wave reaches a wall. Usage: python run.py [--n 400] [--scheme tkc-muscl]
 [--equal-mass] [--cfl 0.7] [--out FILE.png]; python run.py --table prints the
 convergence table of README.md, python run.py --cfl-scan the Courant number scan.
+The shock scheme meets the 2 % oscillation target at k_h = 1.3 (README.md):
+``run(400, "tkc-muscl-shock", k_h=SHOCK_K_H)``.
 """
 
 import sys
@@ -15,13 +17,16 @@ from pycsph.shocktube import ShockTube, run_tube
 SOD = ShockTube(left=(1.0, 0.0, 1.0), right=(0.125, 0.0, 0.1), x0=0.0, view=(-0.5, 0.5),
                 t_end=0.2)
 JUMP = {"rho": 1.0 - 0.125, "p": 1.0 - 0.1}
+# smoothing length factor at which tkc-muscl-shock meets every Sod target (README.md); the
+# library's 1D default 1.45 leaves the pressure oscillation at 2.1 %
+SHOCK_K_H = 1.3
 
 
 def run(n=400, scheme="tkc-muscl", equal_mass=False, t_end=None, threads=None, progress=False,
-        cfl=None):
+        cfl=None, k_h=None):
     """Sod tube with n particle spacings across [-0.5, 0.5]; equal spacing 1/n, or
     with ``equal_mass`` the right side at the left side's particle mass; ``cfl``
-    overrides the scheme's Courant number.
+    and ``k_h`` override the scheme's Courant number and smoothing length factor.
 
     Returns a ``pycsph.shocktube.TubeRun``; besides the L1 errors its metrics
     hold the smallest density and pressure and the largest spurious
@@ -29,7 +34,7 @@ def run(n=400, scheme="tkc-muscl", equal_mass=False, t_end=None, threads=None, p
     density and pressure are non-increasing in x, see
     ``pycsph.norms.oscillation``).
     """
-    result = run_tube(SOD, n, scheme, equal_mass, t_end, threads, progress, cfl)
+    result = run_tube(SOD, n, scheme, equal_mass, t_end, threads, progress, cfl, k_h)
     for key, jump in JUMP.items():
         result.metrics[f"oscillation {key}/jump"] = norms.oscillation(result.profile[key]) / jump
     result.title = "1D Sod shock tube" + (" (equal mass)" if equal_mass else "")
@@ -37,23 +42,25 @@ def run(n=400, scheme="tkc-muscl", equal_mass=False, t_end=None, threads=None, p
     return result
 
 
-def table(schemes=(("csph", None), ("csph", 0.7), ("muscl", None), ("tkc-muscl", None)),
+def table(schemes=(("csph", None, None), ("csph", 0.7, None), ("muscl", None, None),
+                   ("tkc-muscl", None, None), ("tkc-muscl-shock", None, SHOCK_K_H)),
           resolutions=(200, 400, 800), threads=1):
     """Print L1(rho), its observed order, oscillations, minima and run times (README.md);
-    schemes are (name, cfl) pairs, cfl None for the scheme's default."""
-    print("| scheme | cfl | setup | n | particles | L1(rho) | order | L1(p) | oscillation rho | "
+    schemes are (name, cfl, k_h) triples, None for the scheme's default."""
+    print("| scheme | cfl | k_h | setup | n | particles | L1(rho) | order | L1(p) | oscillation rho | "
           "oscillation p | min rho | min p | run time (s) |")
-    print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
-    for name, cfl in schemes:
+    print("|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for name, cfl, k_h in schemes:
         for equal_mass in (False, True):
             previous = None
             for n in resolutions:
-                r = run(n, name, equal_mass, threads=threads, cfl=cfl)
+                r = run(n, name, equal_mass, threads=threads, cfl=cfl, k_h=k_h)
                 order = "" if previous is None else \
                     f"{norms.convergence_order(previous[0], previous[1], n, r.errors['rho']):.2f}"
                 previous = (n, r.errors["rho"])
                 m = r.metrics
-                print(f"| {name} | {r.sim.core.config()['cfl']:g} | "
+                config = r.sim.core.config()
+                print(f"| {name} | {config['cfl']:g} | {config['k_h']:g} | "
                       f"{'equal mass' if equal_mass else 'equal spacing'} | {n} | "
                       f"{r.sim.n} | {r.errors['rho']:.3e} | {order} | {r.errors['p']:.3e} | "
                       f"{m['oscillation rho/jump']:.2%} | {m['oscillation p/jump']:.2%} | "

@@ -59,7 +59,9 @@ enum csph_kernel { CSPH_KERNEL_CUBIC = 0, CSPH_KERNEL_WENDLAND_C2 = 1 };
 enum csph_integrator { CSPH_INT_EULER = 0, CSPH_INT_RK2 = 1 };
 enum csph_boundary { CSPH_BC_FREE = 0, CSPH_BC_WALL = 1, CSPH_BC_PERIODIC = 2 };
 enum csph_reconstruction { CSPH_RECON_NONE = 0, CSPH_RECON_MUSCL = 1 };
-enum csph_limiter { CSPH_LIM_MINMOD = 0, CSPH_LIM_VANLEER = 1 };
+/* CSPH_LIM_VANLEER_SHOCK: van Leer, but minmod for the normal velocity of approaching pairs (u_a.n > u_b.n,
+ * the compressive side of a shock), fluid scenes only (docs/theory/sod-oscillation.md) */
+enum csph_limiter { CSPH_LIM_MINMOD = 0, CSPH_LIM_VANLEER = 1, CSPH_LIM_VANLEER_SHOCK = 2 };
 enum csph_correction { CSPH_CORR_NONE = 0, CSPH_CORR_TKC = 1 };
 enum csph_hmode { CSPH_H_EVOLVE = 0, CSPH_H_CONSTANT = 1 };
 /* Pairs of particles of different materials in a scene with strength: bonded carries tension
@@ -87,6 +89,8 @@ typedef struct csph_config {
                           0.25 in 2D and 3D */
   double artificial_stress; /* Monaghan's artificial stress factor eps in [0, 5] for scenes with strength
                                (Gray, Monaghan & Swift 2001; docs/theory/artificial-stress.md); 0 = off (default) */
+  double conduction;   /* artificial heat conduction coefficient alpha_u in [0, 2] between particles of one
+                          material (Price 2008), fluid scenes only; 0 = off (default) */
   int bc_lo[3];        /* csph_boundary at the lower end of each axis, default free */
   int bc_hi[3];        /* csph_boundary at the upper end of each axis, default free */
   double box_lo[3];    /* domain bounds, used by walls and periodic axes */

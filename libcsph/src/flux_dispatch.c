@@ -8,6 +8,8 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
   fv->m = CSPH_R(sim, M);
   fv->rho = CSPH_R(sim, RHO);
   fv->p = CSPH_R(sim, P);
+  fv->e = CSPH_R(sim, E_INT);
+  fv->conduction = sim->cfg.conduction;
   fv->cs = CSPH_R(sim, CS);
   fv->cl = CSPH_R(sim, CL);
   fv->ct = CSPH_R(sim, CT);

@@ -25,7 +25,7 @@ static inline double CSPH_CAT(limit_, D)(int vanleer, double dl, double dd) {
 /* The pair sums of one real particle a (METHOD 3.9), T a compile-time constant in every variant. */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flux_view *fv, const int64_t a, const int T) {
   const int64_t st = fv->st;
-  const double *x = fv->x, *v = fv->v, *m = fv->m, *rho = fv->rho, *p = fv->p, *h = fv->h;
+  const double *x = fv->x, *v = fv->v, *m = fv->m, *rho = fv->rho, *p = fv->p, *e = fv->e, *h = fv->h;
   const double *kgc = fv->kgc, *gv = fv->gv, *gp = fv->gp, *gS = fv->gS, *S = fv->S, *ct = fv->ct, *Rart = fv->Rart;
   /* wave speed of the solver: longitudinal C^l for strength scenes, else the bulk sound speed */
   const double *cw = (T & CSPH_T_STRENGTH) ? fv->cl : fv->cs;
@@ -57,6 +57,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
     const double rho_a = rho[a], p_a = p[a], cs_a = cw[a], Z_a = rho_a * cs_a, h_a = h[a];
     const double Zt_a = (T & CSPH_T_STRENGTH) ? rho_a * ct[a] : 0.0;
     const double inv_rho_a = 1.0 / rho_a;
+    const double e_a = (T & CSPH_T_CONDUCT) ? e[a] : 0.0;
     const int64_t id_a = id[a];
     const int32_t mat_a = mat[a];
     /* lane sums: neighbour j of the list adds into lane j mod CSPH_LANES (csph_lanes.h) */
@@ -108,8 +109,11 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
           dp_b += gp[i * st + b] * d[i];
         }
         const double jump_u = ub - ua, jump_p = p[b] - p_a;
-        uar = ua + half * CSPH_CAT(limit_, D)(vanleer, du_a, jump_u);
-        ubr = ub - half * CSPH_CAT(limit_, D)(vanleer, du_b, jump_u);
+        /* vanleer-shock: minmod for the normal velocity where the pair approaches, ua > ub (the
+         * same test from either side; docs/theory/sod-oscillation.md) */
+        const int vanleer_u = (T & CSPH_T_SHOCKLIM) ? ua <= ub : vanleer;
+        uar = ua + half * CSPH_CAT(limit_, D)(vanleer_u, du_a, jump_u);
+        ubr = ub - half * CSPH_CAT(limit_, D)(vanleer_u, du_b, jump_u);
         par = p_a + half * CSPH_CAT(limit_, D)(vanleer, dp_a, jump_p);
         pbr = p[b] - half * CSPH_CAT(limit_, D)(vanleer, dp_b, jump_p);
       }
@@ -274,6 +278,14 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
         (void)Ustar;
       }
       for (int k = 0; k < D; ++k) acc_v[k][l] += wp * inv_rho_a * Tstar[k]; /* abstract (7) */
+      if (T & CSPH_T_CONDUCT) {
+        /* heat conduction between particles of one material (Price 2008, eq. 28 with the signal
+         * speed of eq. 43): alpha (m_b / rho-bar) v_sig (e_b - e_a) F_ab, odd in a, b with the
+         * masses, so total energy stays exact; it removes the start-up entropy error at contacts */
+        const double rho_bar = 0.5 * (rho_a + rho_b), dp = p[b] - p_a;
+        const double vsig_e = sqrt(fabs(dp) / rho_bar), same = mat[b] == mat_a ? 1.0 : 0.0;
+        acc_E[l] += same * fv->conduction * m[b] / rho_bar * vsig_e * (e[b] - e_a) * F;
+      }
 
       /* signal speed for the time step (METHOD 10.3), only pairs inside the support */
       const double approach = ua - ub > 0.0 ? ua - ub : 0.0;
@@ -289,8 +301,18 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
   }
 }
 
-/* One compiled loop per valid term mask (VANLEER only with MUSCL, CONTACT and ARTSTRESS only
- * with STRENGTH), run in blocks by CSPH_BLOCK_LOOP (flux_common.h). */
+/* One compiled loop per valid term mask, run in blocks by CSPH_BLOCK_LOOP (flux_common.h):
+ * VANLEER only with MUSCL, CONTACT and ARTSTRESS only with STRENGTH, SHOCKLIM only with VANLEER
+ * and CONDUCT only without STRENGTH; csph_flux_select gives NULL for the other masks. The first
+ * 32 are the fluid masks, the last 48 those with strength. */
+#define CSPH_VARIANTS(X) \
+  X(0) X(1) X(3) X(4) X(5) X(7) X(8) X(9) X(11) X(12) X(13) X(15) \
+  X(131) X(135) X(139) X(143) X(256) X(257) X(259) X(260) X(261) X(263) X(264) X(265) \
+  X(267) X(268) X(269) X(271) X(387) X(391) X(395) X(399) \
+  X(16) X(17) X(19) X(20) X(21) X(23) X(24) X(25) X(27) X(28) X(29) X(31) \
+  X(48) X(49) X(51) X(52) X(53) X(55) X(56) X(57) X(59) X(60) X(61) X(63) \
+  X(80) X(81) X(83) X(84) X(85) X(87) X(88) X(89) X(91) X(92) X(93) X(95) \
+  X(112) X(113) X(115) X(116) X(117) X(119) X(120) X(121) X(123) X(124) X(125) X(127)
 #define CSPH_VARIANT(t)                                                                                  \
   CSPH_CLONES static void CSPH_CAT(flux_range_##t##_, D)(const csph_flux_view *fv, int64_t lo, int64_t hi, \
                                                          int unused) {                                    \
@@ -298,54 +320,13 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
     for (int64_t a = lo; a < hi; ++a) CSPH_CAT(flux_particle_, D)(fv, a, t);                             \
   }                                                                                                      \
   static void CSPH_CAT(flux_variant_##t##_, D)(csph_sim * sim) CSPH_BLOCK_LOOP(CSPH_CAT(flux_range_##t##_, D), 0)
-CSPH_VARIANT(0) CSPH_VARIANT(1) CSPH_VARIANT(3) CSPH_VARIANT(4) CSPH_VARIANT(5) CSPH_VARIANT(7)
-CSPH_VARIANT(8) CSPH_VARIANT(9) CSPH_VARIANT(11) CSPH_VARIANT(12) CSPH_VARIANT(13) CSPH_VARIANT(15)
-CSPH_VARIANT(16) CSPH_VARIANT(17) CSPH_VARIANT(19) CSPH_VARIANT(20) CSPH_VARIANT(21) CSPH_VARIANT(23)
-CSPH_VARIANT(24) CSPH_VARIANT(25) CSPH_VARIANT(27) CSPH_VARIANT(28) CSPH_VARIANT(29) CSPH_VARIANT(31)
-CSPH_VARIANT(48) CSPH_VARIANT(49) CSPH_VARIANT(51) CSPH_VARIANT(52) CSPH_VARIANT(53) CSPH_VARIANT(55)
-CSPH_VARIANT(56) CSPH_VARIANT(57) CSPH_VARIANT(59) CSPH_VARIANT(60) CSPH_VARIANT(61) CSPH_VARIANT(63)
-CSPH_VARIANT(80) CSPH_VARIANT(81) CSPH_VARIANT(83) CSPH_VARIANT(84) CSPH_VARIANT(85) CSPH_VARIANT(87)
-CSPH_VARIANT(88) CSPH_VARIANT(89) CSPH_VARIANT(91) CSPH_VARIANT(92) CSPH_VARIANT(93) CSPH_VARIANT(95)
-CSPH_VARIANT(112) CSPH_VARIANT(113) CSPH_VARIANT(115) CSPH_VARIANT(116) CSPH_VARIANT(117) CSPH_VARIANT(119)
-CSPH_VARIANT(120) CSPH_VARIANT(121) CSPH_VARIANT(123) CSPH_VARIANT(124) CSPH_VARIANT(125) CSPH_VARIANT(127)
+CSPH_VARIANTS(CSPH_VARIANT)
 #undef CSPH_VARIANT
 
-#define CSPH_V(t) CSPH_CAT(flux_variant_##t##_, D)
-const csph_flux_fn CSPH_CAT(csph_flux_table_, D)[CSPH_T_ALL + 1] = {
-    CSPH_V(0), CSPH_V(1), NULL, CSPH_V(3),
-    CSPH_V(4), CSPH_V(5), NULL, CSPH_V(7),
-    CSPH_V(8), CSPH_V(9), NULL, CSPH_V(11),
-    CSPH_V(12), CSPH_V(13), NULL, CSPH_V(15),
-    CSPH_V(16), CSPH_V(17), NULL, CSPH_V(19),
-    CSPH_V(20), CSPH_V(21), NULL, CSPH_V(23),
-    CSPH_V(24), CSPH_V(25), NULL, CSPH_V(27),
-    CSPH_V(28), CSPH_V(29), NULL, CSPH_V(31),
-    NULL, NULL, NULL, NULL,
-    NULL, NULL, NULL, NULL,
-    NULL, NULL, NULL, NULL,
-    NULL, NULL, NULL, NULL,
-    CSPH_V(48), CSPH_V(49), NULL, CSPH_V(51),
-    CSPH_V(52), CSPH_V(53), NULL, CSPH_V(55),
-    CSPH_V(56), CSPH_V(57), NULL, CSPH_V(59),
-    CSPH_V(60), CSPH_V(61), NULL, CSPH_V(63),
-    NULL, NULL, NULL, NULL,
-    NULL, NULL, NULL, NULL,
-    NULL, NULL, NULL, NULL,
-    NULL, NULL, NULL, NULL,
-    CSPH_V(80), CSPH_V(81), NULL, CSPH_V(83),
-    CSPH_V(84), CSPH_V(85), NULL, CSPH_V(87),
-    CSPH_V(88), CSPH_V(89), NULL, CSPH_V(91),
-    CSPH_V(92), CSPH_V(93), NULL, CSPH_V(95),
-    NULL, NULL, NULL, NULL,
-    NULL, NULL, NULL, NULL,
-    NULL, NULL, NULL, NULL,
-    NULL, NULL, NULL, NULL,
-    CSPH_V(112), CSPH_V(113), NULL, CSPH_V(115),
-    CSPH_V(116), CSPH_V(117), NULL, CSPH_V(119),
-    CSPH_V(120), CSPH_V(121), NULL, CSPH_V(123),
-    CSPH_V(124), CSPH_V(125), NULL, CSPH_V(127),
-};
+#define CSPH_V(t) [t] = CSPH_CAT(flux_variant_##t##_, D),
+const csph_flux_fn CSPH_CAT(csph_flux_table_, D)[CSPH_T_ALL + 1] = {CSPH_VARIANTS(CSPH_V)};
 #undef CSPH_V
+#undef CSPH_VARIANTS
 
 /* The same body with the mask as a run-time value: the reference every variant must match. */
 CSPH_CLONES static void CSPH_CAT(flux_range_generic_, D)(const csph_flux_view *fv, int64_t lo, int64_t hi, int terms) {

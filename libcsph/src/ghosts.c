@@ -89,7 +89,7 @@ void csph_halo_update(csph_sim *sim, int what) {
   double *x = CSPH_R(sim, X), *v = CSPH_R(sim, V);
   double *kgc = CSPH_R(sim, KGC), *gv = CSPH_R(sim, GRAD_V), *gp = CSPH_R(sim, GRAD_P), *gS = CSPH_R(sim, GRAD_S);
   double *S = CSPH_R(sim, S);
-  static const int scalars[] = {CSPH_F_M, CSPH_F_RHO, CSPH_F_P, CSPH_F_CS, CSPH_F_H,
+  static const int scalars[] = {CSPH_F_M, CSPH_F_RHO, CSPH_F_E_INT, CSPH_F_P, CSPH_F_CS, CSPH_F_H,
                                 CSPH_F_ID, CSPH_F_MAT, CSPH_F_CL, CSPH_F_CT};
   static const int tensor_axes[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
 #pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))

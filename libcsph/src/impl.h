@@ -38,7 +38,10 @@ enum {
   CSPH_T_STRENGTH = 16, /* deviatoric stress, shear impedances, velocity gradient (METHOD 3.2-3.6) */
   CSPH_T_CONTACT = 32,  /* open interfaces between materials (only with STRENGTH, docs/theory/contact.md) */
   CSPH_T_ARTSTRESS = 64, /* Monaghan's artificial stress (only with STRENGTH, docs/theory/artificial-stress.md) */
-  CSPH_T_ALL = 127
+  CSPH_T_SHOCKLIM = 128, /* minmod for the normal velocity of approaching pairs (only with VANLEER, without
+                            STRENGTH; docs/theory/sod-oscillation.md) */
+  CSPH_T_CONDUCT = 256,  /* artificial heat conduction (Price 2008; only without STRENGTH) */
+  CSPH_T_ALL = 511
 };
 
 #define CSPH_KAPPA 2.0 /* kernel support radius in units of h */

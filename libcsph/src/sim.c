@@ -36,7 +36,7 @@ static int config_check(csph_ctx *ctx, const csph_config *c) {
     return csph_error(ctx, CSPH_ERR_ARG, "integrator %d is unknown", c->integrator);
   if (c->reconstruction != CSPH_RECON_NONE && c->reconstruction != CSPH_RECON_MUSCL)
     return csph_error(ctx, CSPH_ERR_ARG, "reconstruction %d is unknown", c->reconstruction);
-  if (c->limiter != CSPH_LIM_MINMOD && c->limiter != CSPH_LIM_VANLEER)
+  if (c->limiter != CSPH_LIM_MINMOD && c->limiter != CSPH_LIM_VANLEER && c->limiter != CSPH_LIM_VANLEER_SHOCK)
     return csph_error(ctx, CSPH_ERR_ARG, "limiter %d is unknown", c->limiter);
   if (c->correction != CSPH_CORR_NONE && c->correction != CSPH_CORR_TKC)
     return csph_error(ctx, CSPH_ERR_ARG, "correction %d is unknown", c->correction);
@@ -54,6 +54,8 @@ static int config_check(csph_ctx *ctx, const csph_config *c) {
   if (!(c->skin > 0.0 && c->skin <= 2.0)) return csph_error(ctx, CSPH_ERR_ARG, "skin = %g outside (0, 2]", c->skin);
   if (!(c->artificial_stress >= 0.0 && c->artificial_stress <= 5.0))
     return csph_error(ctx, CSPH_ERR_ARG, "artificial_stress = %g outside [0, 5]", c->artificial_stress);
+  if (!(c->conduction >= 0.0 && c->conduction <= 2.0))
+    return csph_error(ctx, CSPH_ERR_ARG, "conduction = %g outside [0, 2]", c->conduction);
   for (int k = 0; k < 3; ++k) {
     if (!isfinite(c->gravity[k])) return csph_error(ctx, CSPH_ERR_ARG, "gravity[%d] = %g is not finite", k, c->gravity[k]);
     int lo = c->bc_lo[k], hi = c->bc_hi[k];
@@ -87,10 +89,12 @@ int csph_sim_create(csph_ctx *ctx, const csph_config *cfg, csph_sim **out) {
   if (sim->cfg.cfl == 0.0) sim->cfg.cfl = cfg->integrator == CSPH_INT_EULER ? 0.3 : 0.5;
   if (sim->cfg.k_h == 0.0) sim->cfg.k_h = cfg->geometry == 1 ? 1.45 : (cfg->geometry == 2 ? 1.55 : 1.3);
   sim->dim = cfg->geometry;
-  sim->terms = (cfg->reconstruction == CSPH_RECON_MUSCL ? CSPH_T_MUSCL : 0) |
-               (cfg->reconstruction == CSPH_RECON_MUSCL && cfg->limiter == CSPH_LIM_VANLEER ? CSPH_T_VANLEER : 0) |
+  const int muscl = cfg->reconstruction == CSPH_RECON_MUSCL;
+  sim->terms = (muscl ? CSPH_T_MUSCL : 0) | (muscl && cfg->limiter != CSPH_LIM_MINMOD ? CSPH_T_VANLEER : 0) |
+               (muscl && cfg->limiter == CSPH_LIM_VANLEER_SHOCK ? CSPH_T_SHOCKLIM : 0) |
                (cfg->correction == CSPH_CORR_TKC ? CSPH_T_TKC : 0) |
-               (cfg->kernel == CSPH_KERNEL_WENDLAND_C2 ? CSPH_T_WENDLAND : 0);
+               (cfg->kernel == CSPH_KERNEL_WENDLAND_C2 ? CSPH_T_WENDLAND : 0) |
+               (cfg->conduction > 0.0 ? CSPH_T_CONDUCT : 0);
   sim->need = CSPH_NEED_ALWAYS | (cfg->integrator == CSPH_INT_RK2 ? CSPH_NEED_RK2 : 0) |
               (sim->terms & CSPH_T_TKC ? CSPH_NEED_TKC : 0) | (sim->terms & CSPH_T_MUSCL ? CSPH_NEED_MUSCL : 0);
   sim->dt_pid = -1;
@@ -171,6 +175,9 @@ int csph_sim_resize(csph_sim *sim, int64_t n) {
   const int contact = strength && sim->nmat > 1 && sim->cfg.interfaces == CSPH_INTERFACE_OPEN;
   /* the artificial stress exists only with strength (docs/theory/artificial-stress.md) */
   const int artstress = strength && sim->cfg.artificial_stress > 0.0;
+  if (strength && (sim->terms & (CSPH_T_SHOCKLIM | CSPH_T_CONDUCT)))
+    return csph_error(sim->ctx, CSPH_ERR_UNSUPPORTED, "%s exists for fluid scenes only, and a material has strength",
+                      sim->terms & CSPH_T_CONDUCT ? "heat conduction" : "the vanleer-shock limiter");
   sim->terms = (sim->terms & ~(CSPH_T_STRENGTH | CSPH_T_CONTACT | CSPH_T_ARTSTRESS)) | (strength ? CSPH_T_STRENGTH : 0) |
                (contact ? CSPH_T_CONTACT : 0) | (artstress ? CSPH_T_ARTSTRESS : 0);
   sim->need &= ~(CSPH_NEED_STRENGTH | CSPH_NEED_STRENGTH_RK2 | CSPH_NEED_STRENGTH_MUSCL | CSPH_NEED_ARTSTRESS);

@@ -51,7 +51,7 @@ class RunLog:
         self.write(f"particles: {sim.n} in {sim.dim}D, threads {sim.core.context.threads}")
         scheme = {k: config[k] for k in ("kernel", "integrator", "reconstruction", "limiter",
                                          "correction", "h_mode", "interfaces", "k_h", "cfl", "dt_growth",
-                                         "dt_min", "skin", "artificial_stress")}
+                                         "dt_min", "skin", "artificial_stress", "conduction")}
         self.write("scheme: " + ", ".join(f"{k}={v}" for k, v in scheme.items()))
         for k in range(sim.dim):
             lo, hi = config["bc_lo"][k], config["bc_hi"][k]

@@ -256,6 +256,7 @@ static void apply_setting(csph_config *c, const bad_setting *s) {
   else if (!strcmp(n, "integrator")) c->integrator = (int)v;
   else if (!strcmp(n, "reconstruction")) c->reconstruction = (int)v;
   else if (!strcmp(n, "limiter")) c->limiter = (int)v;
+  else if (!strcmp(n, "conduction")) c->conduction = v;
   else if (!strcmp(n, "correction")) c->correction = (int)v;
   else if (!strcmp(n, "h_mode")) c->h_mode = (int)v;
   else if (!strcmp(n, "interfaces")) c->interfaces = (int)v;
@@ -279,7 +280,7 @@ static void check_bad_settings(csph_ctx *ctx) {
       {"kernel", 2, CSPH_ERR_ARG, "kernel 2"},
       {"integrator", -1, CSPH_ERR_ARG, "integrator -1"},
       {"reconstruction", 2, CSPH_ERR_ARG, "reconstruction 2"},
-      {"limiter", 2, CSPH_ERR_ARG, "limiter 2"},
+      {"limiter", 3, CSPH_ERR_ARG, "limiter 3"},
       {"correction", 2, CSPH_ERR_ARG, "correction 2"},
       {"h_mode", 2, CSPH_ERR_ARG, "h_mode 2"},
       {"interfaces", 2, CSPH_ERR_ARG, "interfaces 2 is unknown"},
@@ -295,6 +296,9 @@ static void check_bad_settings(csph_ctx *ctx) {
       {"dt_growth", NAN, CSPH_ERR_ARG, "dt_growth = nan"},
       {"dt_min", -1.0, CSPH_ERR_ARG, "dt_min = -1"},
       {"dt_min", NAN, CSPH_ERR_ARG, "dt_min = nan"},
+      {"conduction", -0.1, CSPH_ERR_ARG, "conduction = -0.1"},
+      {"conduction", 2.5, CSPH_ERR_ARG, "conduction = 2.5"},
+      {"conduction", NAN, CSPH_ERR_ARG, "conduction = nan"},
       {"skin", 0.0, CSPH_ERR_ARG, "skin = 0"},
       {"skin", 2.5, CSPH_ERR_ARG, "skin = 2.5"},
       {"skin", NAN, CSPH_ERR_ARG, "skin = nan"},

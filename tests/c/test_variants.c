@@ -36,6 +36,8 @@ static csph_sim *two_material_box(csph_ctx *ctx, int dim, int wendland, int n, u
   }
   csph_sim *sim;
   OK(ctx, csph_sim_create(ctx, &cfg, &sim));
+  /* the coefficient the CONDUCT variants read (the library refuses it in a scene with strength) */
+  sim->cfg.conduction = 0.3;
   csph_material gas, solid;
   csph_material_default(&gas);
   csph_material_default(&solid);
@@ -120,10 +122,13 @@ int main(void) {
     }
     for (int mask = 0; mask <= CSPH_T_ALL; ++mask) {
       csph_flux_fn fn = csph_flux_select(dim, mask);
-      /* van Leer only with MUSCL, open interfaces and the artificial stress only with strength */
+      /* van Leer only with MUSCL, open interfaces and the artificial stress only with strength,
+       * the shock limiter only with van Leer, it and the heat conduction only without strength */
       const int valid = (!(mask & CSPH_T_VANLEER) || (mask & CSPH_T_MUSCL)) &&
                         (!(mask & CSPH_T_CONTACT) || (mask & CSPH_T_STRENGTH)) &&
-                        (!(mask & CSPH_T_ARTSTRESS) || (mask & CSPH_T_STRENGTH));
+                        (!(mask & CSPH_T_ARTSTRESS) || (mask & CSPH_T_STRENGTH)) &&
+                        (!(mask & CSPH_T_SHOCKLIM) || ((mask & CSPH_T_VANLEER) && !(mask & CSPH_T_STRENGTH))) &&
+                        (!(mask & CSPH_T_CONDUCT) || !(mask & CSPH_T_STRENGTH));
       CHECK((fn != NULL) == valid);
       if (!fn) continue;
       expected++;

@@ -20,6 +20,8 @@ SCHEMES = {
     "euler": cs.Scheme(integrator="euler"),
     "rk2": cs.Scheme(integrator="rk2"),
     "tkc-muscl": cs.Scheme(integrator="rk2", reconstruction="muscl", correction="tkc"),
+    "tkc-muscl-shock": cs.Scheme(integrator="rk2", reconstruction="muscl", correction="tkc",
+                                 limiter="vanleer-shock", conduction=0.5),
 }
 
 

@@ -6,6 +6,7 @@ platform differences), so a loss of accuracy of the scheme fails. Where the
 issue's target is stricter than what the code reaches, the README says so.
 """
 
+import functools
 import pathlib
 
 import pytest
@@ -16,19 +17,28 @@ SOD = cases.load("sod_1d", pathlib.Path(__file__).resolve().parents[2] / "cases"
 RESOLUTIONS = (200, 400, 800)
 HEADROOM = 1.1
 
-# (scheme, cfl): measured L1(rho) at 400 and the largest oscillation (rho, p) relative to the
-# jump, any n; cfl None is the scheme's default (0.3 for csph's Euler, 0.5 for RK2)
+# (scheme, cfl, k_h): measured L1(rho) at 400 and the largest oscillation (rho, p) relative to
+# the jump, any n; None is the scheme's default (cfl 0.3 for csph's Euler, 0.5 for RK2; k_h 1.45)
+SHOCK = ("tkc-muscl-shock", None, SOD.SHOCK_K_H)
 MEASURED = {
-    ("csph", None): dict(l1_400=1.105e-2, oscillation=0.0422),
-    ("csph", 0.7): dict(l1_400=9.380e-3, oscillation=0.0388),
-    ("tkc-muscl", None): dict(l1_400=2.977e-3, oscillation=0.0330),
+    ("csph", None, None): dict(l1_400=1.105e-2, oscillation=0.0422),
+    ("csph", 0.7, None): dict(l1_400=9.380e-3, oscillation=0.0388),
+    ("tkc-muscl", None, None): dict(l1_400=2.977e-3, oscillation=0.0330),
+    SHOCK: dict(l1_400=3.483e-3, oscillation=0.0185),
 }
+# PySPH 1.0b2's GSPH on the equal-mass tube with 225 particles (docs/verification.md sec. 2,
+# benchmarks/peers/pysph_sod.py)
+PYSPH_GSPH_225 = 1.096e-2
 
 
-@pytest.fixture(scope="module", params=list(MEASURED), ids=lambda key: f"{key[0]}-cfl{key[1]}")
+@functools.lru_cache(maxsize=None)
+def sod_runs(name, cfl, k_h):
+    return {n: SOD.run(n, name, threads=1, cfl=cfl, k_h=k_h) for n in RESOLUTIONS}
+
+
+@pytest.fixture(scope="module", params=list(MEASURED), ids=lambda key: "-".join(map(str, key)))
 def runs(request):
-    name, cfl = request.param
-    return request.param, {n: SOD.run(n, name, threads=1, cfl=cfl) for n in RESOLUTIONS}
+    return request.param, sod_runs(*request.param)
 
 
 def test_no_undershoot_below_the_undisturbed_states(runs):
@@ -61,6 +71,26 @@ def test_first_order_csph_target():
 def test_l1_density_decreases_with_resolution(runs):
     errors = [runs[1][n].errors["rho"] for n in RESOLUTIONS]
     assert errors[0] > errors[1] > errors[2]
+
+
+def test_shock_scheme_meets_every_target():
+    """The accuracy issue's Sod targets, met by TKC-MUSCL with the vanleer-shock limiter and heat
+    conduction at k_h = 1.3 (measured: L1(rho) 3.48e-3 at 400, order 0.76 over 200-800,
+    oscillation 1.17 % rho and 1.85 % p at most)."""
+    by_n = sod_runs(*SHOCK)
+    assert by_n[400].errors["rho"] <= 4e-3
+    assert norms.convergence_order(200, by_n[200].errors["rho"], 800, by_n[800].errors["rho"]) >= 0.7
+    for r in by_n.values():
+        assert r.metrics["oscillation rho/jump"] <= 0.02
+        assert r.metrics["oscillation p/jump"] <= 0.02
+
+
+def test_shock_scheme_equal_mass_beats_pysph():
+    # measured 6.08e-3 at 225 particles (n = 400)
+    r = SOD.run(400, SHOCK[0], equal_mass=True, threads=1, k_h=SHOCK[2])
+    assert r.sim.n == 225
+    assert r.errors["rho"] < PYSPH_GSPH_225
+    assert r.errors["rho"] < HEADROOM * 6.08e-3
 
 
 def test_tkc_muscl_order():
