@@ -26,7 +26,7 @@ DEFAULT_OUT = pathlib.Path("csph-out")
 
 # option -> keyword of the case's run(); a case takes only the options its run() accepts
 _CASE_OPTIONS = {"scheme": "scheme", "n": "n", "t_end": "t_end", "threads": "threads",
-                 "test": "test", "equal_mass": "equal_mass", "cfl": "cfl"}
+                 "test": "test", "equal_mass": "equal_mass", "cfl": "cfl", "k_h": "k_h"}
 
 
 def _positive_int(text):
@@ -47,6 +47,8 @@ def _add_run_options(parser):
     parser.add_argument("--t-end", type=float, help="end time (default: the case's)")
     parser.add_argument("--cfl", type=float,
                         help="Courant number in (0, 1] (default: the scheme's; sod_1d)")
+    parser.add_argument("--k-h", type=float,
+                        help="smoothing length factor h = k_h dx in [0.8, 3] (default: the library's; sod_1d)")
     parser.add_argument("--threads", type=_positive_int,
                         help="OpenMP threads (default: OMP_NUM_THREADS or all cores)")
     parser.add_argument("--out", type=pathlib.Path,

@@ -78,6 +78,9 @@ SCHEMES = {
     "tkc": dict(correction="tkc", reconstruction="none"),
     "muscl": dict(correction="none", reconstruction="muscl"),
     "tkc-muscl": dict(correction="tkc", reconstruction="muscl"),
+    # fluids only: the two options of the shock scheme (pycsph.cases.SCHEMES["tkc-muscl-shock"])
+    "tkc-muscl-shock": dict(correction="tkc", reconstruction="muscl", limiter="vanleer-shock",
+                            conduction=0.5),
 }
 
 
@@ -195,6 +198,8 @@ def main():
         n_side = sides[dim][min(1, len(sides[dim]) - 1)]
         for solid in (False, True):
             for name, opts in SCHEMES.items():
+                if solid and name == "tkc-muscl-shock":
+                    continue
                 r = measure(dim, n_side, cs.Scheme(integrator="euler", **opts), solid, 1, args.steps, args.repeat)
                 r["scheme"] = ("elastic-" if solid else "gas-") + name
                 r["efficiency"] = ""

@@ -2,7 +2,8 @@
 
 Runs cases/sod_1d run() at n = 200, 400, 800 with equal spacing and equal
 mass for first-order CSPH (csph: symplectic Euler, CFL 0.3), MUSCL (van Leer,
-RK2) and TKC-MUSCL (van Leer and minmod, RK2), one thread, and writes
+RK2), TKC-MUSCL (van Leer and minmod, RK2) and the shock scheme (tkc-muscl-shock
+at the case's k_h 1.3), one thread, and writes
 benchmarks/results/verification_sod_1d.csv and .png (L1(rho) against n).
 
 Usage: python benchmarks/verification/sod_1d.py [--schemes ...] [--n ...] [--plot]
@@ -17,9 +18,9 @@ from _common import RESULTS, Table, environment, load_case
 
 CSV = RESULTS / "verification_sod_1d.csv"
 PNG = RESULTS / "verification_sod_1d.png"
-FIELDS = ("scheme", "setup", "n", "particles", "steps", "L1_rho", "L1_p", "L1_u", "order_rho",
+FIELDS = ("scheme", "k_h", "setup", "n", "particles", "steps", "L1_rho", "L1_p", "L1_u", "order_rho",
           "oscillation_rho", "oscillation_p", "min_rho", "min_p", "wall_s", "threads")
-SCHEMES = ("csph", "csph-rk2", "tkc", "muscl", "tkc-muscl", "tkc-muscl-minmod")
+SCHEMES = ("csph", "csph-rk2", "tkc", "muscl", "tkc-muscl", "tkc-muscl-minmod", "tkc-muscl-shock")
 
 
 def measure(schemes, n_values, threads, repeat):
@@ -27,17 +28,18 @@ def measure(schemes, n_values, threads, repeat):
     table = Table(CSV, FIELDS)
     print(environment(), flush=True)
     for name in schemes:
+        k_h = case.SHOCK_K_H if name == "tkc-muscl-shock" else None  # else the library's 1.45
         for equal_mass in (False, True):
             previous = None
             for n in n_values:
                 # best of `repeat` wall times: the runs are deterministic, only the time varies
-                runs = [case.run(n, name, equal_mass, threads=threads) for _ in range(repeat)]
+                runs = [case.run(n, name, equal_mass, threads=threads, k_h=k_h) for _ in range(repeat)]
                 r = min(runs, key=lambda run: run.timing.wall)
                 e, m = r.errors, r.metrics
                 order = "" if previous is None else \
                     f"{norms.convergence_order(previous[0], previous[1], n, e['rho']):.3f}"
                 previous = (n, e["rho"])
-                row = dict(scheme=name, setup="equal mass" if equal_mass else "equal spacing",
+                row = dict(scheme=name, k_h=r.sim.core.config()["k_h"], setup="equal mass" if equal_mass else "equal spacing",
                            n=n, particles=r.sim.n, steps=r.timing.steps,
                            L1_rho=f"{e['rho']:.4e}", L1_p=f"{e['p']:.4e}", L1_u=f"{e['u']:.4e}",
                            order_rho=order, oscillation_rho=f"{m['oscillation rho/jump']:.4f}",

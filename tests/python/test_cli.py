@@ -35,7 +35,18 @@ def test_case_options_and_out(tmp_path):
     assert out.is_file()
 
 
+def test_shock_scheme_with_k_h(tmp_path):
+    # cases/sod_1d/README.md: tkc-muscl-shock at k_h 1.3, n = 200, L1(rho) 6.03e-3
+    done = pycsph("run", "sod_1d", "--n", "200", "--scheme", "tkc-muscl-shock", "--k-h", "1.3",
+                  "--threads", "1", "--quiet", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert "h/dx = 1.3" in done.stdout
+    rho = float(re.search(r"L1 error.*?rho ([0-9.e+-]+)", done.stdout).group(1))
+    assert rho < 1.1 * 6.03e-3
+
+
 @pytest.mark.parametrize("args,message", [
+    (("run", "toro_1d", "--k-h", "1.3"), "case toro_1d has no option --k-h"),
     (("run", "no_such_case"), "unknown case 'no_such_case'"),
     (("run", "sod_1d", "--test", "2"), "case sod_1d has no option --test"),
     (("run", "toro_1d", "--test", "7", "--quiet"), "test = 7 must be one of"),
