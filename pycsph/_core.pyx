@@ -527,21 +527,28 @@ cdef class Simulation:
                     energy=s.energy, kinetic=s.kinetic, potential=s.potential)
 
     def clock(self):
-        """The integrator's private state for a checkpoint: dict t, step, dt_prev, rebuilds."""
+        """The integrator's private state for a checkpoint: dict t, step, dt_prev, rebuilds,
+        and the last step as :meth:`stats` reports it, dt_last, dt_limit (a csph_dt_limit
+        value), dt_particle."""
         cdef c.csph_clock clk
         _check(self.context, c.csph_sim_get_clock(self.ptr, &clk))
-        return dict(t=clk.t, step=clk.step, dt_prev=clk.dt_prev, rebuilds=clk.rebuilds)
+        return dict(t=clk.t, step=clk.step, dt_prev=clk.dt_prev, rebuilds=clk.rebuilds,
+                    dt_last=clk.dt_last, dt_limit=clk.dt_limit, dt_particle=clk.dt_particle)
 
     def resume(self, dict clock):
         """Continue from a checkpoint: every state/input field and ``x_ref``,
         ``h_ref`` must have been written in the stored particle order; clock is
-        a dict as returned by :meth:`clock`. Validates like :meth:`init`."""
+        a dict as returned by :meth:`clock` (checkpoints older than dt_last, dt_limit and
+        dt_particle resume with 0, CFL and -1 there). Validates like :meth:`init`."""
         cdef c.csph_clock clk
         cdef int rc
         clk.t = float(clock["t"])
         clk.step = int(clock["step"])
         clk.dt_prev = float(clock["dt_prev"])
         clk.rebuilds = int(clock["rebuilds"])
+        clk.dt_last = float(clock.get("dt_last", 0.0))
+        clk.dt_limit = int(clock.get("dt_limit", c.CSPH_DT_CFL))
+        clk.dt_particle = int(clock.get("dt_particle", -1))
         with nogil:
             rc = c.csph_sim_resume(self.ptr, &clk)
         _check(self.context, rc)

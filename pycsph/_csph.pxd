@@ -188,5 +188,8 @@ cdef extern from "csph.h" nogil:
         int64_t step
         double dt_prev
         int64_t rebuilds
+        double dt_last
+        int dt_limit
+        int64_t dt_particle
     int csph_sim_get_clock(const csph_sim *sim, csph_clock *clock)
     int csph_sim_resume(csph_sim *sim, const csph_clock *clock)

@@ -253,6 +253,9 @@ typedef struct csph_clock {
   int64_t step;
   double dt_prev;
   int64_t rebuilds;
+  double dt_last;      /* the last step as csph_sim_stats reports it: its dt (0 before the first), */
+  int dt_limit;        /* what set it (csph_dt_limit) */
+  int64_t dt_particle; /* and the global id of the particle that limited it (-1 if none) */
 } csph_clock;
 CSPH_API int csph_sim_get_clock(const csph_sim *sim, csph_clock *clock);
 /**

@@ -153,9 +153,14 @@ int csph_sim_resume(csph_sim *sim, const csph_clock *clock) {
   if (!clock) return csph_error(sim->ctx, CSPH_ERR_ARG, "csph_sim_resume: NULL clock");
   if (sim->initialized) return csph_error(sim->ctx, CSPH_ERR_STATE, "the simulation is already initialised");
   if (sim->n < 1 || sim->nmat < 1) return csph_error(sim->ctx, CSPH_ERR_STATE, "resume needs particles and materials");
-  if (!(clock->t >= 0.0) || !isfinite(clock->t) || clock->step < 0 || !(clock->dt_prev >= 0.0) || clock->rebuilds < 0)
-    return csph_error(sim->ctx, CSPH_ERR_INPUT, "resume: invalid clock (t = %g, step = %lld, dt_prev = %g)", clock->t,
-                      (long long)clock->step, clock->dt_prev);
+  if (!(clock->t >= 0.0) || !isfinite(clock->t) || clock->step < 0 || !(clock->dt_prev >= 0.0) || clock->rebuilds < 0 ||
+      !(clock->dt_last >= 0.0) || !isfinite(clock->dt_last) || clock->dt_limit < CSPH_DT_CFL ||
+      clock->dt_limit > CSPH_DT_USER || clock->dt_particle < -1)
+    return csph_error(sim->ctx, CSPH_ERR_INPUT,
+                      "resume: invalid clock (t = %g, step = %lld, dt_prev = %g, dt_last = %g, dt_limit = %d, "
+                      "dt_particle = %lld)",
+                      clock->t, (long long)clock->step, clock->dt_prev, clock->dt_last, clock->dt_limit,
+                      (long long)clock->dt_particle);
   sim->initialized = 1; /* validation reports stored global ids */
   int rc = validate_inputs(sim, CSPH_INIT_FROM_ENERGY, 1);
   sim->initialized = 0;
@@ -171,5 +176,8 @@ int csph_sim_resume(csph_sim *sim, const csph_clock *clock) {
   sim->step = clock->step;
   sim->dt_prev = clock->dt_prev;
   sim->rebuilds = clock->rebuilds;
+  sim->dt_last = clock->dt_last;
+  sim->dt_limit = clock->dt_limit;
+  sim->dt_pid = clock->dt_particle;
   return CSPH_OK;
 }

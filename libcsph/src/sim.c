@@ -228,5 +228,8 @@ int csph_sim_get_clock(const csph_sim *sim, csph_clock *clock) {
   clock->step = sim->step;
   clock->dt_prev = sim->dt_prev;
   clock->rebuilds = sim->rebuilds;
+  clock->dt_last = sim->dt_last;
+  clock->dt_limit = sim->dt_limit;
+  clock->dt_particle = sim->dt_pid;
   return CSPH_OK;
 }

@@ -73,7 +73,7 @@ def run_metadata(sim):
     """Description of a simulation's run and current state (a JSON-serialisable dict).
 
     Keys: ``csph_version``, ``build_info``, ``created`` (UTC, ISO 8601),
-    ``dim``, ``n``, ``t``, ``step``, ``clock`` (t, step, dt_prev, rebuilds),
+    ``dim``, ``n``, ``t``, ``step``, ``clock`` (t, step, dt_prev, rebuilds, dt_last, dt_limit, dt_particle),
     ``settings`` (library settings), ``scheme`` (the Scheme's fields),
     ``materials`` (:func:`material_records`), ``boundaries``, ``gravity``,
     ``metadata`` (the simulation's user metadata).

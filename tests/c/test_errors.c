@@ -102,7 +102,7 @@ static void simulation_handles(csph_ctx *ctx) {
   void *data;
   csph_field_info info;
   csph_stats stats;
-  csph_clock clock = {0.0, 0, 0.0, 0};
+  csph_clock clock = {.t = 0.0};
   EXPECT_ERR(NULL, csph_sim_get_config(NULL, &cfg), CSPH_ERR_ARG, "");
   EXPECT_ERR(ctx, csph_sim_get_config(sim, NULL), CSPH_ERR_ARG, "NULL config");
   EXPECT_ERR(NULL, csph_sim_add_material(NULL, &gas, &id), CSPH_ERR_ARG, "");
@@ -156,8 +156,10 @@ static void simulation_handles(csph_ctx *ctx) {
   EXPECT_ERR(ctx, csph_sim_init(sim, 7), CSPH_ERR_ARG, "energy_from = 7");
   EXPECT_ERR(NULL, csph_sim_resume(NULL, &clock), CSPH_ERR_ARG, "");
   EXPECT_ERR(ctx, csph_sim_resume(sim, NULL), CSPH_ERR_ARG, "NULL clock");
-  csph_clock bad_clocks[] = {{-1.0, 0, 0.0, 0}, {NAN, 0, 0.0, 0}, {INFINITY, 0, 0.0, 0}, {0.0, -1, 0.0, 0},
-                             {0.0, 0, -1.0, 0}, {0.0, 0, NAN, 0}, {0.0, 0, 0.0, -1}};
+  csph_clock bad_clocks[] = {{.t = -1.0},      {.t = NAN},          {.t = INFINITY},   {.step = -1},
+                             {.dt_prev = -1.0}, {.dt_prev = NAN},    {.rebuilds = -1},  {.dt_last = -1.0},
+                             {.dt_last = INFINITY}, {.dt_limit = -1}, {.dt_limit = CSPH_DT_USER + 1},
+                             {.dt_particle = -2}};
   for (size_t i = 0; i < sizeof(bad_clocks) / sizeof(bad_clocks[0]); ++i)
     EXPECT_ERR(ctx, csph_sim_resume(sim, &bad_clocks[i]), CSPH_ERR_INPUT, "invalid clock");
 

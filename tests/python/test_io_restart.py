@@ -83,6 +83,8 @@ def test_restart_continues_bit_for_bit(tmp_path, dim, scheme):
     restarted = cs.Simulation.restart(path, threads=THREADS, progress=False, scene=scene)
     assert restarted.step == 20 and restarted.t == first.t
     assert_same_state(first, restarted)
+    assert restarted.stats() == first.stats()  # the last step's dt, its limit and particle too
+    assert restarted.stats()["dt"] > 0.0
     restarted.run(t_end)
     assert restarted.step == whole.step > 30
     assert_same_state(whole, restarted)
