@@ -1,4 +1,4 @@
-/* Wall time of the full step on 1 or 2 threads, for the OpenMP schedule the library was built
+/* Wall time of the full step on 1 or 2 threads, for the work split the library was built
  * with (benchmarks/schedule/run.sh builds it with each schedule). Two 3D gas scenes, plain CSPH,
  * explicit Euler:
  *   uniform    the random-state periodic box of the C tests (side^3 particles);

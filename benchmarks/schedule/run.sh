@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# OpenMP schedule of the pair loops and the gradient pre-pass: static (the library's), guided and
-# dynamic, each a build of the C library with -DCSPH_PAIR_SCHEDULE=...; the same 3D gas scenes
+# Work split of the pair loops and the gradient pre-pass: balanced (the library's: one contiguous
+# range per thread with equal neighbour-list work) and the OpenMP schedules static, guided and
+# dynamic over blocks, each a build of the C library (-DCSPH_PAIR_SCHEDULE=... for the OpenMP
+# ones); the same 3D gas scenes
 # (bench_schedule.c: a uniform box and a clustered one) on 1 and 2 threads. The builds take turns
 # in every round, so that a burst of load on the shared machine hits all alike; the best wall
 # time per build, scene and thread count is kept. Writes benchmarks/results/schedule.csv.
@@ -15,9 +17,11 @@ rounds=${3:-3}
 out="$repo/benchmarks/results/schedule.csv"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-schedules="static guided dynamic"
+schedules="balanced static guided dynamic"
 for s in $schedules; do
-  meson setup "$work/build-$s" "$repo" -Dpython=false --buildtype=release -Dc_args=-DCSPH_PAIR_SCHEDULE=$s >/dev/null
+  define=-DCSPH_PAIR_SCHEDULE=$s
+  [ "$s" = balanced ] && define=
+  meson setup "$work/build-$s" "$repo" -Dpython=false --buildtype=release -Dc_args="$define" >/dev/null
   ninja -C "$work/build-$s" libcsph/libcsph.a >/dev/null
   cc -O2 -std=c99 -I"$repo/tests/c" -I"$repo/libcsph/include" -I"$work/build-$s/libcsph" \
      "$here/bench_schedule.c" "$work/build-$s/libcsph/libcsph.a" -lm -fopenmp -o "$work/bench-$s"
@@ -44,7 +48,7 @@ for line in open(sys.argv[1]):
     sides[scene] = int(side)
 rows = []
 for scene in ("uniform", "clustered"):
-    for sched in ("static", "guided", "dynamic"):
+    for sched in ("balanced", "static", "guided", "dynamic"):
         w1, w2 = best[(scene, sched, 1)], best[(scene, sched, 2)]
         rows.append(dict(scene=scene, side=sides[scene], schedule=sched, wall_1=w1, wall_2=w2,
                          efficiency=round(w1 / (2 * w2), 3),

@@ -68,6 +68,14 @@ int csph_thread_id(void) {
 #endif
 }
 
+int csph_thread_count(void) {
+#ifdef CSPH_HAVE_OPENMP
+  return omp_get_num_threads();
+#else
+  return 1;
+#endif
+}
+
 int csph_ctx_get_threads(const csph_ctx *ctx, int *nthreads) {
   CSPH_CHECK_HANDLE(ctx);
   if (!nthreads) return csph_error((csph_ctx *)ctx, CSPH_ERR_ARG, "csph_ctx_get_threads: NULL nthreads");

@@ -18,21 +18,20 @@
 #else
 #define CSPH_CLONES
 #endif
-/* The parallel loop over the real particles of sim in blocks of CSPH_BLOCK: range(&fv, lo, hi,
- * arg) for each block [lo, hi), fv the flux view of sim. The range functions hold the particle
- * loops with a literal term mask (OpenMP outlines a parallel region before constants propagate,
- * so a mask passed into the region would leave run-time branches) and are compiled once per
- * instruction set (CSPH_CLONES). */
+/* The parallel loop over the real particles of sim: range(&fv, lo, hi, arg) for each part
+ * [lo, hi), fv the flux view of sim. The range functions hold the particle loops with a literal
+ * term mask (OpenMP outlines a parallel region before constants propagate, so a mask passed into
+ * the region would leave run-time branches) and are compiled once per instruction set
+ * (CSPH_CLONES). The split: by default each thread takes one contiguous range of particles with
+ * about equal neighbour-list work (csph_pair_split), which keeps a thread on its own part of the
+ * domain, as a static schedule does, and balances scenes with dense regions. A build with
+ * -DCSPH_PAIR_SCHEDULE=static|guided|dynamic uses an OpenMP loop over blocks of CSPH_BLOCK
+ * particles with that schedule instead (benchmarks/schedule/run.sh, docs/performance.md
+ * "Threads"). Results do not depend on the split: each particle's sums have a fixed order. */
 #define CSPH_BLOCK 128
-/* OpenMP schedule of the blocks: static (each thread one contiguous half of the particles); a
- * build with -DCSPH_PAIR_SCHEDULE=dynamic balances scenes with dense regions but gathers more
- * neighbour data on each core (benchmarks/schedule/run.sh, docs/performance.md "Threads").
- * Results do not depend on it: each particle's sums have a fixed order. */
-#ifndef CSPH_PAIR_SCHEDULE
-#define CSPH_PAIR_SCHEDULE static
-#endif
 #define CSPH_PRAGMA_(text) _Pragma(#text)
 #define CSPH_PRAGMA(text) CSPH_PRAGMA_(text)
+#ifdef CSPH_PAIR_SCHEDULE
 #define CSPH_BLOCK_LOOP(range, arg)                                                      \
   {                                                                                      \
     csph_flux_view fv;                                                                   \
@@ -42,6 +41,18 @@
     for (int64_t c = 0; c < blocks_; ++c)                                                \
       range(&fv, c * CSPH_BLOCK, (c + 1) * CSPH_BLOCK < n_ ? (c + 1) * CSPH_BLOCK : n_, arg); \
   }
+#else
+#define CSPH_BLOCK_LOOP(range, arg)                                                      \
+  {                                                                                      \
+    csph_flux_view fv;                                                                   \
+    csph_flux_view_init(sim, &fv);                                                       \
+    CSPH_PRAGMA(omp parallel num_threads(csph_team(sim->ctx, sim->n)))                   \
+    {                                                                                    \
+      const int parts_ = csph_thread_count(), t_ = csph_thread_id();                    \
+      range(&fv, csph_pair_split(sim, t_, parts_), csph_pair_split(sim, t_ + 1, parts_), arg); \
+    }                                                                                    \
+  }
+#endif
 
 #if defined(__GNUC__)
 #define CSPH_ALWAYS_INLINE __attribute__((always_inline))

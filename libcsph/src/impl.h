@@ -118,6 +118,7 @@ int csph_error(csph_ctx *ctx, int code, const char *fmt, ...)
 void csph_clear_error(csph_ctx *ctx);
 int csph_threads(const csph_ctx *ctx);
 int csph_thread_id(void); /* 0 .. threads-1 inside a parallel region */
+int csph_thread_count(void); /* threads of the enclosing parallel region (1 outside) */
 int csph_team(const csph_ctx *ctx, int64_t work); /* threads for a loop over work items */
 
 #define CSPH_CHECK_HANDLE(h)                                                   \
@@ -184,6 +185,11 @@ int csph_neighbors_build(csph_sim *sim, int sort);
 int csph_neighbors_rebuild_lists(csph_sim *sim);
 /* CSPH_ERR_INPUT if two particles (or a particle and its mirror) coincide. */
 int csph_neighbors_check_overlap(csph_sim *sim);
+/* First real particle of part t of `parts` contiguous parts with about equal pair-loop work,
+ * a particle's work being its list length plus CSPH_PARTICLE_WORK (its own loads, stores and
+ * lane sums, in list entries); 0 for t = 0, n for t = parts. */
+#define CSPH_PARTICLE_WORK 4
+int64_t csph_pair_split(const csph_sim *sim, int t, int parts);
 
 /* ---- right-hand side (step.c), pair loops (flux_*.c), pre-pass (pass_gradient.c) */
 int csph_rhs(csph_sim *sim);

@@ -208,3 +208,20 @@ int csph_neighbors_rebuild_lists(csph_sim *sim) {
   sim->rebuilds++;
   return CSPH_OK;
 }
+
+int64_t csph_pair_split(const csph_sim *sim, int t, int parts) {
+  const int64_t n = sim->n, *start = sim->nb_start;
+  if (t <= 0) return 0;
+  if (t >= parts) return n;
+  /* smallest a with work(0 .. a-1) = start[a] + CSPH_PARTICLE_WORK a >= t / parts of the total */
+  const double goal = (double)t / parts * (double)(start[n] + CSPH_PARTICLE_WORK * n);
+  int64_t lo = 0, hi = n;
+  while (lo < hi) {
+    const int64_t mid = lo + (hi - lo) / 2;
+    if ((double)(start[mid] + CSPH_PARTICLE_WORK * mid) >= goal)
+      hi = mid;
+    else
+      lo = mid + 1;
+  }
+  return lo;
+}
