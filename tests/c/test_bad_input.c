@@ -17,12 +17,7 @@ static csph_sim *base_sim(csph_ctx *ctx, int dim, int flags, int N) {
     cfg.bc_lo[k] = cfg.bc_hi[k] = (flags & PERIODIC) ? CSPH_BC_PERIODIC : CSPH_BC_WALL;
     cfg.box_hi[k] = 1.0;
   }
-  csph_sim *sim;
-  OK(ctx, csph_sim_create(ctx, &cfg, &sim));
-  csph_material gas;
-  csph_material_default(&gas);
-  int id;
-  OK(ctx, csph_sim_add_material(sim, &gas, &id));
+  csph_sim *sim = test_sim_of(ctx, &cfg, NULL);
   int64_t total = 1, st;
   for (int k = 0; k < dim; ++k) total *= N;
   OK(ctx, csph_sim_resize(sim, total));

@@ -109,12 +109,7 @@ static csph_sim *lattice_sim(csph_ctx *ctx, int dim, int wendland, double k_h, i
     cfg.bc_lo[k] = cfg.bc_hi[k] = CSPH_BC_PERIODIC;
     cfg.box_hi[k] = 1.0;
   }
-  csph_sim *sim;
-  OK(ctx, csph_sim_create(ctx, &cfg, &sim));
-  csph_material gas;
-  csph_material_default(&gas);
-  int id;
-  OK(ctx, csph_sim_add_material(sim, &gas, &id));
+  csph_sim *sim = test_sim_of(ctx, &cfg, NULL);
   int64_t total = 1, st;
   for (int k = 0; k < dim; ++k) total *= n;
   OK(ctx, csph_sim_resize(sim, total));
