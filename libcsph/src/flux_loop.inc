@@ -279,9 +279,10 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
       }
       for (int k = 0; k < D; ++k) acc_v[k][l] += wp * inv_rho_a * Tstar[k]; /* abstract (7) */
       if (T & CSPH_T_CONDUCT) {
-        /* heat conduction between particles of one material (Price 2008, eq. 28 with the signal
-         * speed of eq. 43): alpha (m_b / rho-bar) v_sig (e_b - e_a) F_ab, odd in a, b with the
-         * masses, so total energy stays exact; it removes the start-up entropy error at contacts */
+        /* artificial heat conduction between particles of one material (Price 2008, J. Comput.
+         * Phys. 227, with the signal speed from the pressure jump): alpha (m_b / rho-bar) v_sig
+         * (e_b - e_a) F_ab, odd in a, b with the masses, so total energy stays exact; it removes
+         * the start-up entropy error at contacts (docs/theory/sod-oscillation.md) */
         const double rho_bar = 0.5 * (rho_a + rho_b), dp = p[b] - p_a;
         const double vsig_e = sqrt(fabs(dp) / rho_bar), same = mat[b] == mat_a ? 1.0 : 0.0;
         acc_E[l] += same * fv->conduction * m[b] / rho_bar * vsig_e * (e[b] - e_a) * F;
@@ -301,7 +302,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
   }
 }
 
-/* One compiled loop per valid term mask, run in blocks by CSPH_BLOCK_LOOP (flux_common.h):
+/* One compiled loop per valid term mask, run by CSPH_BLOCK_LOOP (flux_common.h):
  * VANLEER only with MUSCL, CONTACT and ARTSTRESS only with STRENGTH, SHOCKLIM only with VANLEER
  * and CONDUCT only without STRENGTH; csph_flux_select gives NULL for the other masks. The first
  * 32 are the fluid masks, the last 48 those with strength. */
