@@ -63,7 +63,7 @@ def test_l1_density_at_400(runs):
 def test_first_order_csph_target():
     """The foundation issue's target, first-order CSPH L1(rho) <= 1e-2 at 400 (h = 1.45 dx),
     met at a Courant number of 0.7 (measured 9.38e-3); no oscillation above 5 % of the jump."""
-    r = SOD.run(400, "csph", threads=1, cfl=0.7)
+    r = sod_runs("csph", 0.7, None)[400]
     assert r.errors["rho"] <= 1e-2
     assert r.metrics["oscillation rho/jump"] < 0.05 and r.metrics["oscillation p/jump"] < 0.05
 
@@ -95,7 +95,8 @@ def test_shock_scheme_equal_mass_beats_pysph():
 
 def test_tkc_muscl_order():
     # measured 0.74 from 200 to 800 (issue target >= 0.7)
-    r200, r800 = (SOD.run(n, "tkc-muscl", threads=1) for n in (200, 800))
+    by_n = sod_runs("tkc-muscl", None, None)
+    r200, r800 = by_n[200], by_n[800]
     assert norms.convergence_order(200, r200.errors["rho"], 800, r800.errors["rho"]) >= 0.7
 
 
@@ -111,7 +112,7 @@ def test_star_state_of_tkc_muscl():
     # plateau means between the rarefaction tail and the shock against the exact p* = 0.30313,
     # u* = 0.92745. Measured -1.1 % (p = 0.2998) and +0.04 %; METHOD sec. 14 quotes 0.303 for
     # its prototype, so p is held to 1.5 % and u to 0.5 %.
-    r = SOD.run(400, "tkc-muscl", threads=1)
+    r = sod_runs("tkc-muscl", None, None)[400]
     plateau = (r.x > 0.02) & (r.x < 0.32)
     assert abs(r.profile["p"][plateau].mean() / 0.30313 - 1.0) < 0.015
     assert abs(r.profile["u"][plateau].mean() / 0.92745 - 1.0) < 0.005
