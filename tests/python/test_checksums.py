@@ -1,0 +1,51 @@
+"""The recorded reference runs (tests/checksums/) give the same bits as when they were recorded.
+
+A change that alters no arithmetic must leave every field of every run bit for bit equal; one
+that changes numbers on purpose re-records them (tests/checksums/record.py) in a commit of its
+own that says what changed. A mismatch reports the largest difference in units in the last
+place (ulp), after the first step and after the last, so a reordering of sums (a few ulp after
+one step) is told apart from a change of the scheme. Bits are compared only in builds that do
+not contract a*b+c into FMA differently from the recording build (not -march=native).
+"""
+
+import hashlib
+import json
+import pathlib
+import sys
+
+import numpy as np
+import pytest
+
+from pycsph import _core
+
+HERE = pathlib.Path(__file__).resolve().parents[1] / "checksums"
+sys.path.insert(0, str(HERE))
+import runs  # noqa: E402
+
+REFERENCE = json.loads((HERE / "reference.json").read_text())
+
+pytestmark = pytest.mark.skipif("march=native" in _core.build_info(),
+                                reason="a -march=native build fuses products (FMA) differently")
+
+
+def ulps(a, b):
+    """Largest distance between a and b in units of the last place of the larger magnitude."""
+    scale = np.spacing(np.maximum(np.abs(a), np.abs(b)))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        d = np.abs(a - b) / np.where(scale > 0, scale, np.finfo(float).tiny)
+    return float(np.nanmax(d)) if d.size else 0.0
+
+
+@pytest.mark.parametrize("name", sorted(runs.RUNS))
+def test_run_equals_its_recorded_bits(name):
+    recorded = REFERENCE["runs"][name]
+    result = runs.run(name)
+    fresh = {f"{when}/{field}": data for when, fields in result.items() for field, data in fields.items()}
+    assert sorted(fresh) == sorted(recorded), "the run records other fields than the reference"
+    changed = [key for key, data in fresh.items()
+               if hashlib.sha256(np.ascontiguousarray(data, dtype="<f8").tobytes()).hexdigest() != recorded[key]]
+    if changed:
+        arrays = np.load(HERE / "reference.npz")
+        worst = {key: ulps(fresh[key], arrays[f"{name}/{key}"]) for key in changed}
+        report = ", ".join(f"{key} {d:.3g} ulp" for key, d in sorted(worst.items(), key=lambda kv: -kv[1]))
+        pytest.fail(f"{name}: {len(changed)} of {len(fresh)} fields differ from the recorded bits: {report}")
