@@ -1,0 +1,42 @@
+/* A fixed workload for instruction counting (valgrind callgrind): a periodic random-state box
+ * (tests/c/scenes.h) of gas or an elastic solid, plain CSPH or TKC-MUSCL, RK2, one thread.
+ *   bench_scene DIM elastic|gas plain|tkc-muscl SIDE STEPS */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "scenes.h"
+
+int main(int argc, char **argv) {
+  if (argc != 6) {
+    fprintf(stderr, "usage: %s DIM elastic|gas plain|tkc-muscl SIDE STEPS\n", argv[0]);
+    return 2;
+  }
+  const int dim = atoi(argv[1]), elastic = strcmp(argv[2], "elastic") == 0;
+  const int tkc_muscl = strcmp(argv[3], "tkc-muscl") == 0, side = atoi(argv[4]), steps = atoi(argv[5]);
+  csph_ctx *ctx;
+  OK(ctx, csph_ctx_create(&ctx));
+  OK(ctx, csph_ctx_set_threads(ctx, 1));
+  csph_config cfg;
+  OK(ctx, csph_config_default(&cfg, dim));
+  if (tkc_muscl) {
+    cfg.reconstruction = CSPH_RECON_MUSCL;
+    cfg.correction = CSPH_CORR_TKC;
+    cfg.limiter = elastic ? CSPH_LIM_MINMOD : CSPH_LIM_VANLEER;
+  }
+  csph_material solid;
+  csph_material_default(&solid);
+  solid.eos = CSPH_EOS_STIFFENED;
+  solid.gamma = 2.0;
+  solid.p_inf = 1.0;
+  solid.p_min = -INFINITY;
+  solid.shear_modulus = 0.5;
+  csph_sim *sim = test_random_box_of(ctx, &cfg, side, 0.2, 7, elastic ? &solid : NULL);
+  OK(ctx, csph_sim_advance(sim, 1e30, steps, 0.0));
+  csph_stats st;
+  OK(ctx, csph_sim_stats(sim, &st));
+  printf("steps %lld rebuilds %lld energy %.17g\n", (long long)st.step, (long long)st.rebuilds, st.energy);
+  csph_sim_destroy(&sim);
+  csph_ctx_destroy(&ctx);
+  return 0;
+}
