@@ -10,6 +10,7 @@
  *  - the library never calls exit/abort and never prints;
  *  - all quantities are SI (or any consistent unit system); stress is positive in tension,
  *    pressure positive in compression (METHOD section 0.2).
+ *  - "METHOD x.y" in comments refers to section x.y of docs/theory/method.md.
  */
 #ifndef CSPH_H
 #define CSPH_H
