@@ -1,4 +1,4 @@
-"""Verification cases: named schemes, the case registry and run timing.
+"""Verification cases: named schemes, the case registry, run timing and the result base.
 
 A case is a directory ``<root>/<name>/`` holding ``run.py`` and ``README.md``.
 The first line of the module docstring of run.py describes the case; its
@@ -6,9 +6,9 @@ The first line of the module docstring of run.py describes the case; its
 returns a result with the attributes ``sim`` (the Simulation at the end),
 ``scheme`` (name), ``timing`` (:class:`Timing`), ``errors`` (dict of error
 norms) and ``tag`` (file-name stem), and the methods ``lines()`` (the report,
-a list of str) and ``plot(path)`` (writes a PNG, returns its path). The root
-is ``$CSPH_CASES`` if set, else the ``cases/`` directory shipped with the
-package.
+a list of str) and ``plot(path)`` (writes a PNG, returns its path); the
+results derive from :class:`CaseRun`. The root is ``$CSPH_CASES`` if set,
+else the ``cases/`` directory shipped with the package.
 """
 
 import ast
@@ -16,22 +16,27 @@ import dataclasses
 import importlib.util
 import os
 import pathlib
+import sys
 import time
 
+import numpy as np
+
+from .progress import Span
 from .scheme import Scheme
 
-__all__ = ["SCHEMES", "scheme", "case_root", "case_names", "describe", "load", "Timing",
-           "timed_run"]
+__all__ = ["SCHEMES", "scheme", "case_root", "case_names", "describe", "defaults", "load",
+           "Timing", "timed_run", "sampled_run", "two_bodies", "CaseRun"]
 
 # Named schemes (METHOD sec. 3 first-order CSPH, sec. 4 MUSCL, sec. 5 TKC; sec. 10
-# integrators), all with the library's per-dimension smoothing-length factor k_h.
+# integrators), all with the library's per-dimension smoothing-length factor k_h. A name means
+# the same for every material: the MUSCL limiter is the materials' default (van Leer for
+# fluids, minmod with strength; pycsph.Scheme) unless the name says otherwise.
 SCHEMES = {
     "csph": dict(integrator="euler", reconstruction="none", correction="none"),
     "csph-rk2": dict(integrator="rk2", reconstruction="none", correction="none"),
-    "muscl": dict(integrator="rk2", reconstruction="muscl", limiter="vanleer", correction="none"),
+    "muscl": dict(integrator="rk2", reconstruction="muscl", correction="none"),
     "tkc": dict(integrator="rk2", reconstruction="none", correction="tkc"),
-    "tkc-muscl": dict(integrator="rk2", reconstruction="muscl", limiter="vanleer",
-                      correction="tkc"),
+    "tkc-muscl": dict(integrator="rk2", reconstruction="muscl", correction="tkc"),
     # fluids: minmod for the normal velocity of approaching pairs and heat conduction at half
     # Price's alpha_u = 1 (docs/theory/sod-oscillation.md, "What was shipped")
     "tkc-muscl-shock": dict(integrator="rk2", reconstruction="muscl", limiter="vanleer-shock",
@@ -76,6 +81,24 @@ def describe(name, root=None):
     return doc.strip().splitlines()[0] if doc.strip() else ""
 
 
+def defaults(name, root=None):
+    """The literal defaults of a case's ``run()`` keywords (e.g. ``{"n": 400, "scheme":
+    "tkc-muscl", ...}``), read without importing it."""
+    tree = ast.parse(_script(name, root).read_text())
+    run = next((node for node in tree.body if isinstance(node, ast.FunctionDef)
+                and node.name == "run"), None)
+    if run is None:
+        return {}
+    args = run.args.args[len(run.args.args) - len(run.args.defaults):]
+    out = {}
+    for arg, value in zip(args, run.args.defaults):
+        try:
+            out[arg.arg] = ast.literal_eval(value)
+        except ValueError:  # not a literal
+            continue
+    return out
+
+
 def load(name, root=None):
     """Import a case's run.py as a module (``module.run(...)`` runs it)."""
     path = _script(name, root)
@@ -110,3 +133,90 @@ def timed_run(sim, t_end):
     sim.run(t_end)
     return Timing(time.perf_counter() - start, sim.step - step0, sim.n)
 
+
+def sampled_run(sim, t_end, samples, sample):
+    """Advance a :class:`~pycsph.Simulation` to t_end in ``samples`` equal parts of time
+    (each ends exactly on k t_end / samples), calling ``sample()`` after each; the
+    progress line spans the whole run (:class:`pycsph.progress.Span`). Returns the
+    :class:`Timing` of the parts together."""
+    mode = sim.progress
+    span = Span(mode, sys.stderr, sim.n, sim.t, t_end, sim.step)
+    sim.progress = span
+    wall = steps = 0
+    try:
+        for k in range(1, samples + 1):
+            part = timed_run(sim, t_end * k / samples)
+            wall, steps = wall + part.wall, steps + part.steps
+            sample()
+    finally:
+        sim.progress = mode
+        stats = sim.stats()
+        span.close(stats, sim.drift(stats))
+    return Timing(wall, steps, sim.n)
+
+
+def two_bodies(sim, left):
+    """Two bodies meeting along x, the first one's particles marked by the boolean array
+    ``left``: their centre-of-mass velocities along x, and the gap between them (the
+    second's leftmost particle minus the first's rightmost). Returns (u_left, u_right, gap)."""
+    m, u, x = sim.m, sim.v[0], sim.x[0]
+    u_left = np.sum((m * u)[left]) / np.sum(m[left])
+    u_right = np.sum((m * u)[~left]) / np.sum(m[~left])
+    return u_left, u_right, x[~left].min() - x[left].max()
+
+
+@dataclasses.dataclass
+class CaseRun:
+    """A finished case run (the protocol of this module), the base of the case results.
+
+    Attributes
+    ----------
+    n : int
+        The resolution (the case's ``n``).
+    scheme : str
+        Name of the scheme (with the case's variant, if any).
+    sim : pycsph.Simulation
+        The simulation at the end.
+    timing : Timing
+    errors, metrics : dict
+        Error norms, and further measured numbers (name: value).
+    title, tag : str
+        Description and file-name stem; class attributes a subclass or a case may override.
+
+    Subclasses define :meth:`setup` (the heading after the scheme name), :meth:`findings`
+    (the report lines between the heading and the run time) and ``plot(path)``.
+    """
+
+    n: int
+    scheme: str
+    sim: object
+    timing: Timing
+    errors: dict
+    metrics: dict
+
+    title = "case"
+    tag = "case"
+
+    @property
+    def t(self):
+        """The time reached."""
+        return self.sim.t
+
+    def setup(self):
+        """Text after the scheme name in the heading (e.g. ", 400 particles")."""
+        return ""
+
+    def findings(self):
+        """The report lines between the heading and the run time."""
+        return []
+
+    def lines(self):
+        """The report: title, scheme and setup; the findings; the run time."""
+        return [f"{self.title}: scheme {self.scheme}{self.setup()}", *self.findings(),
+                self.timing.line()]
+
+    def drift_line(self):
+        """Total energy and momentum drift of the run, one line."""
+        drift = self.sim.drift()
+        return (f"total energy drift {drift['energy']:.1e}, momentum drift "
+                f"{drift['momentum']:.1e}")

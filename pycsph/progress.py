@@ -11,19 +11,24 @@ Modes (the ``progress`` argument of :class:`pycsph.Simulation`):
 ``"verbose"``
     the live line (plain lines every ``interval`` seconds when stderr is not
     a terminal) and a message for each file written and at the end.
+
+A :class:`Span` in place of a mode keeps one live line across several runs
+(a case that stops on the way to sample its state).
 """
 
 import math
 import time
 
-__all__ = ["MODES", "ProgressLine", "RunReport", "format_duration", "check_mode"]
+__all__ = ["MODES", "ProgressLine", "RunReport", "Span", "format_duration", "check_mode"]
 
 #: Accepted values of the ``progress`` argument.
 MODES = ("auto", True, False, "quiet", "verbose")
 
 
 def check_mode(mode):
-    """The mode if it is one of :data:`MODES`, else ValueError."""
+    """The mode if it is one of :data:`MODES` or a :class:`Span`, else ValueError."""
+    if isinstance(mode, Span):
+        return mode
     if not any(mode is m or (isinstance(m, str) and mode == m) for m in MODES):
         raise ValueError(f"progress = {mode!r} must be 'auto', True, False, 'quiet' or 'verbose'")
     return mode
@@ -124,12 +129,59 @@ class ProgressLine:
         self.stream.flush()
 
 
+class Span:
+    """Progress of one run made of several ``Simulation.run`` calls: a progress mode that
+    keeps one live line, from t_start to t_end, across the calls.
+
+    Set it as the simulation's ``progress`` for the calls and :meth:`close` it after the
+    last (``pycsph.cases.sampled_run``). The terminal shows what ``mode`` shows for one run;
+    the run log still gets a section per call.
+
+    Parameters
+    ----------
+    mode : one of :data:`MODES`
+    stream : text stream
+        The terminal stream, usually ``sys.stderr``.
+    n, t_start, t_end, step_start
+        As for :class:`ProgressLine`, for the whole run.
+    """
+
+    def __init__(self, mode, stream, n, t_start, t_end, step_start):
+        check_mode(mode)
+        if isinstance(mode, Span):
+            raise ValueError("a Span cannot hold another Span")
+        self.mode, self.stream = mode, stream
+        self.verbose = mode == "verbose"
+        self.line = ProgressLine(stream, n, t_start, t_end, step_start) \
+            if _live(mode, _isatty(stream)) else None
+        self._text = ProgressLine(stream, n, t_start, t_end, step_start)
+
+    def close(self, stats, drift):
+        """The end of the whole run: the final line (verbose: the final state and wall time)."""
+        if self.line:
+            self.line.close(stats, drift)
+        if self.verbose:
+            if not self.line:
+                self.stream.write(f"final: {self._text.text(stats, drift, self._elapsed())}\n")
+            self.stream.write(f"wall time {format_duration(self._elapsed())}\n")
+            self.stream.flush()
+
+    def _elapsed(self):
+        return time.perf_counter() - self._text.wall_start
+
+
+def _live(mode, tty):
+    """Whether a mode shows the live line on a stream (tty: it is a terminal)."""
+    return mode is True or (mode == "auto" and tty) or (mode == "verbose" and tty)
+
+
 class RunReport:
     """Everything a run reports while it goes: terminal output by mode, and the log.
 
     Parameters
     ----------
-    mode : one of :data:`MODES`
+    mode : one of :data:`MODES`, or a :class:`Span` (its live line, which this run does
+        not end, and its mode)
     stream : text stream
         The terminal stream, usually ``sys.stderr``.
     log : object with a ``write(text)`` method, or None
@@ -145,11 +197,16 @@ class RunReport:
     def __init__(self, mode, stream, log, n, t_start, t_end, step_start, max_steps=None,
                  log_interval=10.0):
         check_mode(mode)
+        self.span = mode if isinstance(mode, Span) else None
+        mode = self.span.mode if self.span else mode
         self.stream, self.log = stream, log
         self.verbose = mode == "verbose"
         tty = _isatty(stream)
-        live = mode is True or (mode == "auto" and tty) or (self.verbose and tty)
-        self.line = ProgressLine(stream, n, t_start, t_end, step_start, max_steps) if live else None
+        if self.span:
+            self.line = self.span.line
+        else:
+            self.line = ProgressLine(stream, n, t_start, t_end, step_start, max_steps) \
+                if _live(mode, tty) else None
         self._text = ProgressLine(stream, n, t_start, t_end, step_start, max_steps)
         self._plain = self.verbose and not tty
         self.log_interval = log_interval
@@ -189,8 +246,10 @@ class RunReport:
                 self.stream.flush()
 
     def close(self, stats, drift, error=None):
-        """The end of the run: the final line, the error if any."""
-        if self.line:
+        """The end of the run: the final line, the error if any (a span's line stays open)."""
+        if self.line and self.span:
+            self.line.update(stats, drift, final=True)
+        elif self.line:
             self.line.close(stats, drift)
         text = self._text.text(stats, drift, self._elapsed())
         wall = format_duration(self._elapsed())
@@ -201,7 +260,7 @@ class RunReport:
                            f"rebuilds {stats['rebuilds']}")
             if error is not None:
                 self.log.write(f"error: {type(error).__name__}: {error}")
-        if self.verbose:
+        if self.verbose and not self.span:
             if not self.line:
                 self.stream.write(f"final: {text}\n")
             self.stream.write(f"wall time {wall}" + (f"; stopped: {error}" if error else "") + "\n")

@@ -17,7 +17,8 @@ import numpy as np
 
 from . import norms
 from .analytic import riemann
-from .cases import scheme as named_scheme, timed_run
+from .cases import CaseRun, scheme as named_scheme, timed_run
+from .io.metadata import riemann_metadata
 from .materials import IdealGas
 from .scene import Scene
 from .scheme import Scheme
@@ -102,14 +103,13 @@ class ShockTube:
 
 
 @dataclasses.dataclass
-class TubeRun:
-    """A finished shock-tube run, compared with the exact solution in the window.
+class TubeRun(CaseRun):
+    """A finished shock-tube run, compared with the exact solution in the window
+    (a :class:`pycsph.cases.CaseRun`).
 
     Attributes
     ----------
-    tube, n, scheme, equal_mass, t : the setup and the time reached
-    sim : Simulation at the end
-    timing : pycsph.cases.Timing
+    tube, equal_mass : the setup
     h_over_dx : initial smoothing length over particle spacing, h / (m/rho)
     x, volume : positions and volumes m/rho of the particles in the window, sorted by x
     profile : dict of the particle values of rho, u, p, e (same order)
@@ -121,40 +121,34 @@ class TubeRun:
     """
 
     tube: ShockTube
-    n: int
-    scheme: str
     equal_mass: bool
-    t: float
-    sim: Simulation
-    timing: object
     h_over_dx: float
     x: np.ndarray
     volume: np.ndarray
     profile: dict
     exact: object
-    errors: dict
-    metrics: dict
-    title: str = "shock tube"
-    tag: str = "shock_tube"
+
+    title = "shock tube"
+    tag = "shock_tube"
 
     @property
     def walls(self):
         """Positions of the two walls."""
         return self.sim.scene.boundary(0)[2]
 
-    def lines(self):
-        """The report: setup, L1 errors, metrics, run time."""
+    def setup(self):
+        return f", h/dx = {self.h_over_dx:.3g}, cfl = {self.sim.core.config()['cfl']:g}"
+
+    def findings(self):
+        """Resolution and walls, L1 errors, metrics."""
         lo, hi = self.tube.view
         spacing = "equal mass" if self.equal_mass else "equal spacing"
         return [
-            f"{self.title}: scheme {self.scheme}, h/dx = {self.h_over_dx:.3g}, "
-            f"cfl = {self.sim.core.config()['cfl']:g}",
             f"n = {self.n} ({spacing} {(hi - lo) / self.n:.4g} on the left) across "
             f"[{lo:g}, {hi:g}], {self.sim.n} particles, walls at {self.walls[0]:.6g} and "
             f"{self.walls[1]:.6g}, t = {self.t:.6g}",
             "L1 error (volume-weighted): " + "  ".join(f"{k} {v:.3e}" for k, v in self.errors.items()),
             "  ".join(f"{k} {v:.4g}" for k, v in self.metrics.items()),
-            self.timing.line(),
         ]
 
     def plot(self, path):
@@ -170,7 +164,9 @@ def run_tube(tube, n, scheme="tkc-muscl", equal_mass=False, t_end=None, threads=
              progress=False, cfl=None, k_h=None):
     """Run a ShockTube with n spacings across its window and a scheme, a name of
     ``pycsph.cases.SCHEMES`` or a :class:`~pycsph.Scheme`, at its Courant number
-    and smoothing length factor or at ``cfl`` and ``k_h``; returns a :class:`TubeRun`."""
+    and smoothing length factor or at ``cfl`` and ``k_h``; returns a :class:`TubeRun`.
+    The simulation's metadata marks the tube (``pycsph.io.riemann_metadata``), so that
+    ``pycsph plot`` draws the exact solution on its snapshots."""
     t_end = tube.t_end if t_end is None else float(t_end)
     overrides = {key: value for key, value in (("cfl", cfl), ("k_h", k_h)) if value is not None}
     if isinstance(scheme, Scheme):
@@ -178,7 +174,8 @@ def run_tube(tube, n, scheme="tkc-muscl", equal_mass=False, t_end=None, threads=
     else:
         settings = named_scheme(scheme, **overrides)
     sim = Simulation(tube.scene(n, settings, equal_mass, t_end), threads=threads,
-                     progress=progress)
+                     progress=progress, metadata=riemann_metadata(
+                         tube.left, tube.right, tube.gamma, tube.x0, tube.view))
     h_over_dx = float(np.median(sim.h * sim.rho / sim.m))
     timing = timed_run(sim, t_end)
     x = sim.x[0]
@@ -190,5 +187,5 @@ def run_tube(tube, n, scheme="tkc-muscl", equal_mass=False, t_end=None, threads=
     exact = tube.exact(x, t_end)
     errors = {k: norms.l1(profile[k] - getattr(exact, k), volume) for k in FIELDS}
     metrics = {"min rho": float(profile["rho"].min()), "min p": float(profile["p"].min())}
-    return TubeRun(tube, n, scheme, equal_mass, sim.t, sim, timing, h_over_dx, x, volume,
-                   profile, exact, errors, metrics)
+    return TubeRun(n, scheme, sim, timing, errors, metrics, tube, equal_mass, h_over_dx, x,
+                   volume, profile, exact)

@@ -30,10 +30,9 @@ def main(argv=None):
     table = Table(CSV, FIELDS)
     print(environment(), flush=True)
     for scheme, limiter in RUNS:
-        case.LIMITER = limiter  # the case's MUSCL limiter (csph has no reconstruction)
         previous = None
         for n in args.n:
-            r = case.run(n, scheme, threads=1)
+            r = case.run(n, scheme, threads=1, limiter=limiter)  # csph has no reconstruction
             e, m = r.errors["sigma_xx"], r.metrics
             order = "" if previous is None else f"{norms.convergence_order(previous[0], previous[1], n, e):.2f}"
             previous = (n, e)

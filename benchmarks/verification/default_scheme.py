@@ -5,20 +5,18 @@ Runs each case's run() at a moderate resolution with the current default
 (van Leer "tkc-muscl", minmod "tkc-muscl-minmod"), one thread, and writes
 benchmarks/results/verification_default_scheme.csv: case, variant, scheme,
 limiter, status ("ok" or the exception), the case's error norms and metrics
-(JSON), run time. Cases whose run() fixes the limiter (the strength cases use
-minmod) get it set for the run: copper_impact_1d through its module constant
-LIMITER, elastic_wave through run(limiter=...), rings_2d through the scheme
-lookup of its module.
+(JSON), run time. Cases whose run() takes a limiter (the strength cases) get it
+through run(limiter=...); the gas cases' tkc-muscl is van Leer, and minmod is the
+registered name tkc-muscl-minmod.
 
 Usage: python benchmarks/verification/default_scheme.py [--cases ...]
 """
 
 import argparse
+import inspect
 import json
 import math
 import sys
-
-from pycsph import cases
 
 from _common import RESULTS, Table, environment, load_case
 
@@ -49,28 +47,10 @@ def _plain(value):
     return f if math.isfinite(f) else str(f)
 
 
-class _FixedLimiter:
-    """Stand-in for pycsph.cases inside a case module: its scheme() uses our limiter."""
-
-    def __init__(self, limiter):
-        self._limiter = limiter
-
-    def __getattr__(self, name):
-        return getattr(cases, name)
-
-    def scheme(self, name, **overrides):
-        overrides["limiter"] = self._limiter
-        return cases.scheme(name, **overrides)
-
-
-def run_one(name, module, scheme, limiter, kwargs):
+def run_one(module, scheme, limiter, kwargs):
     kwargs = dict(kwargs, scheme=scheme, threads=1)
-    if name == "copper_impact_1d":
-        module.LIMITER = limiter
-    elif name == "elastic_wave":
+    if "limiter" in inspect.signature(module.run).parameters:
         kwargs["limiter"] = limiter
-    elif name == "rings_2d":
-        module.cases = _FixedLimiter(limiter)
     elif limiter == "minmod" and scheme == "tkc-muscl":
         kwargs["scheme"] = "tkc-muscl-minmod"  # registered by _common
     return module.run(**kwargs)
@@ -91,7 +71,7 @@ def main(argv=None):
                 row = dict(case=name, variant=variant, scheme=scheme,
                            limiter=limiter if "muscl" in scheme else "", n=kwargs.get("n", ""))
                 try:
-                    r = run_one(name, module, scheme, limiter, kwargs)
+                    r = run_one(module, scheme, limiter, kwargs)
                 except Exception as err:  # noqa: BLE001 - a failure is a result here
                     row["status"] = f"{type(err).__name__}: {err}"
                 else:

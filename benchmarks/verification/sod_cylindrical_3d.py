@@ -97,7 +97,7 @@ def profiles(save, n, path=RESULTS / "verification_sod_cylindrical_3d_profiles.p
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    ref = load_case("sod_cylindrical_3d").reference()
+    ref = load_case("sod_cylindrical_2d").reference()
     files = sorted(save.glob(f"sod_cylindrical_3d_n{n}*.npz"))
     schemes = sorted({f.stem.rsplit("_", 1)[1] for f in files})
     fig, axes = plt.subplots(1, len(schemes), figsize=(4.2 * len(schemes), 3.8), squeeze=False)

@@ -37,7 +37,7 @@ def bars():
 
 def scene(n, scheme="tkc-muscl", interfaces="open"):
     """n particles per bar, spacing L/n; the bars' ends touch at x = 0 at t = 0."""
-    sc = cs.Scene(dim=1, scheme=cases.scheme(scheme, limiter="minmod", interfaces=interfaces))
+    sc = cs.Scene(dim=1, scheme=cases.scheme(scheme, interfaces=interfaces))
     dx = LENGTH / n
     for side, mat in zip((-1.0, 1.0), bars()):
         x = side * (np.arange(n) + 0.5) * dx
@@ -47,33 +47,24 @@ def scene(n, scheme="tkc-muscl", interfaces="open"):
 
 
 @dataclasses.dataclass
-class ReboundRun:
+class ReboundRun(cases.CaseRun):
     """A finished collision; history rows are (t, u_left/V, u_right/V, kinetic/E0, gap/dx)."""
 
-    n: int
-    scheme: str
     interfaces: str
-    t: float
-    sim: cs.Simulation
-    timing: cases.Timing
     history: np.ndarray
-    errors: dict
-    metrics: dict
-    title: str = "elastic bar rebound"
-    tag: str = "bar_rebound_1d"
 
-    def lines(self):
+    title = "elastic bar rebound"
+    tag = "bar_rebound_1d"
+
+    def setup(self):
+        return (f", interfaces {self.interfaces}, {self.n} particles per bar, t = {self.t:.4g} "
+                f"(rebound at {T_REBOUND:.4g})")
+
+    def findings(self):
         m = self.metrics
-        return [
-            f"{self.title}: scheme {self.scheme}, interfaces {self.interfaces}, {self.n} "
-            f"particles per bar, t = {self.t:.4g} (rebound at {T_REBOUND:.4g})",
-            f"rebound velocity {m['rebound']:.4f} of the impact speed (exact 1), kinetic energy "
-            f"kept {m['kinetic']:.2%}; gap at the end {m['gap end/dx']:.1f} spacings "
-            f"(exact {m['gap exact/dx']:.1f})",
-            f"total energy drift {self.errors['energy drift']:.1e}, momentum drift "
-            f"{self.errors['momentum drift']:.1e}",
-            self.timing.line(),
-        ]
+        return [f"rebound velocity {m['rebound']:.4f} of the impact speed (exact 1), kinetic energy "
+                f"kept {m['kinetic']:.2%}; gap at the end {m['gap end/dx']:.1f} spacings "
+                f"(exact {m['gap exact/dx']:.1f})", self.drift_line()]
 
     def plot(self, path):
         """Bar velocities and kinetic energy against time (PNG)."""
@@ -105,19 +96,12 @@ def run(n=200, scheme="tkc-muscl", t_end=None, threads=None, progress=False, int
     dx = LENGTH / n
 
     def row():
-        left = sim.id < n
-        u = sim.v[0]
-        ul = np.sum((sim.m * u)[left]) / np.sum(sim.m[left])
-        ur = np.sum((sim.m * u)[~left]) / np.sum(sim.m[~left])
-        gap = sim.x[0][~left].min() - sim.x[0][left].max()
-        return [sim.t, ul / SPEED, ur / SPEED, sim.stats()["kinetic"] / e0, gap / dx]
+        ul, ur, gap = cases.two_bodies(sim, sim.id < n)
+        history.append([sim.t, ul / SPEED, ur / SPEED, sim.stats()["kinetic"] / e0, gap / dx])
 
-    history = [row()]
-    wall = steps = 0.0
-    for k in range(1, SAMPLES + 1):
-        part = cases.timed_run(sim, t_end * k / SAMPLES)
-        wall, steps = wall + part.wall, steps + part.steps
-        history.append(row())
+    history = []
+    row()
+    timing = cases.sampled_run(sim, t_end, SAMPLES, row)
     history = np.array(history)
     end = history[-1]
     # exact: the bars part at T_REBOUND, end particles one spacing apart, and fly apart at 2V
@@ -127,8 +111,7 @@ def run(n=200, scheme="tkc-muscl", t_end=None, threads=None, progress=False, int
     drift = sim.drift()
     errors = {"rebound": 1.0 - metrics["rebound"], "energy drift": drift["energy"],
               "momentum drift": drift["momentum"]}
-    return ReboundRun(n, scheme, interfaces, sim.t, sim, cases.Timing(wall, int(steps), sim.n),
-                      history, errors, metrics)
+    return ReboundRun(n, scheme, sim, timing, errors, metrics, interfaces, history)
 
 
 def table(schemes=("csph", "tkc-muscl"), resolutions=(50, 100, 200, 400), threads=1):
@@ -147,8 +130,5 @@ def table(schemes=("csph", "tkc-muscl"), resolutions=(50, 100, 200, 400), thread
 
 
 if __name__ == "__main__":
-    if "--table" in sys.argv[1:]:
-        table()
-    else:
-        from pycsph.cli import script_main
-        sys.exit(script_main(sys.modules[__name__]))
+    from pycsph.cli import script_main
+    sys.exit(script_main(sys.modules[__name__], commands={"table": table}))

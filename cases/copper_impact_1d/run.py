@@ -27,14 +27,7 @@ U0 = 200.0      # speed of each slab (m/s): closing speed 400 m/s
 SLAB = 10.0e-3  # slab thickness (m)
 STRUCTURE = ep.impact_structure(EXACT_MATERIAL, U0)
 T_END = SLAB / (3.0 * STRUCTURE.precursor.speed)  # precursor a third into each slab, 0.737 us
-# Limiter of the MUSCL schemes: minmod, the default for solids (METHOD sec. 4.3).
-LIMITER = "minmod"
 HERE = pathlib.Path(__file__).resolve().parent
-
-
-def scheme_of(name):
-    """The named scheme of pycsph.cases.SCHEMES with the minmod limiter."""
-    return cases.scheme(name, limiter=LIMITER)
 
 
 def _crossing(x, q, level):
@@ -52,7 +45,7 @@ def _mean(q, volume, mask):
 
 
 @dataclasses.dataclass
-class ImpactRun:
+class ImpactRun(cases.CaseRun):
     """A finished impact run compared with the exact structure.
 
     x, volume, sigma, u: particle positions, volumes m/rho, sigma_xx = -p + S_xx
@@ -61,26 +54,23 @@ class ImpactRun:
     metrics: measured plateau, precursor and front positions (see README.md).
     """
 
-    n: int
-    scheme: str
-    t: float
-    sim: cs.Simulation
-    timing: cases.Timing
     x: np.ndarray
     volume: np.ndarray
     sigma: np.ndarray
     u: np.ndarray
     exact: ep.ImpactProfile
-    errors: dict
-    metrics: dict
-    title: str = "copper impact, 400 m/s"
-    tag: str = "copper_impact_1d"
 
-    def lines(self):
+    title = "copper impact, 400 m/s"
+    tag = "copper_impact_1d"
+
+    def setup(self):
+        return (f" (limiter {self.sim.core.config()['limiter']}), {self.n} particles across "
+                f"2 x {SLAB * 1e3:g} mm (dx = {2 * SLAB / self.n * 1e6:.4g} um), "
+                f"t = {self.t * 1e6:.4g} us")
+
+    def findings(self):
         m = self.metrics
         return [
-            f"{self.title}: scheme {self.scheme} (limiter {LIMITER}), {self.n} particles across "
-            f"2 x {SLAB * 1e3:g} mm (dx = {2 * SLAB / self.n * 1e6:.4g} um), t = {self.t * 1e6:.4g} us",
             f"plateau sigma_xx {m['plateau'] / 1e9:.4f} GPa (exact "
             f"{STRUCTURE.final.sigma_xx / 1e9:.4f}, error {m['plateau error']:+.2%})",
             f"precursor sigma_xx {m['precursor'] / 1e9:.4f} GPa (exact "
@@ -90,7 +80,6 @@ class ImpactRun:
             f"L1 error over |x| <= {SLAB / 2 * 1e3:g} mm: sigma_xx/|plateau| "
             f"{self.errors['sigma_xx']:.3e}, u/u0 {self.errors['u']:.3e}",
             f"energy drift {self.sim.drift()['energy']:.1e}",
-            self.timing.line(),
         ]
 
     def plot(self, path):
@@ -127,22 +116,24 @@ def measure(x, sigma, u, volume, t):
     return exact, errors, metrics
 
 
-def scene(n, scheme="tkc-muscl"):
-    """The two slabs with n particles in all (n/2 per slab, equal spacing)."""
+def scene(n, scheme="tkc-muscl", limiter=None):
+    """The two slabs with n particles in all (n/2 per slab, equal spacing); scheme a name of
+    pycsph.cases.SCHEMES (with the MUSCL limiter, default the solids' minmod) or a Scheme."""
     if n < 2 or n % 2:
         raise ValueError(f"n = {n} must be an even number of particles (n/2 per slab)")
-    sc = cs.Scene(dim=1, scheme=scheme_of(scheme) if isinstance(scheme, str) else scheme)
+    sc = cs.Scene(dim=1, scheme=cases.scheme(scheme, limiter=limiter)
+                  if isinstance(scheme, str) else scheme)
     dx = 2.0 * SLAB / n
     sc.add_block(COPPER, lo=(-SLAB,), hi=(0.0,), rho=COPPER.rho0, p=0.0, v=(U0,), dx=dx)
     sc.add_block(COPPER, lo=(0.0,), hi=(SLAB,), rho=COPPER.rho0, p=0.0, v=(-U0,), dx=dx)
     return sc
 
 
-def run(n=1600, scheme="tkc-muscl", t_end=None, threads=None, progress=False):
-    """Run the impact with n particles and a scheme name of pycsph.cases.SCHEMES
-    (MUSCL with minmod); returns an :class:`ImpactRun`."""
+def run(n=1600, scheme="tkc-muscl", t_end=None, threads=None, progress=False, limiter=None):
+    """Run the impact with n particles and a scheme name of pycsph.cases.SCHEMES (MUSCL with
+    the limiter given, default the solids' minmod); returns an :class:`ImpactRun`."""
     t_end = T_END if t_end is None else float(t_end)
-    sim = cs.Simulation(scene(n, scheme), threads=threads, progress=progress)
+    sim = cs.Simulation(scene(n, scheme, limiter), threads=threads, progress=progress)
     timing = cases.timed_run(sim, t_end)
     x = sim.x[0]
     order = np.argsort(x)
@@ -151,7 +142,7 @@ def run(n=1600, scheme="tkc-muscl", t_end=None, threads=None, progress=False):
     u = sim.v[0][order]
     volume = (sim.m / sim.rho)[order]
     exact, errors, metrics = measure(x, sigma, u, volume, sim.t)
-    return ImpactRun(n, scheme, sim.t, sim, timing, x, volume, sigma, u, exact, errors, metrics)
+    return ImpactRun(n, scheme, sim, timing, errors, metrics, x, volume, sigma, u, exact)
 
 
 def plot_profiles(path, runs, title):
@@ -233,8 +224,5 @@ def table(schemes=("csph", "tkc-muscl"), resolutions=(400, 800, 1600, 3200, 6400
 
 
 if __name__ == "__main__":
-    if "--table" in sys.argv[1:]:
-        table()
-    else:
-        from pycsph.cli import script_main
-        sys.exit(script_main(sys.modules[__name__]))
+    from pycsph.cli import script_main
+    sys.exit(script_main(sys.modules[__name__], commands={"table": table}))

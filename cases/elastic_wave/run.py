@@ -49,6 +49,9 @@ def scene(n, scheme="tkc-muscl", shear=True, limiter="minmod"):
     linear EOS p = K (rho/rho0 - 1); the linear wave equations for (u, sigma_xx),
     rho du/dt = dsigma/dx and dsigma/dt = rho0 C_l^2 du/dx, do not depend on how
     sigma splits into p and S (METHOD 1.3: dS_xx/dt = 4/3 G du/dx).
+
+    The MUSCL limiter is minmod in both media: the solid's default, and set for the
+    acoustic control (a fluid, whose default is van Leer), so the two differ in G alone.
     """
     sc = cs.Scene(dim=1, scheme=cases.scheme(scheme, limiter=limiter))
     dx = LENGTH / n
@@ -81,33 +84,32 @@ def centre(sim):
 
 
 @dataclasses.dataclass
-class WaveRun:
-    """A finished pulse run: measured speed, wave energy and profile errors."""
+class WaveRun(cases.CaseRun):
+    """A finished pulse run: measured speed, wave energy and profile errors; times and
+    positions of the pulse centre."""
 
-    n: int
-    scheme: str
     shear: bool
-    t: float
-    sim: cs.Simulation
-    timing: cases.Timing
     times: np.ndarray
     positions: np.ndarray
-    errors: dict
-    metrics: dict
-    title: str = "elastic pulse, 5 transits"
-    tag: str = "elastic_wave"
 
-    def lines(self):
-        m = self.metrics
+    tag = "elastic_wave"
+
+    @property
+    def title(self):
         kind = "elastic, G = 45 GPa" if self.shear else "acoustic control, G = 0"
+        return f"elastic pulse, 5 transits ({kind})"
+
+    def setup(self):
+        return (f", {self.n} particles on {LENGTH * 1e3:g} mm ({WIDTH * self.n / LENGTH:.3g} per "
+                f"pulse width), t = {self.t * 1e6:.4g} us")
+
+    def findings(self):
+        m = self.metrics
         return [
-            f"{self.title} ({kind}): scheme {self.scheme}, {self.n} particles on "
-            f"{LENGTH * 1e3:g} mm ({WIDTH * self.n / LENGTH:.3g} per pulse width), t = {self.t * 1e6:.4g} us",
             f"speed {m['speed']:.2f} m/s, C_l = {C_L:.2f} m/s, error {m['speed error']:+.3%}",
             f"wave energy change {m['energy change']:+.3%}, peak velocity {m['peak ratio']:.4f} of the "
             f"initial, total energy drift {m['total energy drift']:.1e}",
             f"L1 error of u / amplitude {self.errors['u']:.3e}",
-            self.timing.line(),
         ]
 
     def plot(self, path):
@@ -143,13 +145,13 @@ def run(n=400, scheme="tkc-muscl", t_end=None, threads=None, progress=False, she
     sim = cs.Simulation(scene(n, scheme, shear, limiter), threads=threads, progress=progress)
     energy0 = wave_energy(sim)
     times, positions = [0.0], [centre(sim)]
-    wall = steps = 0.0
-    for k in range(1, SAMPLES + 1):
-        part = cases.timed_run(sim, t_end * k / SAMPLES)
-        wall, steps = wall + part.wall, steps + part.steps
+
+    def sample():
         step = (centre(sim) - positions[-1]) % LENGTH  # the pulse moves < LENGTH per sample
         times.append(sim.t)
         positions.append(positions[-1] + step)
+
+    timing = cases.sampled_run(sim, t_end, SAMPLES, sample)
     times, positions = np.array(times), np.array(positions)
     speed = float(np.polyfit(times, positions, 1)[0])
     exact = exact_profile(sim.x[0], sim.t)
@@ -158,8 +160,7 @@ def run(n=400, scheme="tkc-muscl", t_end=None, threads=None, progress=False, she
                "energy change": wave_energy(sim) / energy0 - 1.0,
                "peak ratio": float(np.max(np.abs(sim.v[0])) / AMPLITUDE),
                "total energy drift": sim.drift()["energy"]}
-    timing = cases.Timing(wall, int(steps), sim.n)
-    return WaveRun(n, scheme, shear, sim.t, sim, timing, times, positions, errors, metrics)
+    return WaveRun(n, scheme, sim, timing, errors, metrics, shear, times, positions)
 
 
 def table(schemes=("csph", "tkc", "muscl", "tkc-muscl"), resolutions=(200, 400, 800), threads=1):
@@ -179,8 +180,5 @@ def table(schemes=("csph", "tkc", "muscl", "tkc-muscl"), resolutions=(200, 400, 
 
 
 if __name__ == "__main__":
-    if "--table" in sys.argv[1:]:
-        table()
-    else:
-        from pycsph.cli import script_main
-        sys.exit(script_main(sys.modules[__name__]))
+    from pycsph.cli import script_main
+    sys.exit(script_main(sys.modules[__name__], commands={"table": table}))

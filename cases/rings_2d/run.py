@@ -5,8 +5,8 @@ units), rho0 = 1, E = 1e7, nu = 0.4, a linear elastic solid without yield
 (cs.LinearElastic), each moving toward the other at 0.059 c0 (c0 the bulk
 sound speed). The rings should collide, bounce off and separate without
 tensile fracture. Usage: python run.py [--n 5] [--scheme tkc] [--out FILE.png];
-python run.py --table prints the README table; run(..., limiter="vanleer",
-artificial_stress=1.0) is the variant that bounces (README).
+python run.py --table prints the README table; the variant that bounces (README,
+REMEDY) is python run.py --scheme tkc-muscl --limiter vanleer --artificial-stress 1.
 """
 
 import dataclasses
@@ -49,8 +49,9 @@ def ring_particles(layers, centre):
     return np.vstack(xs), np.concatenate(areas)
 
 
-def scene(layers, scheme="tkc", limiter="minmod", artificial_stress=0.0):
-    """Left ring (ids 0 .. n/2-1) moving +x, right ring moving -x."""
+def scene(layers, scheme="tkc", limiter=None, artificial_stress=0.0):
+    """Left ring (ids 0 .. n/2-1) moving +x, right ring moving -x; the MUSCL limiter is the
+    solid's default (minmod) unless given."""
     sc = cs.Scene(dim=2, scheme=cases.scheme(scheme, limiter=limiter, artificial_stress=artificial_stress))
     offset = R_OUT + GAP / 2.0
     for side, mat in zip((-1.0, 1.0), RINGS):
@@ -89,27 +90,23 @@ def integrity(x, h):
 
 
 @dataclasses.dataclass
-class RingsRun:
-    """A finished ring collision; history rows are (t, u_left/SPEED, u_right/SPEED,
-    kinetic/E0, elastic/E0)."""
+class RingsRun(cases.CaseRun):
+    """A finished ring collision with n particle layers across a ring; history rows are
+    (t, u_left/SPEED, u_right/SPEED, kinetic/E0, elastic/E0), snapshots (t, x, p) at three
+    times."""
 
-    layers: int
-    scheme: str
-    t: float
-    sim: cs.Simulation
-    timing: cases.Timing
     history: np.ndarray
     snapshots: list
-    errors: dict
-    metrics: dict
-    title: str = "colliding elastic rings"
-    tag: str = "rings_2d"
 
-    def lines(self):
+    title = "colliding elastic rings"
+    tag = "rings_2d"
+
+    def setup(self):
+        return f", {self.n} particle layers across a ring, {self.sim.n} particles, t = {self.t:.4g}"
+
+    def findings(self):
         m = self.metrics
         return [
-            f"{self.title}: scheme {self.scheme}, {self.layers} particle layers across a ring, "
-            f"{self.sim.n} particles, t = {self.t:.4g}",
             f"ring velocities at the end {m['u left']:+.3f} and {m['u right']:+.3f} of the initial "
             f"(+1/-1); bounced (both apart faster than {REBOUND:g}): {m['reversed']}",
             f"energy at the end: kinetic {m['kinetic']:.2%}, stored elastic {m['elastic']:.2%}, "
@@ -117,9 +114,7 @@ class RingsRun:
             f"integrity: largest nearest-neighbour distance {m['nearest/h']:.2f} h, pieces per ring "
             f"{m['pieces left']} and {m['pieces right']}; closest approach of the rings "
             f"{m['gap min']:.3f}, gap at the end {m['gap end']:.3f}",
-            f"total energy drift {self.errors['energy drift']:.1e}, momentum drift "
-            f"{self.errors['momentum drift']:.1e}",
-            self.timing.line(),
+            self.drift_line(),
         ]
 
     def plot(self, path):
@@ -140,37 +135,29 @@ class RingsRun:
         ax.axhline(0.0, color="k", lw=0.5)
         ax.set_xlabel("t")
         ax.legend(fontsize="small")
-        fig.suptitle(f"{self.title}, {self.scheme}, {self.layers} layers (pressure colour)")
+        fig.suptitle(f"{self.title}, {self.scheme}, {self.n} layers (pressure colour)")
         return _save(fig, path)
 
 
-def run(n=5, scheme="tkc", t_end=None, threads=None, progress=False, limiter="minmod",
+def run(n=5, scheme="tkc", t_end=None, threads=None, progress=False, limiter=None,
         artificial_stress=0.0):
-    """Run the collision with n particle layers across each ring (MUSCL limiter and artificial
-    stress factor as given); returns a :class:`RingsRun`."""
+    """Run the collision with n particle layers across each ring (MUSCL limiter, default the
+    solid's minmod, and artificial stress factor as given); returns a :class:`RingsRun`."""
     t_end = T_END if t_end is None else float(t_end)
     sim = cs.Simulation(scene(n, scheme, limiter, artificial_stress), threads=threads, progress=progress)
     half = sim.n // 2
     e0 = sim.stats()["kinetic"]
 
     def row():
-        left = sim.id < half
-        u = sim.v[0]
-        ul = np.sum((sim.m * u)[left]) / np.sum(sim.m[left])
-        ur = np.sum((sim.m * u)[~left]) / np.sum(sim.m[~left])
-        gap = sim.x[0][~left].min() - sim.x[0][left].max()
-        return [sim.t, ul / SPEED, ur / SPEED, sim.stats()["kinetic"] / e0,
-                elastic_energy(sim) / e0, gap]
-
-    history = [row()]
-    snapshots = [(sim.t, sim.x.copy(), sim.p.copy())]
-    wall = steps = 0.0
-    for k in range(1, SAMPLES + 1):
-        part = cases.timed_run(sim, t_end * k / SAMPLES)
-        wall, steps = wall + part.wall, steps + part.steps
-        history.append(row())
-        if k in (SAMPLES // 3, SAMPLES):
+        ul, ur, gap = cases.two_bodies(sim, sim.id < half)
+        history.append([sim.t, ul / SPEED, ur / SPEED, sim.stats()["kinetic"] / e0,
+                        elastic_energy(sim) / e0, gap])
+        if len(history) - 1 in (0, SAMPLES // 3, SAMPLES):
             snapshots.append((sim.t, sim.x.copy(), sim.p.copy()))
+
+    history, snapshots = [], []
+    row()
+    timing = cases.sampled_run(sim, t_end, SAMPLES, row)
     history = np.array(history)
     left = sim.id < half
     x, h = sim.x.T, sim.h
@@ -185,12 +172,14 @@ def run(n=5, scheme="tkc", t_end=None, threads=None, progress=False, limiter="mi
                "pieces right": pieces_r, "gap min": float(history[:, 5].min()),
                "gap end": end[5]}
     errors = {"energy drift": drift["energy"], "momentum drift": drift["momentum"]}
-    timing = cases.Timing(wall, int(steps), sim.n)
-    label = scheme + (f" ({limiter}, artificial stress {artificial_stress:g})" if artificial_stress else "")
-    return RingsRun(n, label, sim.t, sim, timing, history[:, :5], snapshots, errors, metrics)
+    variant = ([limiter] if limiter else []) + \
+        ([f"artificial stress {artificial_stress:g}"] if artificial_stress else [])
+    label = scheme + (f" ({', '.join(variant)})" if variant else "")
+    return RingsRun(n, label, sim, timing, errors, metrics, history[:, :5], snapshots)
 
 
-# rows of the README table besides the plain schemes: (scheme, limiter, artificial stress)
+# rows of the README table besides the plain schemes: (scheme, limiter, artificial stress);
+# pycsph run rings_2d --scheme tkc-muscl --limiter vanleer --artificial-stress 1
 REMEDY = ("tkc-muscl", "vanleer", 1.0)
 
 
@@ -200,7 +189,7 @@ def table(schemes=("csph", "tkc", "tkc-muscl"), resolutions=(5, 8), threads=1):
           "dissipated | nearest/h | pieces | energy drift | run time (s) |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for layers in resolutions:
-        for name, limiter, eps in [(s, "minmod", 0.0) for s in schemes] + [REMEDY]:
+        for name, limiter, eps in [(s, None, 0.0) for s in schemes] + [REMEDY]:
             r = run(layers, name, threads=threads, limiter=limiter, artificial_stress=eps)
             m = r.metrics
             print(f"| {r.scheme} | {layers} | {r.sim.n} | {m['u left']:+.3f} | {m['u right']:+.3f} | "
@@ -212,8 +201,5 @@ def table(schemes=("csph", "tkc", "tkc-muscl"), resolutions=(5, 8), threads=1):
 
 
 if __name__ == "__main__":
-    if "--table" in sys.argv[1:]:
-        table()
-    else:
-        from pycsph.cli import script_main
-        sys.exit(script_main(sys.modules[__name__]))
+    from pycsph.cli import script_main
+    sys.exit(script_main(sys.modules[__name__], commands={"table": table}))

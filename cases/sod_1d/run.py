@@ -77,10 +77,5 @@ def cfl_scan(cfls=(0.1, 0.2, 0.3, 0.5, 0.7, 0.85, 1.0), resolutions=(200, 400, 8
 
 
 if __name__ == "__main__":
-    if "--table" in sys.argv[1:]:
-        table()
-    elif "--cfl-scan" in sys.argv[1:]:
-        cfl_scan()
-    else:
-        from pycsph.cli import script_main
-        sys.exit(script_main(sys.modules[__name__]))
+    from pycsph.cli import script_main
+    sys.exit(script_main(sys.modules[__name__], commands={"table": table, "cfl_scan": cfl_scan}))

@@ -52,52 +52,80 @@ def scene(n, scheme):
     return sc
 
 
+def compare(sim, ring_width):
+    """The run against the reference at each particle's cylindrical radius r = |(x, y)|
+    (README.md, "Measures"): volume-weighted L2 and L1 errors of p and rho over all
+    particles, and the shock radius of the ring averages of p in rings of ``ring_width``
+    (``pycsph.analytic.radial.shock_radius``) against the reference's. Returns
+    (r, p, volume, ref, errors, metrics)."""
+    r = np.hypot(sim.x[0], sim.x[1])
+    p, rho = sim.p.copy(), sim.rho.copy()
+    volume = sim.m / rho
+    ref = reference()
+    errors = {
+        "L2(p)": norms.l2(p - np.interp(r, ref["r"], ref["p"]), volume),
+        "L1(p)": norms.l1(p - np.interp(r, ref["r"], ref["p"]), volume),
+        "L1(rho)": norms.l1(rho - np.interp(r, ref["r"], ref["rho"]), volume),
+    }
+    r_ring, p_ring = radial_profile(r, p, volume, ring_width)
+    radius = shock_radius(r_ring, p_ring, OUTSIDE[1])
+    radius_ref = shock_radius(ref["r"], ref["p"], OUTSIDE[1])
+    metrics = {"shock radius": radius, "reference shock radius": radius_ref,
+               "shock radius error": radius / radius_ref - 1.0,
+               "min rho": float(rho.min()), "min p": float(p.min())}
+    return r, p, volume, ref, errors, metrics
+
+
 @dataclasses.dataclass
-class CylindricalRun:
+class CylindricalRun(cases.CaseRun):
     """A finished run: the simulation, the reference and the measured errors.
 
-    ``errors`` holds the volume-weighted L2 and L1 errors of p and rho over all
-    particles against the reference at each particle's radius; ``metrics``
-    the shock radii (particles, reference; ``pycsph.analytic.radial.shock_radius``
-    of the ring averages of p in rings of width 1/n) and their relative difference.
+    ``errors`` and ``metrics`` are those of :func:`compare` (rings of width 1/n);
+    ``r``, ``p`` and ``volume`` the particles' radii, pressures and volumes m/rho;
+    ``h_over_dx`` the initial smoothing length over the spacing.
     """
 
-    n: int
-    scheme: str
-    t: float
-    sim: cs.Simulation
-    timing: cases.Timing
     h_over_dx: float
     r: np.ndarray
     p: np.ndarray
+    volume: np.ndarray
     ref: dict
-    errors: dict
-    metrics: dict
+
+    title = "2D cylindrical Sod"
 
     @property
     def tag(self):
         return f"sod_cylindrical_2d_n{self.n}"
 
-    def lines(self):
-        """The report: setup, errors, shock radius, run time."""
+    @property
+    def variant(self):
+        """What sets the run apart, after the scheme name: ", ..." or empty (here)."""
+        return ""
+
+    @property
+    def domain(self):
+        return "[-1, 1]^2"
+
+    def setup(self):
+        return f"{self.variant}, h/dx = {self.h_over_dx:.3g}"
+
+    def findings(self):
         m = self.metrics
         return [
-            f"2D cylindrical Sod: scheme {self.scheme}, h/dx = {self.h_over_dx:.3g}",
-            f"n = {self.n} (spacing {1 / self.n:.4g}) over [-1, 1]^2, {self.sim.n} particles, "
+            f"n = {self.n} (spacing {1 / self.n:.4g}) over {self.domain}, {self.sim.n} particles, "
             f"t = {self.t:.6g}",
             "errors vs the radial reference (volume-weighted): "
             + "  ".join(f"{k} {v:.3e}" for k, v in self.errors.items()),
             f"shock radius {m['shock radius']:.5f} (reference {m['reference shock radius']:.5f}, "
             f"relative difference {m['shock radius error']:+.2%})",
             f"min rho {m['min rho']:.4g}  min p {m['min p']:.4g}",
-            self.timing.line(),
         ]
 
     def plot(self, path):
         """Scatter of p against r with the reference line (PNG); returns the path."""
         from pycsph import plot
         return plot.radial(path, self.r, self.p, self.ref["r"], self.ref["p"],
-                           title=f"2D cylindrical Sod, {self.scheme}, n = {self.n}, "
+                           title=f"{self.title}, {self.scheme}{self.variant}, n = {self.n}, "
                            f"t = {self.t:.4g}", label=f"CSPH ({self.scheme})")
 
 
@@ -110,22 +138,8 @@ def run(n=50, scheme="tkc-muscl", t_end=None, threads=None, progress=False):
     sim = cs.Simulation(scene(n, cases.scheme(scheme)), threads=threads, progress=progress)
     h_over_dx = float(np.median(sim.h / np.sqrt(sim.m / sim.rho)))
     timing = cases.timed_run(sim, t_end)
-    r = np.hypot(*sim.x)
-    p, rho = sim.p.copy(), sim.rho.copy()
-    volume = sim.m / rho
-    ref = reference()
-    errors = {
-        "L2(p)": norms.l2(p - np.interp(r, ref["r"], ref["p"]), volume),
-        "L1(p)": norms.l1(p - np.interp(r, ref["r"], ref["p"]), volume),
-        "L1(rho)": norms.l1(rho - np.interp(r, ref["r"], ref["rho"]), volume),
-    }
-    r_ring, p_ring = radial_profile(r, p, volume, 1.0 / n)
-    radius = shock_radius(r_ring, p_ring, OUTSIDE[1])
-    radius_ref = shock_radius(ref["r"], ref["p"], OUTSIDE[1])
-    metrics = {"shock radius": radius, "reference shock radius": radius_ref,
-               "shock radius error": radius / radius_ref - 1.0,
-               "min rho": float(rho.min()), "min p": float(p.min())}
-    return CylindricalRun(n, scheme, sim.t, sim, timing, h_over_dx, r, p, ref, errors, metrics)
+    r, p, volume, ref, errors, metrics = compare(sim, 1.0 / n)
+    return CylindricalRun(n, scheme, sim, timing, errors, metrics, h_over_dx, r, p, volume, ref)
 
 
 def table(schemes=("csph", "tkc", "tkc-muscl"), resolutions=(25, 50, 100), threads=None):
@@ -143,8 +157,5 @@ def table(schemes=("csph", "tkc", "tkc-muscl"), resolutions=(25, 50, 100), threa
 
 
 if __name__ == "__main__":
-    if "--table" in sys.argv[1:]:
-        table()
-    else:
-        from pycsph.cli import script_main
-        sys.exit(script_main(sys.modules[__name__]))
+    from pycsph.cli import script_main
+    sys.exit(script_main(sys.modules[__name__], commands={"table": table}))

@@ -19,14 +19,12 @@ import sys
 import numpy as np
 
 import pycsph as cs
-from pycsph import cases, norms
-from pycsph.analytic.radial import shock_radius
+from pycsph import _core, cases
 from pycsph.lattice import cell_centres
 
-GAMMA = 1.4
-R0 = 0.4
-INSIDE, OUTSIDE = (1.0, 1.0), (0.125, 0.1)  # (rho, p)
-T_END = 0.25
+# the same problem in the plane: its constants, reference, comparison and report
+PLANE = cases.load("sod_cylindrical_2d", pathlib.Path(__file__).resolve().parents[1])
+GAMMA, R0, INSIDE, OUTSIDE, T_END = PLANE.GAMMA, PLANE.R0, PLANE.INSIDE, PLANE.OUTSIDE, PLANE.T_END
 SLAB_H = 8.0  # slab thickness in smoothing lengths (METHOD sec. 14 #3: >= 8 h)
 # Width of the rings whose mean pressure locates the shock. shock_radius takes the post-shock
 # level as the maximum over [0.95 r_f, r_f] (r_f the shock's foot, about 0.85), a window of
@@ -35,24 +33,6 @@ SLAB_H = 8.0  # slab thickness in smoothing lengths (METHOD sec. 14 #3: >= 8 h)
 # falls into the foot (tkc-muscl on the lattice, n = 20: +4.7 % with rings of 1/n, +1.3 % with
 # rings of 0.0125, measured).
 RING_WIDTH = 0.01
-REFERENCE = pathlib.Path(__file__).resolve().parent.parent / "sod_cylindrical_2d" / "reference.csv"
-
-
-def reference():
-    """The radial reference at t = 0.25 (cases/sod_cylindrical_2d/reference.csv):
-    dict of arrays r, rho, u, p, e."""
-    data = np.loadtxt(REFERENCE, delimiter=",")
-    return dict(zip(("r", "rho", "u", "p", "e"), data.T))
-
-
-def ring_means(r, q, volume, width):
-    """Volume-weighted means of q in rings [k width, (k+1) width); empty rings are dropped.
-    Returns the ring centres and the means."""
-    ring = np.floor(r / width).astype(int)
-    weight = np.bincount(ring, volume)
-    keep = weight > 0
-    mean = np.bincount(ring, volume * q)[keep] / weight[keep]
-    return (np.nonzero(keep)[0] + 0.5) * width, mean
 
 
 def positions(n, nz, jitter, seed, full=False):
@@ -76,7 +56,7 @@ def scene(n, scheme, jitter=0.0, seed=1, full=False):
     if not 0.0 <= jitter < 0.5:
         raise ValueError(f"sod_cylindrical_3d: jitter = {jitter!r} must be in [0, 0.5) "
                          "(particles must stay inside the walls)")
-    sim_k_h = scheme.k_h if scheme.k_h is not None else _library_k_h()
+    sim_k_h = scheme.k_h if scheme.k_h is not None else _library_k_h(scheme)
     nz = int(math.ceil(SLAB_H * sim_k_h - 1e-9))
     x = positions(n, nz, jitter, seed, full)
     inside = np.hypot(x[:, 0], x[:, 1]) < R0
@@ -91,40 +71,26 @@ def scene(n, scheme, jitter=0.0, seed=1, full=False):
     return sc, nz
 
 
-def _library_k_h():
-    """The library's 3D default k_h (read from a one-particle simulation)."""
-    sc = cs.Scene(dim=3)
-    sc.add_particles(cs.IdealGas(), x=[[0.0, 0.0, 0.0]], m=1.0, rho=1.0, p=1.0)
-    sim = cs.Simulation(sc, threads=1, progress=False)
-    return float(sim.h[0])  # h = k_h (m/rho)^(1/3) with m = rho = 1
+def _library_k_h(scheme):
+    """The library's 3D default k_h for a scheme: the settings it resolves (no Simulation
+    is made, so the options of a pycsph.io.session block stay for the case's own)."""
+    settings = cs.Scene(dim=3, scheme=scheme).settings()
+    return float(_core.Simulation(_core.Context(), 3, settings).config()["k_h"])
 
 
 @dataclasses.dataclass
-class Slab3DRun:
+class Slab3DRun(PLANE.CylindricalRun):
     """A finished run: the simulation, the reference and the measured errors.
 
-    ``errors``: volume-weighted L2(p), L1(p), L1(rho) over all particles against
-    the reference at each particle's cylindrical radius. ``metrics``: the shock
-    radius (``pycsph.analytic.radial.shock_radius`` of the ring means of p in
-    rings of width 1/n), the reference's, their relative difference, and the
-    smallest rho and p. ``volume`` holds the particle volumes m/rho.
+    ``errors`` and ``metrics``: those of ``PLANE.compare`` at each particle's cylindrical
+    radius (rings of width :data:`RING_WIDTH`); ``jitter``, ``full`` and ``nz`` the layout.
     """
 
-    n: int
-    scheme: str
     jitter: float
     full: bool
     nz: int
-    t: float
-    sim: cs.Simulation
-    timing: cases.Timing
-    h_over_dx: float
-    r: np.ndarray
-    p: np.ndarray
-    volume: np.ndarray
-    ref: dict
-    errors: dict
-    metrics: dict
+
+    title = "3D cylindrical Sod (periodic slab)"
 
     @property
     def tag(self):
@@ -132,39 +98,20 @@ class Slab3DRun:
                 + ("_full" if self.full else ""))
 
     @property
-    def square(self):
-        return "[-1, 1]^2" if self.full else "[0, 1]^2"
-
-    @property
     def layout(self):
         return f"jittered lattice ({self.jitter:.0%} of dx)" if self.jitter else "cubic lattice"
 
-    def lines(self):
-        """The report: setup, errors, shock radius, run time."""
-        m = self.metrics
-        return [
-            f"3D cylindrical Sod (periodic slab): scheme {self.scheme}, {self.layout}, "
-            f"h/dx = {self.h_over_dx:.3g}",
-            f"n = {self.n} (spacing {1 / self.n:.4g}) over {self.square} x {self.nz} layers, "
-            f"{self.sim.n} particles, t = {self.t:.6g}",
-            "errors vs the radial reference (volume-weighted): "
-            + "  ".join(f"{k} {v:.3e}" for k, v in self.errors.items()),
-            f"shock radius {m['shock radius']:.5f} (reference {m['reference shock radius']:.5f}, "
-            f"relative difference {m['shock radius error']:+.2%})",
-            f"min rho {m['min rho']:.4g}  min p {m['min p']:.4g}",
-            self.timing.line(),
-        ]
+    @property
+    def variant(self):
+        return f", {self.layout}"
 
-    def plot(self, path):
-        """Scatter of p against r with the reference line (PNG); returns the path."""
-        from pycsph import plot
-        return plot.radial(path, self.r, self.p, self.ref["r"], self.ref["p"],
-                           title=f"3D cylindrical Sod, {self.scheme}, {self.layout}, n = {self.n}, "
-                           f"t = {self.t:.4g}", label=f"CSPH ({self.scheme})")
+    @property
+    def domain(self):
+        return f"{'[-1, 1]^2' if self.full else '[0, 1]^2'} x {self.nz} layers"
 
 
-def run(n=40, scheme="tkc", jitter=0.0, seed=1, full=False, t_end=None, threads=None,
-        progress=False):
+def run(n=40, scheme="tkc", t_end=None, threads=None, progress=False, jitter=0.0, seed=1,
+        full=False):
     """Cylindrical Sod in a periodic slab with n particles per unit length (n^2 nz in
     the quarter, (2n)^2 nz with ``full``); returns a :class:`Slab3DRun`. The
     reference exists for t = 0.25 only."""
@@ -175,41 +122,11 @@ def run(n=40, scheme="tkc", jitter=0.0, seed=1, full=False, t_end=None, threads=
     sim = cs.Simulation(sc, threads=threads, progress=progress)
     h_over_dx = float(np.median(sim.h / np.cbrt(sim.m / sim.rho)))
     timing = cases.timed_run(sim, t_end)
-    r = np.hypot(sim.x[0], sim.x[1])
-    p, rho = sim.p.copy(), sim.rho.copy()
-    volume = sim.m / rho
-    ref = reference()
-    errors = {
-        "L2(p)": norms.l2(p - np.interp(r, ref["r"], ref["p"]), volume),
-        "L1(p)": norms.l1(p - np.interp(r, ref["r"], ref["p"]), volume),
-        "L1(rho)": norms.l1(rho - np.interp(r, ref["r"], ref["rho"]), volume),
-    }
-    r_ring, p_ring = ring_means(r, p, volume, RING_WIDTH)
-    radius = shock_radius(r_ring, p_ring, OUTSIDE[1])
-    radius_ref = shock_radius(ref["r"], ref["p"], OUTSIDE[1])
-    metrics = {"shock radius": radius, "reference shock radius": radius_ref,
-               "shock radius error": radius / radius_ref - 1.0,
-               "min rho": float(rho.min()), "min p": float(p.min())}
-    return Slab3DRun(n, scheme, float(jitter), bool(full), nz, sim.t, sim, timing, h_over_dx, r, p,
-                     volume, ref, errors, metrics)
-
-
-def _main(argv):
-    """``python run.py`` with the options of ``pycsph run`` plus --jitter, --seed and --full."""
-    import argparse
-    import types
-    from pycsph.cli import script_main
-    extra = argparse.ArgumentParser(add_help=False)
-    extra.add_argument("--jitter", type=float, default=0.0)
-    extra.add_argument("--seed", type=int, default=1)
-    extra.add_argument("--full", action="store_true")
-    known, rest = extra.parse_known_args(argv)
-    module = types.SimpleNamespace(
-        __file__=__file__, __doc__=__doc__,
-        run=lambda n=40, scheme="tkc", t_end=None, threads=None, progress=False:
-            run(n, scheme, known.jitter, known.seed, known.full, t_end, threads, progress))
-    return script_main(module, rest)
+    r, p, volume, ref, errors, metrics = PLANE.compare(sim, RING_WIDTH)
+    return Slab3DRun(n, scheme, sim, timing, errors, metrics, h_over_dx, r, p, volume, ref,
+                     float(jitter), bool(full), nz)
 
 
 if __name__ == "__main__":
-    sys.exit(_main(sys.argv[1:]))
+    from pycsph.cli import script_main
+    sys.exit(script_main(sys.modules[__name__]))

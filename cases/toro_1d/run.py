@@ -62,8 +62,5 @@ def table(schemes=("csph", "tkc-muscl"), resolutions=(200, 400, 800), threads=1)
 
 
 if __name__ == "__main__":
-    if "--table" in sys.argv[1:]:
-        table()
-    else:
-        from pycsph.cli import script_main
-        sys.exit(script_main(sys.modules[__name__]))
+    from pycsph.cli import script_main
+    sys.exit(script_main(sys.modules[__name__], commands={"table": table}))

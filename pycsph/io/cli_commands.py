@@ -6,12 +6,14 @@ the ``pycsph`` parser; ``add_run_options(parser)`` adds ``--out-dir``,
 ``--every``, ``--every-steps``, ``--checkpoint-every``,
 ``--checkpoint-every-steps``, ``--keep``, ``--restart`` and ``--verbose``
 to ``pycsph run``, and ``run_session(args, case)`` is the scope in which
-the case runs with them (:mod:`pycsph.io.session`).
+the case runs with them (:mod:`pycsph.io.session`). ``positive_int`` and
+``positive_time`` are the argparse types of the counts and times of both.
 """
 
 import argparse
 import contextlib
 import json
+import math
 import pathlib
 import sys
 
@@ -20,20 +22,29 @@ from .checkpoint import CheckpointError, Checkpoints
 from .reader import load, open_run
 from .snapshots import Snapshots
 
-__all__ = ["register", "add_run_options", "run_session", "outputs_from_args"]
+__all__ = ["register", "add_run_options", "run_session", "outputs_from_args", "positive_int",
+           "positive_time"]
 
 _PLOTS = "plots"  # subdirectory of a run directory where `pycsph plot` writes
 
 
-def _positive_float(text):
-    value = float(text)
-    if not value > 0:
+def positive_time(text):
+    """argparse type: a finite time > 0 (the error names the option)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not (value > 0 and math.isfinite(value)):
         raise argparse.ArgumentTypeError(f"{text} is not a time > 0")
     return value
 
 
-def _positive_int(text):
-    value = int(text)
+def positive_int(text):
+    """argparse type: an integer >= 1 (the error names the option)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
     if value < 1:
         raise argparse.ArgumentTypeError(f"{text} is not an integer >= 1")
     return value
@@ -46,14 +57,14 @@ def add_run_options(parser):
     group.add_argument("--out-dir", type=pathlib.Path,
                        help="write snapshots (HDF5 + XDMF), checkpoints (OUT_DIR/checkpoints) "
                             "and run.log there")
-    group.add_argument("--every", type=_positive_float,
+    group.add_argument("--every", type=positive_time,
                        help="snapshot interval in simulated time (default: every 100 steps)")
-    group.add_argument("--every-steps", type=_positive_int, help="snapshot interval in steps")
-    group.add_argument("--checkpoint-every", type=_positive_float,
+    group.add_argument("--every-steps", type=positive_int, help="snapshot interval in steps")
+    group.add_argument("--checkpoint-every", type=positive_time,
                        help="checkpoint interval in simulated time (default: at the end only)")
-    group.add_argument("--checkpoint-every-steps", type=_positive_int,
+    group.add_argument("--checkpoint-every-steps", type=positive_int,
                        help="checkpoint interval in steps")
-    group.add_argument("--keep", type=_positive_int, default=2,
+    group.add_argument("--keep", type=positive_int, default=2,
                        help="checkpoints kept (default 2)")
     group.add_argument("--restart", type=pathlib.Path, metavar="CHECKPOINT",
                        help="continue the case from this checkpoint (with the outputs it was "
@@ -88,16 +99,17 @@ def outputs_from_args(args):
 
 
 @contextlib.contextmanager
-def run_session(args, case):
+def run_session(args, case, metadata=None):
     """The scope in which ``pycsph run`` runs a case: its first Simulation gets the
-    outputs, the restart checkpoint, ``{"case": case}`` as metadata and the
-    verbose mode of the command line."""
+    outputs, the restart checkpoint, ``{"case": case}`` and ``metadata`` as metadata
+    (stored in its snapshots and checkpoints) and the verbose mode of the command line."""
     outputs = outputs_from_args(args)
     progress = "verbose" if getattr(args, "verbose", False) else None
     if getattr(args, "quiet", False):
         progress = False
     with session.defaults(output=outputs, restart=getattr(args, "restart", None),
-                          metadata={"case": case}, progress=progress) as options:
+                          metadata={"case": case, **(metadata or {})},
+                          progress=progress) as options:
         yield options
 
 

@@ -102,7 +102,8 @@ RUNS = {
     "solid_2d_tkc_muscl": (lambda: solid_box(2, 16, "tkc-muscl", 16, limiter="minmod"), 20),
     "solid_2d_tkc_artstress_open": (lambda: solid_box(2, 16, "tkc", 17, two_bodies=True,
                                                       artificial_stress=1.0), 20),
-    "solid_3d_tkc_muscl": (lambda: solid_box(3, 6, "tkc-muscl", 18), 10),
+    # van Leer with strength, spelled out: the named scheme leaves solids at minmod
+    "solid_3d_tkc_muscl": (lambda: solid_box(3, 6, "tkc-muscl", 18, limiter="vanleer"), 10),
     "solid_3d_csph": (lambda: solid_box(3, 6, "csph", 19), 10),
 }
 
