@@ -1,0 +1,117 @@
+"""Each row of the verification table of README.md names the command that reproduces it: the
+command runs, at a coarser resolution where the row's outcome holds there too, and gives the
+row's verdict (a target met, the rings bounce, the bars part), not its exact numbers. A row
+whose command has no verdict here fails, so a new row comes with its check.
+"""
+
+import pathlib
+import re
+
+import pytest
+
+from pycsph import cli
+
+README = pathlib.Path(__file__).resolve().parents[2] / "README.md"
+
+
+def table_rows():
+    """The `pycsph run` commands in the last column (command) of each row of the README's
+    verification table."""
+    text = README.read_text().split("## Verification", 1)[1]
+    rows = [line for line in text.splitlines() if line.startswith("| ") and "`" in line]
+    return [tuple(re.findall(r"`(pycsph run [^`]*)`", row.split("|")[-2])) for row in rows]
+
+
+def run(command, out, capsys, coarse=()):
+    """The report (stdout) of a `pycsph run` command, one thread, its plot written to out
+    (in this process: test_cli.py runs the command line as a subprocess)."""
+    args = command.split()[1:] + list(coarse) + ["--quiet", "--threads", "1", "--out", str(out)]
+    code = cli.main(args)
+    done = capsys.readouterr()
+    assert code == 0, f"{command}: {done.err}"
+    return done.out
+
+
+def number(out, pattern):
+    """The number (a percentage as a fraction) that the group of pattern matches in a
+    report, lines matched one by one."""
+    match = re.search(pattern, out, re.M)
+    if match is None:
+        raise ValueError(f"no {pattern!r} in\n{out}")
+    text = match.group(1)
+    return float(text.rstrip("%")) / 100.0 if text.endswith("%") else float(text)
+
+
+L1_RHO = r"L1 error \(volume-weighted\): rho (\S+)"
+TORO_END = {1: 0.25, 2: 0.15, 3: 0.012, 4: 0.035, 5: 0.035}  # Toro's table 4.1
+
+
+def toro_reaches_its_end_time(*outs):
+    return all(number(out, r", t = (\S+)$") == TORO_END[int(number(out, r"^Toro test (\d)"))]
+               for out in outs)
+
+
+def copper_targets(out):
+    # plateau within 1 %, precursor within 10 %, both fronts within 2 %
+    return (abs(number(out, r"^plateau sigma_xx .*error (\S+)\)")) <= 0.01
+            and abs(number(out, r"^precursor sigma_xx .*error (\S+)\)")) <= 0.10
+            and abs(number(out, r"precursor (\S+), plastic")) <= 0.02
+            and abs(number(out, r", plastic (\S+)$")) <= 0.02)
+
+
+def copper_l1(out):
+    return number(out, r"sigma_xx/\|plateau\| (\S+),")
+
+
+def bars_part(out):
+    # both bars reversed, and their ends more than the initial spacing apart
+    return (number(out, r"rebound velocity (\S+) of") > 0
+            and number(out, r"gap at the end (\S+) spacings") > 1.0)
+
+
+# row commands -> (options of a coarse run, verdict on the reports of the commands)
+VERDICTS = {
+    ("pycsph run sod_1d --scheme csph --cfl 0.7",):
+        ((), lambda out: number(out, L1_RHO) <= 1e-2),
+    ("pycsph run sod_1d",):
+        ((), lambda out: number(out, L1_RHO) <= 4e-3),
+    ("pycsph run sod_1d --scheme tkc-muscl-shock --k-h 1.3",):
+        ((), lambda out: max(number(out, r"oscillation rho/jump (\S+)"),
+                             number(out, r"oscillation p/jump (\S+)")) <= 0.02),
+    tuple(f"pycsph run toro_1d --test {k}" for k in TORO_END):
+        (("--n", "100"), toro_reaches_its_end_time),
+    ("pycsph run sod_cylindrical_2d",):
+        (("--n", "25"), lambda out: abs(number(out, r"relative difference (\S+)\)")) <= 0.02),
+    ("pycsph run copper_impact_1d",):
+        ((), copper_targets),
+    ("pycsph run copper_impact_1d --scheme csph --n 400", "pycsph run copper_impact_1d --n 400",
+     "pycsph run copper_impact_1d --n 800"):
+        ((), lambda csph, tkc, finer: copper_l1(tkc) < copper_l1(csph)
+         and copper_l1(finer) < copper_l1(tkc)),
+    ("pycsph run elastic_wave",):
+        ((), lambda out: abs(number(out, r"speed .* error (\S+)")) <= 0.01
+         and abs(number(out, r"wave energy change (\S+),")) <= 0.01),
+    ("pycsph run rings_2d --scheme tkc-muscl --limiter vanleer --artificial-stress 1",):
+        ((), lambda out: "bounced (both apart faster than 0.1): True" in out
+         and "pieces per ring 1 and 1" in out),
+    ("pycsph run bar_rebound_1d --scheme csph", "pycsph run bar_rebound_1d",
+     "pycsph run bar_rebound_1d --interfaces bonded"):
+        ((), lambda csph, tkc, bonded: bars_part(csph) and bars_part(tkc)
+         and not bars_part(bonded)),
+}
+
+
+def test_every_row_names_a_command_with_a_verdict():
+    rows = table_rows()
+    assert len(rows) >= 10
+    commanded = [row for row in rows if row]
+    # the conservation row names the pytest files that hold it (they run in this suite)
+    assert len(commanded) == len(rows) - 1
+    assert sorted(commanded) == sorted(VERDICTS)
+
+
+@pytest.mark.parametrize("row", sorted(VERDICTS), ids=lambda row: row[0][len("pycsph run "):])
+def test_row_command_gives_its_verdict(row, tmp_path, capsys):
+    coarse, verdict = VERDICTS[row]
+    outs = [run(command, tmp_path / "plot.png", capsys, coarse) for command in row]
+    assert verdict(*outs), "\n".join(outs)
