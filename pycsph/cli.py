@@ -45,7 +45,8 @@ def _add_run_options(parser):
     parser.add_argument("--threads", type=positive_int,
                         help="OpenMP threads (default: OMP_NUM_THREADS or all cores)")
     parser.add_argument("--out", type=pathlib.Path,
-                        help=f"PNG file to write (default OUT_DIR/CASE.png, or {DEFAULT_OUT}/CASE.png)")
+                        help=f"PNG file to write (default OUT_DIR/CASE.png, else "
+                             f"{DEFAULT_OUT}/CASE.png)")
     parser.add_argument("--quiet", action="store_true", help="no progress line")
     group = parser.add_argument_group("options of some cases")
     group.add_argument("--test", type=int, help="test number (toro_1d: 1..5)")
@@ -65,7 +66,8 @@ def _add_run_options(parser):
     group.add_argument("--jitter", type=float, metavar="FRACTION",
                        help="random particle offsets, a fraction of dx in [0, 0.5) (default 0; "
                             "sod_cylindrical_3d)")
-    group.add_argument("--seed", type=int, help="seed of the jitter (default 1; sod_cylindrical_3d)")
+    group.add_argument("--seed", type=int,
+                       help="seed of the jitter (default 1; sod_cylindrical_3d)")
     group.add_argument("--full", action="store_true", default=None,
                        help="the whole square instead of a quarter (sod_cylindrical_3d)")
     cli_commands.add_run_options(parser)

@@ -12,6 +12,7 @@ import os
 import pathlib
 import subprocess
 import sys
+import time
 
 import numpy as np
 
@@ -137,6 +138,39 @@ def write_scan(rows, path=None):
     finally:
         if path:
             out.close()
+
+
+def overrides(text, defaults):
+    """``defaults`` (name: step setting) with the items of "name=value,..." replacing theirs
+    (the --cfl / --c options of the scripts)."""
+    out = dict(defaults)
+    for item in filter(None, text.split(",")):
+        key, value = item.split("=")
+        out[key] = float(value)
+    return out
+
+
+def csph_run(sim, t_end, result):
+    """``sim.run(t_end)`` timed (wall and CPU): a copy of result with steps, t, wall_s,
+    cpu_s and the mean dt, or with the error of a run that stopped."""
+    import pycsph as cs
+    t0, c0 = time.perf_counter(), time.process_time()
+    try:
+        stats = sim.run(t_end)
+    except cs.PhysicsError as err:
+        return dict(result, error=str(err))
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    steps, t = int(stats["step"]), float(stats["t"])
+    return dict(result, steps=steps, t=t, wall_s=wall, cpu_s=cpu, dt=t / max(steps, 1))
+
+
+def csph_row(res, setting):
+    """The result row of a csph run (:func:`csph_run`; nothing to compile)."""
+    return row(code="csph", scheme=res["scheme"], n_total=res["n_total"], n_left=res["n_left"],
+               dt=res["dt"], steps=res["steps"], wall_s=res["wall_s"],
+               us_per_particle_step=1e6 * res["wall_s"] / (res["steps"] * res["n_total"]),
+               L1_rho=res["L1_rho"], compile_s=0.0, L2_p=res["L2_p"], cpu_s=res["cpu_s"],
+               compile_cpu_s=0.0, setting=setting)
 
 
 def finite(*arrays):

@@ -22,7 +22,6 @@ import argparse
 import math
 import pathlib
 import sys
-import time
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import _common as common  # noqa: E402
@@ -62,31 +61,16 @@ def run(name, nl, cfl):
     sim = cs.Simulation(scene, threads=1, progress=False)
     n_total = sim.n
     n_left = int((sim.x[0] < sod["x0"]).sum())
-    result = dict(scheme=name, nl=nl, cfl=cfl, n_total=n_total, n_left=n_left)
-    t0, c0 = time.perf_counter(), time.process_time()
-    try:
-        stats = sim.run(sod["t_end"])
-    except cs.PhysicsError as err:
-        return dict(result, error=str(err))
-    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    result = common.csph_run(sim, sod["t_end"], dict(scheme=name, nl=nl, cfl=cfl,
+                                                     n_total=n_total, n_left=n_left))
+    if "error" in result:
+        return result
     x, rho, m, p = sim.x[0].copy(), sim.rho.copy(), sim.m.copy(), sim.p.copy()
-    result.update(steps=int(stats["step"]), t=float(stats["t"]), wall_s=wall, cpu_s=cpu)
-    result["dt"] = result["t"] / max(result["steps"], 1)
     if common.finite(x, rho, p) and (rho > 0).all():
         result.update(common.sod1d_errors(x, rho, m, p))
     else:
         result.update(L1_rho=math.nan, L2_p=math.nan, tv_rho=math.nan, rho_max=math.nan)
     return result
-
-
-def to_row(res):
-    return common.row(code="csph", scheme=res["scheme"], n_total=res["n_total"],
-                      n_left=res["n_left"], dt=res["dt"], steps=res["steps"],
-                      wall_s=res["wall_s"],
-                      us_per_particle_step=1e6 * res["wall_s"] / (res["steps"] * res["n_total"]),
-                      L1_rho=res["L1_rho"], compile_s=0.0, L2_p=res["L2_p"],
-                      cpu_s=res["cpu_s"], compile_cpu_s=0.0,
-                      setting=f"cfl={res['cfl']:g} (mean dt)")
 
 
 def benchmark(schemes, nls, cfls, log=print):
@@ -97,7 +81,7 @@ def benchmark(schemes, nls, cfls, log=print):
             if "error" in res:
                 log(f"csph {name} nl={nl}: {res['error']}")
                 continue
-            r = to_row(res)
+            r = common.csph_row(res, f"cfl={res['cfl']:g} (mean dt)")
             rows.append(r)
             log(f"csph  {name:9s} n={res['n_total']:5d} (left {res['n_left']}) "
                 f"steps={res['steps']:6d} wall={res['wall_s']:8.3f} s  "
@@ -118,10 +102,7 @@ def main():
     args = parser.parse_args()
     schemes = [s for s in args.schemes.split(",") if s]
     nls = common.int_list(args.nl)
-    cfls = dict(LARGEST_STABLE_CFL)
-    for item in filter(None, args.cfl.split(",")):
-        k, v = item.split("=")
-        cfls[k] = float(v)
+    cfls = common.overrides(args.cfl, LARGEST_STABLE_CFL)
     log = lambda msg: print(msg, file=sys.stderr, flush=True)  # noqa: E731
     if args.find_cfl:
         # same rule as pysph_sod.py: L1(rho) and TV(rho) within 10 % of the smallest step

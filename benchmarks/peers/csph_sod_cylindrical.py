@@ -19,11 +19,10 @@ import argparse
 import math
 import pathlib
 import sys
-import time
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import _common as common  # noqa: E402
-from csph_sod import SCHEMES, make_scheme  # noqa: E402
+from csph_sod import make_scheme  # noqa: E402
 
 # Largest stable Courant number per scheme on this problem, found with --find-cfl.
 LARGEST_STABLE_CFL_2D = {"euler": 1.0, "muscl": 1.0, "tkc-muscl": 1.0}
@@ -49,32 +48,17 @@ def run(name, nx, cfl):
     sim = cs.Simulation(scene, threads=1, progress=False)
     xy = sim.x
     n_left = int(((xy[0] ** 2 + xy[1] ** 2) < r0 ** 2).sum())
-    result = dict(scheme=name, nx=nx, cfl=cfl, n_total=sim.n, n_left=n_left)
-    t0, c0 = time.perf_counter(), time.process_time()
-    try:
-        stats = sim.run(sod["t_end"])
-    except cs.PhysicsError as err:
-        return dict(result, error=str(err))
-    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    result = common.csph_run(sim, sod["t_end"], dict(scheme=name, nx=nx, cfl=cfl,
+                                                     n_total=sim.n, n_left=n_left))
+    if "error" in result:
+        return result
     x, y = sim.x[0].copy(), sim.x[1].copy()
     rho, m, p = sim.rho.copy(), sim.m.copy(), sim.p.copy()
-    result.update(steps=int(stats["step"]), t=float(stats["t"]), wall_s=wall, cpu_s=cpu)
-    result["dt"] = result["t"] / max(result["steps"], 1)
     if common.finite(x, y, rho, p) and (rho > 0).all():
         result.update(common.sod2d_errors(x, y, rho, m, p))
     else:
         result.update(L1_rho=math.nan, L2_p=math.nan, rho_max=math.nan)
     return result
-
-
-def to_row(res):
-    return common.row(code="csph", scheme=res["scheme"], n_total=res["n_total"],
-                      n_left=res["n_left"], dt=res["dt"], steps=res["steps"],
-                      wall_s=res["wall_s"],
-                      us_per_particle_step=1e6 * res["wall_s"] / (res["steps"] * res["n_total"]),
-                      L1_rho=res["L1_rho"], compile_s=0.0, L2_p=res["L2_p"],
-                      cpu_s=res["cpu_s"], compile_cpu_s=0.0,
-                      setting=f"cfl={res['cfl']:g} (mean dt); nx={res['nx']}")
 
 
 def benchmark(schemes, nxs, cfls, log=print):
@@ -85,7 +69,7 @@ def benchmark(schemes, nxs, cfls, log=print):
             if "error" in res:
                 log(f"csph 2D {name} nx={nx}: {res['error']}")
                 continue
-            r = to_row(res)
+            r = common.csph_row(res, f"cfl={res['cfl']:g} (mean dt); nx={res['nx']}")
             rows.append(r)
             log(f"csph  {name:9s} 2D nx={nx:4d} n={res['n_total']:6d} (r<0.4: {res['n_left']}) "
                 f"steps={res['steps']:5d} wall={res['wall_s']:8.3f} s  "
@@ -106,10 +90,7 @@ def main():
     args = parser.parse_args()
     schemes = [s for s in args.schemes.split(",") if s]
     nxs = common.int_list(args.nx)
-    cfls = dict(LARGEST_STABLE_CFL_2D)
-    for item in filter(None, args.cfl.split(",")):
-        k, v = item.split("=")
-        cfls[k] = float(v)
+    cfls = common.overrides(args.cfl, LARGEST_STABLE_CFL_2D)
     log = lambda msg: print(msg, file=sys.stderr, flush=True)  # noqa: E731
     if args.find_cfl:
         # same rule as pysph_sod_cylindrical.py: L1(rho) and L2(p) within 10 % of the smallest step

@@ -163,10 +163,7 @@ def main():
         return
     schemes = [s for s in args.schemes.split(",") if s]
     nls = common.int_list(args.nl)
-    c_values = dict(LARGEST_STABLE_C)
-    for item in filter(None, args.c.split(",")):
-        k, v = item.split("=")
-        c_values[k] = float(v)
+    c_values = common.overrides(args.c, LARGEST_STABLE_C)
     log = lambda msg: print(msg, file=sys.stderr, flush=True)  # noqa: E731
     cache_home = args.cache_home or tempfile.mkdtemp(prefix="pysph-home-")
     try:

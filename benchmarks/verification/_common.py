@@ -1,4 +1,5 @@
-"""Shared helpers of the verification studies: case loading, CSV rows, environment line."""
+"""Shared helpers of the verification studies: case loading, CSV rows, environment line,
+figures."""
 
 import csv
 import os
@@ -62,6 +63,40 @@ class Table:
         with self.path.open("a", newline="") as f:
             csv.DictWriter(f, self.fields).writerow({k: row.get(k, "") for k in self.fields})
 
+    def record(self, row):
+        """Add a row and print it as ``key=value`` pairs (the study's progress)."""
+        self.add(row)
+        print(" ".join(f"{k}={v}" for k, v in row.items()), flush=True)
+
     def rows(self):
         with self.path.open(newline="") as f:
             return list(csv.DictReader(f))
+
+
+def pyplot():
+    """matplotlib.pyplot on the Agg backend (files, no display)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def finish_axes(ax, xlabel, ylabel, title, legend="small"):
+    """Axis labels, title, grid (log axes: every decade) and legend of a study's panel."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=legend)
+
+
+def save(fig, path):
+    """Lay out, write (PNG, 110 dpi, creating the directory) and close a study's figure;
+    returns the path."""
+    import matplotlib.pyplot as plt
+    path = pathlib.Path(path)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path

@@ -82,8 +82,7 @@ def main():
                        momentum=f"{drift['momentum']:.1e}", energy=f"{drift['energy']:.1e}",
                        volume=f"{volume:+.2e}",
                        angular_momentum=f"{np.linalg.norm(l1 - l0) / scale:.1e}")
-            table.add(row)
-            print(" ".join(f"{k}={v}" for k, v in row.items()), flush=True)
+            table.record(row)
     return 0
 
 

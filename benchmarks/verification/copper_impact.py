@@ -13,7 +13,7 @@ import sys
 
 from pycsph import norms
 
-from _common import RESULTS, Table, environment, load_case
+from _common import RESULTS, Table, environment, finish_axes, load_case, pyplot, save
 
 CSV = RESULTS / "verification_copper_impact.csv"
 PNG = RESULTS / "verification_copper_impact.png"
@@ -43,27 +43,16 @@ def main(argv=None):
                        precursor_front_error=f"{m['precursor front error']:.4f}",
                        plastic_front_error=f"{m['plastic front error']:.4f}",
                        steps=r.timing.steps, wall_s=f"{r.timing.wall:.2f}")
-            table.add(row)
-            print(" ".join(f"{k}={v}" for k, v in row.items()), flush=True)
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6, 4.3))
+            table.record(row)
+    fig, ax = pyplot().subplots(figsize=(6, 4.3))
     data = table.rows()
     for k, (scheme, limiter) in enumerate(RUNS):
         sel = [r for r in data if r["scheme"] == scheme and (scheme == "csph" or r["limiter"] == limiter)]
-        label = scheme if scheme == "csph" else f"{scheme} ({limiter})"
         ax.loglog([int(r["n"]) for r in sel], [float(r["L1_sigma_xx"]) for r in sel], "o-",
-                  color=f"C{k}", label=label)
-    ax.set_xlabel("particles along x")
-    ax.set_ylabel("L1(sigma_xx) / |plateau|")
-    ax.set_title("Copper impact at 400 m/s, t = 0.737 us")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize="small")
-    fig.tight_layout()
-    fig.savefig(PNG, dpi=110)
-    plt.close(fig)
-    print(f"wrote {PNG}")
+                  color=f"C{k}", label=scheme if scheme == "csph" else f"{scheme} ({limiter})")
+    finish_axes(ax, "particles along x", "L1(sigma_xx) / |plateau|",
+                "Copper impact at 400 m/s, t = 0.737 us")
+    print(f"wrote {save(fig, PNG)}")
     return 0
 
 

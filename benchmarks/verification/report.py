@@ -11,7 +11,7 @@ import csv
 import json
 import sys
 
-from _common import RESULTS
+from _common import RESULTS, finish_axes, pyplot, save
 
 COST_PNG = RESULTS / "verification_cost.png"
 
@@ -124,13 +124,10 @@ def cost_table(s1, s2, s3, compact=False):
 
 def cost_plot(s1, s2, s3, path=COST_PNG):
     """Error against the CPU estimate (step_cost.py per-step cost x particles x steps)."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     per_step = step_costs()
     colours = {name: f"C{k}" for k, name in enumerate(
         ["csph", "csph-rk2", "tkc", "muscl", "tkc-muscl", "tkc-muscl-minmod"])}
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4.3))
+    fig, axes = pyplot().subplots(1, 3, figsize=(15, 4.3))
     panels = (
         (axes[0], 1, [r for r in s1 if r["setup"] == "equal spacing"], "L1_rho",
          "Sod 1D (equal spacing), n = 200-800", "L1(rho)"),
@@ -147,15 +144,9 @@ def cost_plot(s1, s2, s3, path=COST_PNG):
             label = f"{scheme}, {layout}" if layout else scheme
             ax.loglog(cpu, [float(r[err]) for r in sel], "--" if layout == "jittered" else "-",
                       marker="o", color=colours[scheme], label=label)
-        ax.set_xlabel("CPU time (s): us per particle-step x particles x steps")
-        ax.set_ylabel(ylabel)
-        ax.set_title(title)
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize="x-small")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+        finish_axes(ax, "CPU time (s): us per particle-step x particles x steps", ylabel, title,
+                    legend="x-small")
+    return save(fig, path)
 
 
 def main():

@@ -14,7 +14,7 @@ import sys
 
 from pycsph import norms
 
-from _common import RESULTS, Table, environment, load_case
+from _common import RESULTS, Table, environment, finish_axes, load_case, pyplot, save
 
 CSV = RESULTS / "verification_sod_1d.csv"
 PNG = RESULTS / "verification_sod_1d.png"
@@ -46,16 +46,12 @@ def measure(schemes, n_values, threads, repeat):
                            oscillation_p=f"{m['oscillation p/jump']:.4f}",
                            min_rho=f"{m['min rho']:.5f}", min_p=f"{m['min p']:.5f}",
                            wall_s=f"{r.timing.wall:.3f}", threads=threads)
-                table.add(row)
-                print(" ".join(f"{k}={v}" for k, v in row.items()), flush=True)
+                table.record(row)
     return table
 
 
 def plot(rows, path=PNG):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.3))
+    fig, axes = pyplot().subplots(1, 2, figsize=(11, 4.3))
     for ax, setup in zip(axes, ("equal spacing", "equal mass")):
         for k, name in enumerate(dict.fromkeys(r["scheme"] for r in rows)):
             sel = [r for r in rows if r["scheme"] == name and r["setup"] == setup]
@@ -63,15 +59,9 @@ def plot(rows, path=PNG):
                       color=f"C{k}", label=name)
         if setup == "equal spacing":
             ax.plot([400], [4e-3], "kv", ms=8, label="target tkc-muscl at n = 400")
-        ax.set_xlabel("n (spacings across the tube; left side)")
-        ax.set_ylabel("L1(rho) at t = 0.2")
-        ax.set_title(f"Sod 1D, {setup}")
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize="small")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+        finish_axes(ax, "n (spacings across the tube; left side)", "L1(rho) at t = 0.2",
+                    f"Sod 1D, {setup}")
+    return save(fig, path)
 
 
 def main(argv=None):

@@ -13,7 +13,7 @@ Usage: python benchmarks/verification/sod_cylindrical_2d.py [--schemes ...] [--n
 import argparse
 import sys
 
-from _common import RESULTS, Table, environment, load_case
+from _common import RESULTS, Table, environment, finish_axes, load_case, pyplot, save
 
 CSV = RESULTS / "verification_sod_cylindrical_2d.csv"
 PNG = RESULTS / "verification_sod_cylindrical_2d.png"
@@ -36,28 +36,18 @@ def measure(schemes, n_values, threads, append):
                        shock_radius_error=f"{m['shock radius error']:.5f}",
                        min_rho=f"{m['min rho']:.5f}", min_p=f"{m['min p']:.5f}",
                        wall_s=f"{r.timing.wall:.2f}", threads=threads)
-            table.add(row)
-            print(" ".join(f"{k}={v}" for k, v in row.items()), flush=True)
+            table.record(row)
 
 
 def plot(rows, path=PNG):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6, 4.3))
+    fig, ax = pyplot().subplots(figsize=(6, 4.3))
     for k, name in enumerate(dict.fromkeys(r["scheme"] for r in rows)):
         sel = sorted((r for r in rows if r["scheme"] == name), key=lambda r: int(r["n"]))
         ax.loglog([int(r["n"]) for r in sel], [float(r["L2_p"]) for r in sel], "o-",
                   color=f"C{k}", label=name)
-    ax.set_xlabel("n (particles per unit length)")
-    ax.set_ylabel("L2(p) vs radial reference")
-    ax.set_title("2D cylindrical Sod, t = 0.25")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize="small")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    finish_axes(ax, "n (particles per unit length)", "L2(p) vs radial reference",
+                "2D cylindrical Sod, t = 0.25")
+    return save(fig, path)
 
 
 def main(argv=None):

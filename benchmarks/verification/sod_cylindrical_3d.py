@@ -20,7 +20,8 @@ import sys
 
 import numpy as np
 
-from _common import RESULTS, Table, environment, load_case
+from _common import RESULTS, Table, environment, finish_axes, load_case, pyplot
+from _common import save as save_figure
 
 CSV = RESULTS / "verification_sod_cylindrical_3d.csv"
 PNG = RESULTS / "verification_sod_cylindrical_3d.png"
@@ -50,17 +51,13 @@ def measure(n_values, schemes, jitters, threads, append, save=None):
                            shock_radius_error=f"{m['shock radius error']:.5f}",
                            min_rho=f"{m['min rho']:.5f}", min_p=f"{m['min p']:.5f}",
                            wall_s=f"{r.timing.wall:.1f}", threads=threads)
-                table.add(row)
-                print(" ".join(f"{k}={v}" for k, v in row.items()), flush=True)
+                table.record(row)
     return table
 
 
 def plot(rows, path=PNG):
     """L2(p) and shock-radius error against n, one line per scheme and layout (log-log)."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.3))
+    fig, axes = pyplot().subplots(1, 2, figsize=(11, 4.3))
     styles = {"lattice": "-", "jittered": "--"}
     colours = {}
     for key in sorted({(r["scheme"], r["layout"]) for r in rows}):
@@ -68,39 +65,29 @@ def plot(rows, path=PNG):
                      key=lambda r: int(r["n"]))
         n = [int(r["n"]) for r in sel]
         colour = colours.setdefault(key[0], f"C{len(colours)}")
-        label = f"{key[0]}, {key[1]}"
+        name = f"{key[0]}, {key[1]}"
         axes[0].loglog(n, [float(r["L2_p"]) for r in sel], styles[key[1]], marker="o",
-                       color=colour, label=label)
+                       color=colour, label=name)
         axes[1].plot(n, [100 * float(r["shock_radius_error"]) for r in sel], styles[key[1]],
-                     marker="o", color=colour, label=label)
-    axes[0].set_xlabel("n (particles per unit length)")
-    axes[0].set_ylabel("L2(p) vs radial reference")
-    axes[0].set_title("3D cylindrical Sod, t = 0.25: pressure error")
-    axes[0].grid(True, which="both", alpha=0.3)
-    axes[0].legend(fontsize="small")
+                     marker="o", color=colour, label=name)
+    finish_axes(axes[0], "n (particles per unit length)", "L2(p) vs radial reference",
+                "3D cylindrical Sod, t = 0.25: pressure error")
     axes[1].axhspan(-1, 1, color="0.85", label="within 1 %")
     axes[1].axhline(0.0, color="k", lw=0.8)
     axes[1].set_xlabel("n (particles per unit length)")
     axes[1].set_ylabel("shock radius error (%)")
     axes[1].set_title("shock radius vs reference 0.81336")
     axes[1].grid(True, alpha=0.3)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)
 
 
 def profiles(save, n, path=RESULTS / "verification_sod_cylindrical_3d_profiles.png"):
     """p against r of the saved runs at resolution n (one panel per scheme, both layouts),
     with the reference; reads the particle data written by --save."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     ref = load_case("sod_cylindrical_2d").reference()
     files = sorted(save.glob(f"sod_cylindrical_3d_n{n}*.npz"))
     schemes = sorted({f.stem.rsplit("_", 1)[1] for f in files})
-    fig, axes = plt.subplots(1, len(schemes), figsize=(4.2 * len(schemes), 3.8), squeeze=False)
+    fig, axes = pyplot().subplots(1, len(schemes), figsize=(4.2 * len(schemes), 3.8), squeeze=False)
     for ax, scheme in zip(axes[0], schemes):
         for f in files:
             if f.stem.rsplit("_", 1)[1] != scheme:
@@ -116,10 +103,7 @@ def profiles(save, n, path=RESULTS / "verification_sod_cylindrical_3d_profiles.p
         ax.set_xlabel("r")
         ax.set_ylabel("p")
         ax.legend(fontsize="small", markerscale=12, loc="upper right")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)
 
 
 def main(argv=None):

@@ -55,8 +55,7 @@ def main():
             base = per if base is None else base
             row = dict(problem=problem, scheme=scheme, particles=n, steps=steps,
                        us_per_particle_step=f"{1e6 * per:.3f}", relative=f"{per / base:.2f}")
-            table.add(row)
-            print(" ".join(f"{k}={v}" for k, v in row.items()), flush=True)
+            table.record(row)
     return 0
 
 
