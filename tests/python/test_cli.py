@@ -1,5 +1,6 @@
 """The pycsph command line (pycsph.cli), run as a subprocess like a user would."""
 
+import os
 import pathlib
 import re
 import subprocess
@@ -82,11 +83,15 @@ def test_info(tmp_path):
 
 
 def test_info_into_a_closed_pipe_ends_quietly(tmp_path):
-    """`pycsph info | head -1`: the reader leaves after one line; no traceback."""
-    done = subprocess.run(f"{sys.executable} -m pycsph.cli info | head -1", shell=True,
-                          cwd=tmp_path, capture_output=True, text=True, timeout=120)
-    assert done.stdout.startswith("pycsph ") and done.stdout.count("\n") == 1
-    assert done.stderr == ""
+    """`pycsph info | head -1`: the reader has gone when the output is written; no traceback."""
+    read, write = os.pipe()
+    os.close(read)  # every write to the pipe fails (EPIPE)
+    try:
+        done = subprocess.run([sys.executable, "-m", "pycsph.cli", "info"], cwd=tmp_path,
+                              stdout=write, stderr=subprocess.PIPE, text=True, timeout=120)
+    finally:
+        os.close(write)
+    assert done.stderr == "" and done.returncode == 1
 
 
 def test_scheme_names():
