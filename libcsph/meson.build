@@ -44,7 +44,7 @@ csph_inc = include_directories('include', '.')
 csph_sources = files(
   'src/ctx.c', 'src/memory.c', 'src/fields.c', 'src/eos.c', 'src/sim.c', 'src/init.c',
   'src/ghosts.c', 'src/grid.c', 'src/neighbors.c', 'src/neighbor_lists.c', 'src/step.c', 'src/integrate.c', 'src/pass_strength.c',
-  'src/flux_dispatch.c')
+  'src/flux_dispatch.c', 'src/terms.c')
 # The pair loops: -O3 for the loop vectoriser's full cost model. Their neighbour sums are
 # fixed-order lane sums (src/lanes.h) that vectorise without reassociation, so reassociation is
 # off here: every compiled variant then equals the generic loop bit for bit. The strength+MUSCL
@@ -52,6 +52,10 @@ csph_sources = files(
 # loop is not vectorised ("two or more consecutive inner loops"), so the unrolling limits are
 # raised (gcc only; other compilers drop the flags).
 flux_sources = files('src/flux_1d.c', 'src/flux_2d.c', 'src/flux_3d.c')
+# The term masks that get a compiled pair loop and gradient pre-pass, generated at build time
+# from the one rule of src/terms.h (csph_terms_compiled) by a program built for the build machine.
+gen_variants = executable('csph_gen_variants', 'src/gen_variants.c', native : true, install : false)
+variants_h = custom_target('csph_variants.h', output : 'csph_variants.h', command : [gen_variants], capture : true)
 flux_flags = cc.get_supported_arguments('-O3', '-fno-associative-math',
   '--param=max-completely-peeled-insns=2000', '--param=max-completely-peel-times=64')
 
@@ -62,20 +66,20 @@ if dispatch
 endif
 csph_deps = [m_dep, omp_dep]
 
-flux_lib = static_library('csph_flux', flux_sources, config_h,
+flux_lib = static_library('csph_flux', flux_sources, config_h, variants_h,
   include_directories : csph_inc, c_args : csph_c_args + flux_flags, dependencies : csph_deps,
   gnu_symbol_visibility : 'hidden', pic : true, install : false)
 
 # Static library: linked into the Python extension and the C tests.
-csph_static = static_library('csph', csph_sources, config_h, link_whole : flux_lib,
+csph_static = static_library('csph', csph_sources, config_h, variants_h, link_whole : flux_lib,
   include_directories : csph_inc, c_args : csph_c_args, dependencies : csph_deps,
   gnu_symbol_visibility : 'hidden', pic : true, install : false)
 csph_dep = declare_dependency(link_with : csph_static, include_directories : csph_inc,
-  dependencies : csph_deps)
+  dependencies : csph_deps, sources : variants_h)
 
 # Shared library + pkg-config for embedding in other C or Fortran codes (not part of the wheel).
 if not get_option('python')
-  csph_shared = shared_library('csph', csph_sources, config_h, link_whole : flux_lib,
+  csph_shared = shared_library('csph', csph_sources, config_h, variants_h, link_whole : flux_lib,
     include_directories : csph_inc, c_args : csph_c_args, dependencies : csph_deps,
     gnu_symbol_visibility : 'hidden', version : meson.project_version(), install : true)
   install_headers('include/csph.h', config_h)

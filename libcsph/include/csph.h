@@ -243,6 +243,22 @@ CSPH_API int csph_sim_advance(csph_sim *sim, double t_end, int64_t max_steps, do
 /** Current diagnostics (sums over real particles). */
 CSPH_API int csph_sim_stats(csph_sim *sim, csph_stats *stats);
 
+/* ---------------------------------------------------------------- pair loops */
+/*
+ * The pair loop (and gradient pre-pass) of a simulation is compiled for its term mask: the
+ * scheme's reconstruction, limiter, correction and kernel, strength, and the optional terms it
+ * uses. A mask without a compiled variant in this build runs the generic loop, which reads the
+ * mask at run time and is slower (docs/architecture.md says which masks are compiled).
+ */
+/** The term mask of sim (valid after csph_sim_resize) and whether a compiled variant runs it (1)
+ * or the generic loop (0). */
+CSPH_API int csph_sim_pair_loop(const csph_sim *sim, int *terms, int *compiled);
+/** Space-separated lower-case names of the terms of a mask, e.g. "muscl vanleer tkc", into buf
+ * (CSPH_ERR_ARG if it does not fit or the mask is out of range). */
+CSPH_API int csph_terms_name(int terms, char *buf, size_t len);
+/** Number of compiled pair-loop variants in this build for a geometry (0 for one without loops). */
+CSPH_API int csph_pair_variants(int geometry, int *count);
+
 /* ---------------------------------------------------------------- restart */
 /**
  * The integrator's private state besides the fields: time, step, previous dt, neighbour-list

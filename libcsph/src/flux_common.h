@@ -1,13 +1,15 @@
-/* flux_common.h - what the per-dimension loop files (flux_1d.c, flux_2d.c, flux_3d.c) share. */
+/* flux_common.h - what the per-geometry loop files (flux_1d.c, flux_2d.c, flux_3d.c) share. */
 #ifndef CSPH_FLUX_COMMON_H
 #define CSPH_FLUX_COMMON_H
 
 #include <math.h>
 
+#include "csph_variants.h"
 #include "impl.h"
 #include "kernel.h"
 #include "lanes.h"
 #include "linalg.h"
+#include "terms.h"
 
 #define CSPH_CAT_(a, b) a##b
 #define CSPH_CAT(a, b) CSPH_CAT_(a, b)
@@ -73,14 +75,16 @@ typedef struct csph_flux_view {
 } csph_flux_view;
 void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv);
 
-extern const csph_flux_fn csph_flux_table_1[CSPH_T_ALL + 1];
-extern const csph_flux_fn csph_flux_table_2[CSPH_T_ALL + 1];
-extern const csph_flux_fn csph_flux_table_3[CSPH_T_ALL + 1];
-void csph_flux_generic_1(csph_sim *sim, int terms);
-void csph_flux_generic_2(csph_sim *sim, int terms);
-void csph_flux_generic_3(csph_sim *sim, int terms);
-void csph_gradient_pass_1(csph_sim *sim, int terms);
-void csph_gradient_pass_2(csph_sim *sim, int terms);
-void csph_gradient_pass_3(csph_sim *sim, int terms);
+/* The loops of each geometry (flux_loop.inc, gradient_loop.inc): tables of the compiled variants by
+ * term mask (NULL where a mask has none) and the generic loops with the mask as a run-time value. */
+#define CSPH_GEOMETRY_LOOPS(g)                                           \
+  extern const csph_pair_loop csph_flux_table_##g[CSPH_T_ALL + 1];       \
+  extern const csph_pair_loop csph_gradient_table_##g[CSPH_T_ALL + 1];   \
+  void csph_flux_generic_##g(csph_sim *sim, int terms);                  \
+  void csph_gradient_generic_##g(csph_sim *sim, int terms);
+CSPH_GEOMETRY_LOOPS(1)
+CSPH_GEOMETRY_LOOPS(2)
+CSPH_GEOMETRY_LOOPS(3)
+#undef CSPH_GEOMETRY_LOOPS
 
 #endif /* CSPH_FLUX_COMMON_H */

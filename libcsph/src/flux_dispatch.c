@@ -1,4 +1,8 @@
-/* flux_dispatch.c - picks the compiled pair loop for a dimension and term mask, once per loop. */
+/* flux_dispatch.c - picks the pair loop and the gradient pre-pass of a geometry and term mask: the
+ * compiled variant, or the generic loop for a mask without one (terms.h, csph_terms_compiled). */
+#include <ctype.h>
+#include <string.h>
+
 #include "flux_common.h"
 
 void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
@@ -32,30 +36,73 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
   fv->vgrad = CSPH_R(sim, VGRAD);
 }
 
-csph_flux_fn csph_flux_select(int dim, int terms) {
-  terms &= CSPH_T_ALL;
-  switch (dim) {
-    case 1: return csph_flux_table_1[terms];
-    case 2: return csph_flux_table_2[terms];
-    case 3: return csph_flux_table_3[terms];
-    default: return NULL;
-  }
+/* The loops of each geometry, by its csph_geometry value; slot 4 is reserved for the
+ * axisymmetric (r-z) geometry, which has no loops yet. */
+typedef struct {
+  const csph_pair_loop *flux, *gradient;
+  csph_pair_loop flux_generic, gradient_generic;
+} geometry_loops;
+
+#define CSPH_LOOPS(g) {csph_flux_table_##g, csph_gradient_table_##g, csph_flux_generic_##g, csph_gradient_generic_##g}
+static const geometry_loops loops[5] = {{0}, CSPH_LOOPS(1), CSPH_LOOPS(2), CSPH_LOOPS(3), {0}};
+#undef CSPH_LOOPS
+
+static const geometry_loops *loops_of(int geometry) {
+  return geometry >= 0 && geometry < (int)(sizeof(loops) / sizeof(loops[0])) && loops[geometry].flux ? &loops[geometry]
+                                                                                                   : NULL;
+}
+
+static csph_pair_loop pick(const csph_pair_loop *table, csph_pair_loop generic, int terms, int *compiled) {
+  const csph_pair_loop fn = terms >= 0 && terms <= CSPH_T_ALL ? table[terms] : NULL;
+  if (compiled) *compiled = fn != NULL;
+  return fn ? fn : generic;
+}
+
+csph_pair_loop csph_flux_loop(int geometry, int terms, int *compiled) {
+  const geometry_loops *g = loops_of(geometry);
+  return g ? pick(g->flux, g->flux_generic, terms, compiled) : NULL;
+}
+
+csph_pair_loop csph_gradient_loop(int geometry, int terms, int *compiled) {
+  const geometry_loops *g = loops_of(geometry);
+  return g ? pick(g->gradient, g->gradient_generic, csph_terms_gradient(terms), compiled) : NULL;
 }
 
 void csph_flux_generic(csph_sim *sim, int terms) {
-  switch (sim->dim) {
-    case 1: csph_flux_generic_1(sim, terms); break;
-    case 2: csph_flux_generic_2(sim, terms); break;
-    case 3: csph_flux_generic_3(sim, terms); break;
-    default: break;
-  }
+  const geometry_loops *g = loops_of(sim->cfg.geometry);
+  if (g) g->flux_generic(sim, terms);
 }
 
-void csph_gradient_pass(csph_sim *sim) {
-  switch (sim->dim) {
-    case 1: csph_gradient_pass_1(sim, sim->terms); break;
-    case 2: csph_gradient_pass_2(sim, sim->terms); break;
-    case 3: csph_gradient_pass_3(sim, sim->terms); break;
-    default: break;
+int csph_pair_variants(int geometry, int *count) {
+  if (!count) return CSPH_ERR_ARG;
+  const geometry_loops *g = loops_of(geometry);
+  *count = 0;
+  for (int m = 0; g && m <= CSPH_T_ALL; ++m) *count += g->flux[m] != NULL;
+  return CSPH_OK;
+}
+
+int csph_sim_pair_loop(const csph_sim *sim, int *terms, int *compiled) {
+  CSPH_CHECK_HANDLE(sim);
+  if (!terms || !compiled) return csph_error(sim->ctx, CSPH_ERR_ARG, "csph_sim_pair_loop: NULL argument");
+  *terms = sim->terms;
+  if (!csph_flux_loop(sim->cfg.geometry, sim->terms, compiled)) *compiled = 0;
+  return CSPH_OK;
+}
+
+int csph_terms_name(int terms, char *buf, size_t len) {
+  if (!buf || len == 0 || terms < 0 || terms > CSPH_T_ALL) return CSPH_ERR_ARG;
+  buf[0] = '\0';
+  size_t used = 0;
+#define CSPH_TERM(name, bit, requires, excludes, label)                               \
+  if (terms & CSPH_T_##name) {                                                       \
+    const char *word = #name;                                                        \
+    const size_t need = strlen(word) + (used ? 1 : 0);                               \
+    if (used + need >= len) return CSPH_ERR_ARG;                                     \
+    if (used) buf[used++] = ' ';                                                     \
+    for (const char *c = word; *c; ++c) buf[used++] = (char)tolower((unsigned char)*c);        \
+    buf[used] = '\0';                                                                \
   }
+#include "terms.def"
+#undef CSPH_TERM
+  return CSPH_OK;
 }

@@ -1,24 +1,14 @@
 /*
  * gradient_loop.inc - the gradient pre-pass (METHOD Appendix A step 3), instantiated per
- * dimension like flux_loop.inc: the renormalisation matrix L_a and its blended inverse C_a
+ * geometry like flux_loop.inc: the renormalisation matrix L_a and its blended inverse C_a
  * (METHOD 5.1, 5.4) when TKC is on, and the particle gradients of velocity and pressure
  * (METHOD 4.2), corrected by C_a, when MUSCL is on.
  */
+#include "pair/correction.h"
+
 #define D CSPH_DIM
 
-/* C_a = beta L_a^-1 + (1 - beta) I, beta = clamp((lambda_min - 0.1)/(0.25 - 0.1), 0, 1),
- * beta = 0 with fewer than d+1 neighbours in the support (METHOD 5.4). */
-static inline void CSPH_CAT(blend_correction_, D)(const double *L, int64_t count, double *C) {
-  double beta = (csph_sym_eigmin(D, L) - 0.1) / 0.15;
-  beta = beta < 0.0 ? 0.0 : (beta > 1.0 ? 1.0 : beta);
-  if (count < D + 1) beta = 0.0;
-  double inv[D * D];
-  if (beta > 0.0) csph_sym_inverse(D, L, inv);
-  for (int i = 0; i < D; ++i)
-    for (int k = 0; k < D; ++k) C[i * D + k] = (i == k ? 1.0 - beta : 0.0) + (beta > 0.0 ? beta * inv[i * D + k] : 0.0);
-}
-
-/* Gradient sums of one real particle a, T a compile-time constant (see CSPH_PARTICLE_LOOP). */
+/* Gradient sums of one real particle a, T a compile-time constant in every variant. */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph_flux_view *fv, const int64_t a,
                                                                     const int T) {
   const int64_t st = fv->st;
@@ -83,7 +73,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
 
     double C[D * D];
     if (T & CSPH_T_TKC) {
-      CSPH_CAT(blend_correction_, D)(L, count, C);
+      csph_correction_blend(D, L, count, C);
       for (int k = 0; k < D * D; ++k) kgc[k * st + a] = C[k];
     } else {
       for (int i = 0; i < D; ++i)
@@ -115,47 +105,31 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
   }
 }
 
-/* one compiled pre-pass per combination of the terms it depends on (CSPH_BLOCK_LOOP) */
-#define CSPH_GRADIENT_RANGE(id, t)                                                                         \
-  CSPH_CLONES static void CSPH_CAT(gradient_range_##id##_, D)(const csph_flux_view *fv, int64_t lo, int64_t hi, \
-                                                              int unused) {                                 \
-    (void)unused;                                                                                          \
-    for (int64_t a = lo; a < hi; ++a) CSPH_CAT(gradient_particle_, D)(fv, a, t);                           \
+/* One compiled pre-pass per mask of CSPH_GRADIENT_VARIANTS (csph_variants.h: the masks that
+ * csph_terms_gradient gives for the compiled pair-loop masks), run by CSPH_BLOCK_LOOP. */
+#define CSPH_GRADIENT_VARIANT(t)                                                                             \
+  CSPH_CLONES static void CSPH_CAT(gradient_range_##t##_, D)(const csph_flux_view *fv, int64_t lo, int64_t hi,  \
+                                                             int unused) {                                   \
+    (void)unused;                                                                                           \
+    for (int64_t a = lo; a < hi; ++a) CSPH_CAT(gradient_particle_, D)(fv, a, t);                            \
+  }                                                                                                         \
+  static void CSPH_CAT(gradient_variant_##t##_, D)(csph_sim * sim, int unused) {                            \
+    (void)unused;                                                                                           \
+    CSPH_BLOCK_LOOP(CSPH_CAT(gradient_range_##t##_, D), 0)                                                  \
   }
-CSPH_GRADIENT_RANGE(0, CSPH_T_STRENGTH | CSPH_T_MUSCL)
-CSPH_GRADIENT_RANGE(1, CSPH_T_STRENGTH | CSPH_T_MUSCL | CSPH_T_TKC)
-CSPH_GRADIENT_RANGE(2, CSPH_T_STRENGTH | CSPH_T_MUSCL | CSPH_T_WENDLAND)
-CSPH_GRADIENT_RANGE(3, CSPH_T_STRENGTH | CSPH_T_MUSCL | CSPH_T_TKC | CSPH_T_WENDLAND)
-CSPH_GRADIENT_RANGE(4, CSPH_T_TKC)
-CSPH_GRADIENT_RANGE(5, CSPH_T_MUSCL)
-CSPH_GRADIENT_RANGE(6, CSPH_T_TKC | CSPH_T_MUSCL)
-CSPH_GRADIENT_RANGE(7, CSPH_T_WENDLAND | CSPH_T_TKC)
-CSPH_GRADIENT_RANGE(8, CSPH_T_WENDLAND | CSPH_T_MUSCL)
-CSPH_GRADIENT_RANGE(9, CSPH_T_WENDLAND | CSPH_T_TKC | CSPH_T_MUSCL)
-#undef CSPH_GRADIENT_RANGE
-#define CSPH_GRADIENT_LOOP(id) CSPH_BLOCK_LOOP(CSPH_CAT(gradient_range_##id##_, D), 0)
+CSPH_GRADIENT_VARIANTS(CSPH_GRADIENT_VARIANT)
+#undef CSPH_GRADIENT_VARIANT
 
-void CSPH_CAT(csph_gradient_pass_, D)(csph_sim *sim, int terms) {
-  /* it runs only when TKC or MUSCL is on */
-  if ((terms & CSPH_T_STRENGTH) && (terms & CSPH_T_MUSCL)) {
-    switch (terms & (CSPH_T_TKC | CSPH_T_WENDLAND)) {
-      case 0: CSPH_GRADIENT_LOOP(0) break;
-      case CSPH_T_TKC: CSPH_GRADIENT_LOOP(1) break;
-      case CSPH_T_WENDLAND: CSPH_GRADIENT_LOOP(2) break;
-      default: CSPH_GRADIENT_LOOP(3) break;
-    }
-    return;
-  }
-  switch (terms & (CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_WENDLAND)) {
-    case CSPH_T_TKC: CSPH_GRADIENT_LOOP(4) break;
-    case CSPH_T_MUSCL: CSPH_GRADIENT_LOOP(5) break;
-    case CSPH_T_TKC | CSPH_T_MUSCL: CSPH_GRADIENT_LOOP(6) break;
-    case CSPH_T_WENDLAND | CSPH_T_TKC: CSPH_GRADIENT_LOOP(7) break;
-    case CSPH_T_WENDLAND | CSPH_T_MUSCL: CSPH_GRADIENT_LOOP(8) break;
-    case CSPH_T_WENDLAND | CSPH_T_TKC | CSPH_T_MUSCL: CSPH_GRADIENT_LOOP(9) break;
-    default: break;
-  }
+#define CSPH_V(t) [t] = CSPH_CAT(gradient_variant_##t##_, D),
+const csph_pair_loop CSPH_CAT(csph_gradient_table_, D)[CSPH_T_ALL + 1] = {CSPH_GRADIENT_VARIANTS(CSPH_V)};
+#undef CSPH_V
+
+/* The pre-pass with its mask as a run-time value (for masks without a compiled variant). */
+CSPH_CLONES static void CSPH_CAT(gradient_range_generic_, D)(const csph_flux_view *fv, int64_t lo, int64_t hi,
+                                                             int terms) {
+  for (int64_t a = lo; a < hi; ++a) CSPH_CAT(gradient_particle_, D)(fv, a, terms);
 }
-#undef CSPH_GRADIENT_LOOP
+void CSPH_CAT(csph_gradient_generic_, D)(csph_sim *sim, int terms)
+    CSPH_BLOCK_LOOP(CSPH_CAT(gradient_range_generic_, D), terms)
 
 #undef D

@@ -29,20 +29,7 @@ enum {
   CSPH_NEED_ARTSTRESS = 128      /* strength with the artificial stress on (its tensor R) */
 };
 
-/* Compile-time term mask of the pair loops (DESIGN section 5). */
-enum {
-  CSPH_T_MUSCL = 1,    /* limited linear reconstruction to the contact point (METHOD 4) */
-  CSPH_T_VANLEER = 2,  /* van Leer limiter instead of minmod (only with MUSCL) */
-  CSPH_T_TKC = 4,      /* total kernel correction, C in continuity, C2 in tractions (METHOD 5) */
-  CSPH_T_WENDLAND = 8, /* Wendland C2 kernel instead of the cubic spline (METHOD 2.1) */
-  CSPH_T_STRENGTH = 16, /* deviatoric stress, shear impedances, velocity gradient (METHOD 3.2-3.6) */
-  CSPH_T_CONTACT = 32,  /* open interfaces between materials (only with STRENGTH, docs/theory/contact.md) */
-  CSPH_T_ARTSTRESS = 64, /* Monaghan's artificial stress (only with STRENGTH, docs/theory/artificial-stress.md) */
-  CSPH_T_SHOCKLIM = 128, /* minmod for the normal velocity of approaching pairs (only with VANLEER, without
-                            STRENGTH; docs/theory/sod-oscillation.md) */
-  CSPH_T_CONDUCT = 256,  /* artificial heat conduction (Price 2008; only without STRENGTH) */
-  CSPH_T_ALL = 511
-};
+#include "terms.h" /* the term masks of the pair loops (CSPH_T_*) */
 
 #define CSPH_KAPPA 2.0 /* kernel support radius in units of h */
 
@@ -191,14 +178,21 @@ int csph_neighbors_check_overlap(csph_sim *sim);
 #define CSPH_PARTICLE_WORK 4
 int64_t csph_pair_split(const csph_sim *sim, int t, int parts);
 
-/* ---- right-hand side (step.c), pair loops (flux_*.c), pre-pass (pass_gradient.c) */
+/* ---- right-hand side (step.c), pair loops and pre-pass (flux_*.c, flux_dispatch.c) */
 int csph_rhs(csph_sim *sim);
 /* CSPH_ERR_PHYSICS naming particle i (index), its position, the quantity and the pass. */
 int csph_guard_error(csph_sim *sim, int64_t i, const char *what, const char *where);
-typedef void (*csph_flux_fn)(csph_sim *sim);
-csph_flux_fn csph_flux_select(int dim, int terms);
+/* The term mask of a scheme and its materials; CSPH_ERR_UNSUPPORTED naming the terms that cannot be
+ * combined (terms.c). */
+int csph_terms_of(csph_ctx *ctx, const csph_config *cfg, const csph_material *mats, int nmat, int *terms);
+/* A pair loop or gradient pre-pass; a compiled variant ignores terms, the generic loop reads it. */
+typedef void (*csph_pair_loop)(csph_sim *sim, int terms);
+/* The loop of a geometry and term mask: the compiled variant (*compiled = 1), else the generic
+ * loop (*compiled = 0); NULL for a geometry without loops (flux_dispatch.c). compiled may be NULL. */
+csph_pair_loop csph_flux_loop(int geometry, int terms, int *compiled);
+csph_pair_loop csph_gradient_loop(int geometry, int terms, int *compiled);
+/* The generic pair loop of sim's geometry with the given mask (the reference of the variant test). */
 void csph_flux_generic(csph_sim *sim, int terms);
-void csph_gradient_pass(csph_sim *sim);
 /* strength (pass_strength.c): Jaumann rate of S, and the radial return after a stage */
 void csph_strength_rates(csph_sim *sim);
 void csph_strength_return(csph_sim *sim, int final);

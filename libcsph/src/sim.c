@@ -82,6 +82,8 @@ int csph_sim_create(csph_ctx *ctx, const csph_config *cfg, csph_sim **out) {
   if (!cfg || !out) return csph_error(ctx, CSPH_ERR_ARG, "csph_sim_create: NULL argument");
   *out = NULL;
   CSPH_CALL(config_check(ctx, cfg));
+  int terms; /* before any material: strength and what depends on it come at csph_sim_resize */
+  CSPH_CALL(csph_terms_of(ctx, cfg, NULL, 0, &terms));
   csph_sim *sim = calloc(1, sizeof(*sim));
   if (!sim) return csph_error(ctx, CSPH_ERR_NOMEM, "out of memory for the simulation");
   sim->ctx = ctx;
@@ -89,12 +91,7 @@ int csph_sim_create(csph_ctx *ctx, const csph_config *cfg, csph_sim **out) {
   if (sim->cfg.cfl == 0.0) sim->cfg.cfl = cfg->integrator == CSPH_INT_EULER ? 0.3 : 0.5;
   if (sim->cfg.k_h == 0.0) sim->cfg.k_h = cfg->geometry == 1 ? 1.45 : (cfg->geometry == 2 ? 1.55 : 1.3);
   sim->dim = cfg->geometry;
-  const int muscl = cfg->reconstruction == CSPH_RECON_MUSCL;
-  sim->terms = (muscl ? CSPH_T_MUSCL : 0) | (muscl && cfg->limiter != CSPH_LIM_MINMOD ? CSPH_T_VANLEER : 0) |
-               (muscl && cfg->limiter == CSPH_LIM_VANLEER_SHOCK ? CSPH_T_SHOCKLIM : 0) |
-               (cfg->correction == CSPH_CORR_TKC ? CSPH_T_TKC : 0) |
-               (cfg->kernel == CSPH_KERNEL_WENDLAND_C2 ? CSPH_T_WENDLAND : 0) |
-               (cfg->conduction > 0.0 ? CSPH_T_CONDUCT : 0);
+  sim->terms = terms;
   sim->need = CSPH_NEED_ALWAYS | (cfg->integrator == CSPH_INT_RK2 ? CSPH_NEED_RK2 : 0) |
               (sim->terms & CSPH_T_TKC ? CSPH_NEED_TKC : 0) | (sim->terms & CSPH_T_MUSCL ? CSPH_NEED_MUSCL : 0);
   sim->dt_pid = -1;
@@ -167,19 +164,8 @@ int csph_sim_resize(csph_sim *sim, int64_t n) {
   if (sim->initialized) return csph_error(sim->ctx, CSPH_ERR_STATE, "particles can be resized only before init");
   if (n < 1 || n > INT32_MAX / 2)
     return csph_error(sim->ctx, CSPH_ERR_ARG, "particle count %lld outside [1, %d]", (long long)n, INT32_MAX / 2);
-  /* strength is on when any registered material is a solid (METHOD 1.3): only then do the
-   * stress fields exist and the strength variant of the pair loop run */
-  int strength = 0;
-  for (int k = 0; k < sim->nmat; ++k) strength |= sim->mats[k].shear_modulus > 0.0;
-  /* open interfaces need the contact variant only where two materials can meet */
-  const int contact = strength && sim->nmat > 1 && sim->cfg.interfaces == CSPH_INTERFACE_OPEN;
-  /* the artificial stress exists only with strength (docs/theory/artificial-stress.md) */
-  const int artstress = strength && sim->cfg.artificial_stress > 0.0;
-  if (strength && (sim->terms & (CSPH_T_SHOCKLIM | CSPH_T_CONDUCT)))
-    return csph_error(sim->ctx, CSPH_ERR_UNSUPPORTED, "%s exists for fluid scenes only, and a material has strength",
-                      sim->terms & CSPH_T_CONDUCT ? "heat conduction" : "the vanleer-shock limiter");
-  sim->terms = (sim->terms & ~(CSPH_T_STRENGTH | CSPH_T_CONTACT | CSPH_T_ARTSTRESS)) | (strength ? CSPH_T_STRENGTH : 0) |
-               (contact ? CSPH_T_CONTACT : 0) | (artstress ? CSPH_T_ARTSTRESS : 0);
+  CSPH_CALL(csph_terms_of(sim->ctx, &sim->cfg, sim->mats, sim->nmat, &sim->terms));
+  const int strength = (sim->terms & CSPH_T_STRENGTH) != 0, artstress = (sim->terms & CSPH_T_ARTSTRESS) != 0;
   sim->need &= ~(CSPH_NEED_STRENGTH | CSPH_NEED_STRENGTH_RK2 | CSPH_NEED_STRENGTH_MUSCL | CSPH_NEED_ARTSTRESS);
   if (strength)
     sim->need |= CSPH_NEED_STRENGTH | (sim->cfg.integrator == CSPH_INT_RK2 ? CSPH_NEED_STRENGTH_RK2 : 0) |

@@ -33,11 +33,11 @@ int csph_guard_error(csph_sim *sim, int64_t i, const char *what, const char *whe
 int csph_rhs(csph_sim *sim) {
   csph_halo_update(sim, CSPH_HALO_STATE); /* the EOS outputs are derived with the state (integrate.c) */
   if (sim->terms & CSPH_T_ARTSTRESS) csph_artificial_stress(sim);
-  if (sim->terms & (CSPH_T_TKC | CSPH_T_MUSCL)) {
-    csph_gradient_pass(sim);
+  if (csph_terms_gradient(sim->terms)) {
+    csph_gradient_loop(sim->cfg.geometry, sim->terms, NULL)(sim, sim->terms);
     csph_halo_update(sim, CSPH_HALO_GRADIENTS);
   }
-  csph_flux_select(sim->dim, sim->terms)(sim);
+  csph_flux_loop(sim->cfg.geometry, sim->terms, NULL)(sim, sim->terms);
   if (sim->terms & CSPH_T_STRENGTH) csph_strength_rates(sim);
   const double *g = sim->cfg.gravity;
   if (g[0] != 0.0 || g[1] != 0.0 || g[2] != 0.0) {

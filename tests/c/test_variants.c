@@ -1,4 +1,4 @@
-/* Every compiled pair-loop variant (one per dimension and valid term mask, DESIGN section 5)
+/* Every compiled pair-loop variant (one per geometry and term mask of csph_terms_compiled, terms.h)
  * gives bitwise the same rates as the generic loop with the mask as a run-time value.
  *
  * Scene: a random-state periodic box (jittered lattice, random rho, p, v) of two materials, a
@@ -36,8 +36,6 @@ static csph_sim *two_material_box(csph_ctx *ctx, int dim, int wendland, int n, u
   }
   csph_sim *sim;
   OK(ctx, csph_sim_create(ctx, &cfg, &sim));
-  /* the coefficient the CONDUCT variants read (the library refuses it in a scene with strength) */
-  sim->cfg.conduction = 0.3;
   csph_material gas, solid;
   csph_material_default(&gas);
   csph_material_default(&solid);
@@ -52,6 +50,9 @@ static csph_sim *two_material_box(csph_ctx *ctx, int dim, int wendland, int n, u
   int64_t total = 1, st;
   for (int k = 0; k < dim; ++k) total *= n;
   OK(ctx, csph_sim_resize(sim, total));
+  /* the coefficient the CONDUCT variants read (set after resize: the library refuses it in a scene
+   * with strength) */
+  sim->cfg.conduction = 0.3;
   double *x = test_field(ctx, sim, "x", &st), *v = test_field(ctx, sim, "v", NULL);
   double *m = test_field(ctx, sim, "m", NULL), *rho = test_field(ctx, sim, "rho", NULL);
   double *p = test_field(ctx, sim, "p", NULL);
@@ -121,16 +122,14 @@ int main(void) {
       CHECK(has_artificial_stress(sims[w]));
     }
     for (int mask = 0; mask <= CSPH_T_ALL; ++mask) {
-      csph_flux_fn fn = csph_flux_select(dim, mask);
-      /* van Leer only with MUSCL, open interfaces and the artificial stress only with strength,
-       * the shock limiter only with van Leer, it and the heat conduction only without strength */
-      const int valid = (!(mask & CSPH_T_VANLEER) || (mask & CSPH_T_MUSCL)) &&
-                        (!(mask & CSPH_T_CONTACT) || (mask & CSPH_T_STRENGTH)) &&
-                        (!(mask & CSPH_T_ARTSTRESS) || (mask & CSPH_T_STRENGTH)) &&
-                        (!(mask & CSPH_T_SHOCKLIM) || ((mask & CSPH_T_VANLEER) && !(mask & CSPH_T_STRENGTH))) &&
-                        (!(mask & CSPH_T_CONDUCT) || !(mask & CSPH_T_STRENGTH));
-      CHECK((fn != NULL) == valid);
-      if (!fn) continue;
+      /* every mask has a loop: its compiled variant where the rule of terms.h says so, else the
+       * generic loop */
+      int compiled = -1;
+      csph_pair_loop fn = csph_flux_loop(dim, mask, &compiled);
+      CHECK(fn != NULL);
+      CHECK(compiled == csph_terms_compiled(mask));
+      CHECK(!compiled || csph_terms_valid(mask));
+      if (!compiled) continue;
       expected++;
       csph_sim *sim = sims[(mask & CSPH_T_WENDLAND) ? 1 : 0];
       output out[5] = {{CSPH_F_DEPS, 1}, {CSPH_F_DV, dim}, {CSPH_F_DE, 1}, {CSPH_F_VSIG, 1}, {CSPH_F_VGRAD, dim * dim}};
@@ -138,7 +137,7 @@ int main(void) {
       const size_t len = (size_t)sim->n * (size_t)(3 + dim + (nout == 5 ? dim * dim : 0));
       double *a = malloc(len * sizeof(double)), *b = malloc(len * sizeof(double));
       if (!a || !b) return 1;
-      fn(sim);
+      fn(sim, mask);
       take_outputs(sim, out, nout, a);
       csph_flux_generic(sim, mask);
       take_outputs(sim, out, nout, b);
@@ -167,8 +166,10 @@ int main(void) {
     }
     for (int w = 0; w < 2; ++w) csph_sim_destroy(&sims[w]);
   }
-  CHECK(csph_flux_select(0, 0) == NULL);
-  CHECK(csph_flux_select(4, 0) == NULL);
+  /* no loops for an unknown geometry, nor yet for the reserved r-z slot (4) */
+  CHECK(csph_flux_loop(0, 0, NULL) == NULL);
+  CHECK(csph_flux_loop(4, 0, NULL) == NULL);
+  CHECK(csph_gradient_loop(4, CSPH_T_TKC, NULL) == NULL);
   printf("%d of %d compiled variants match the generic loop %s\n", compared, expected,
          bitwise ? "bitwise" : "to 64 ulps (native build)");
   csph_ctx_destroy(&ctx);

@@ -3,7 +3,7 @@
 A change that alters no arithmetic must leave every field of every run bit for bit equal; one
 that changes numbers on purpose re-records them (tests/checksums/record.py) in a commit of its
 own that says what changed. A mismatch reports the largest difference in units in the last
-place (ulp), after the first step and after the last, so a reordering of sums (a few ulp after
+place (ulp) of the field's largest value, after the first step and after the last, so a reordering of sums (a few ulp after
 one step) is told apart from a change of the scheme. Bits are compared only in builds that do
 not contract a*b+c into FMA differently from the recording build (not -march=native).
 """
@@ -29,11 +29,11 @@ pytestmark = pytest.mark.skipif("march=native" in _core.build_info(),
 
 
 def ulps(a, b):
-    """Largest distance between a and b in units of the last place of the larger magnitude."""
-    scale = np.spacing(np.maximum(np.abs(a), np.abs(b)))
-    with np.errstate(invalid="ignore", divide="ignore"):
-        d = np.abs(a - b) / np.where(scale > 0, scale, np.finfo(float).tiny)
-    return float(np.nanmax(d)) if d.size else 0.0
+    """Largest difference between a and b in units of the last place of the field's largest
+    magnitude (per component row): values that are round-off of a cancellation (a rate near
+    zero in a region at rest) count at the scale of the field, not at their own."""
+    scale = np.spacing(np.max(np.abs(b), axis=-1, keepdims=True))
+    return float(np.max(np.abs(a - b) / np.where(scale > 0, scale, np.finfo(float).tiny)))
 
 
 @pytest.mark.parametrize("name", sorted(runs.RUNS))

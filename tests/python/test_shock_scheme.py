@@ -85,8 +85,8 @@ def test_shock_limiter_lowers_the_overshoot_behind_the_shock():
 def test_refused_with_strength(option):
     scene = cs.Scene(dim=1, scheme=cases.scheme("tkc-muscl", **option))
     scene.add_block(SOLID, lo=(0.0,), hi=(1e-3,), rho=SOLID.rho0, p=0.0, dx=1e-5)
-    name = "heat conduction" if "conduction" in option else "vanleer-shock limiter"
-    with pytest.raises(NotImplementedError, match=f"{name} exists for fluid scenes only"):
+    name = "heat conduction" if "conduction" in option else "the vanleer-shock limiter"
+    with pytest.raises(NotImplementedError, match=f"{name} cannot be combined with strength"):
         cs.Simulation(scene, threads=1, progress=False)
 
 

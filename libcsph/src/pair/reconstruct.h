@@ -1,0 +1,28 @@
+/* reconstruct.h - MUSCL reconstruction of the pair's states to the contact point (METHOD 4.3).
+ * Values only. */
+#ifndef CSPH_PAIR_RECONSTRUCT_H
+#define CSPH_PAIR_RECONSTRUCT_H
+
+#include <math.h>
+
+/* Slope limiter phi(delta, Delta) of METHOD 4.3: minmod, or van Leer's harmonic mean; 0 where the
+ * two slopes disagree in sign. Odd: phi(-x, -y) = -phi(x, y), so the pair stays symmetric. */
+static inline double csph_limit(int vanleer, double dl, double dd) {
+  double prod = dl * dd;
+  double mm = fabs(dl) < fabs(dd) ? dl : dd;
+  double vl = 2.0 * prod / (dl + dd);
+  double phi = vanleer ? vl : mm;
+  return prod > 0.0 ? phi : 0.0;
+}
+
+/* One scalar component q of the pair: q_L = q_a + half phi(dq_a, q_b - q_a) and
+ * q_R = q_b - half phi(dq_b, q_b - q_a), where dq is the particle's increment over the pair
+ * distance d_ab and half is 1/2 (0 for first order, e.g. across a material interface). */
+static inline void csph_reconstruct(int vanleer, double half, double qa, double qb, double dqa, double dqb, double *ql,
+                                    double *qr) {
+  const double jump = qb - qa;
+  *ql = qa + half * csph_limit(vanleer, dqa, jump);
+  *qr = qb - half * csph_limit(vanleer, dqb, jump);
+}
+
+#endif /* CSPH_PAIR_RECONSTRUCT_H */

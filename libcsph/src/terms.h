@@ -1,0 +1,74 @@
+/* terms.h - the term masks of the pair loops and the one rule that says which are valid and
+ * which have a compiled variant (terms.def). Used by the variant generator (gen_variants.c), the
+ * dispatch, the simulation setup and the tests; plain C99 with no other dependency. */
+#ifndef CSPH_TERMS_H
+#define CSPH_TERMS_H
+
+enum { /* masks */
+#define CSPH_TERM(name, bit, requires, excludes, label) CSPH_T_##name = 1 << (bit),
+#include "terms.def"
+#undef CSPH_TERM
+};
+enum { /* the number of terms (their bits are 0 .. count - 1) and the mask of them all */
+#define CSPH_TERM(name, bit, requires, excludes, label) +1
+  CSPH_TERM_COUNT = 0
+#include "terms.def"
+#undef CSPH_TERM
+  , CSPH_T_ALL = (1 << CSPH_TERM_COUNT) - 1
+};
+
+/* What one term bit requires and excludes, and its label ("" for another value). */
+static inline int csph_term_requires(int bit) {
+#define CSPH_TERM(name, b, requires, excludes, label) \
+  if (bit == CSPH_T_##name) return requires;
+#include "terms.def"
+#undef CSPH_TERM
+  return 0;
+}
+static inline int csph_term_excludes(int bit) {
+#define CSPH_TERM(name, b, requires, excludes, label) \
+  if (bit == CSPH_T_##name) return excludes;
+#include "terms.def"
+#undef CSPH_TERM
+  return 0;
+}
+static inline const char *csph_term_label(int bit) {
+#define CSPH_TERM(name, b, requires, excludes, label) \
+  if (bit == CSPH_T_##name) return label;
+#include "terms.def"
+#undef CSPH_TERM
+  return "";
+}
+
+/* The rule: the first term of mask that lacks what it requires or has what it excludes (its bit),
+ * or 0 if mask is valid. */
+static inline int csph_terms_conflict(int mask) {
+  for (int k = 0; k < CSPH_TERM_COUNT; ++k) {
+    const int bit = 1 << k, req = csph_term_requires(bit);
+    if ((mask & bit) && ((mask & req) != req || (mask & csph_term_excludes(bit)))) return bit;
+  }
+  return 0;
+}
+
+static inline int csph_terms_valid(int mask) { return mask >= 0 && mask <= CSPH_T_ALL && !csph_terms_conflict(mask); }
+
+/* The terms that only add physics to a scheme (not the reconstruction, the correction, the kernel
+ * or strength): compiled variants carry them with the cubic spline only (csph_terms_compiled). */
+#define CSPH_T_OPTIONAL (CSPH_T_CONTACT | CSPH_T_ARTSTRESS | CSPH_T_SHOCKLIM | CSPH_T_CONDUCT)
+
+/* Masks with a compiled pair loop: every valid mask with the cubic spline (the default kernel);
+ * with the Wendland kernel those without optional terms. The others run the generic loop, which
+ * the simulation reports (csph_sim_pair_loop): a slowdown is never silent. This keeps the build
+ * at 52 variants per geometry instead of 80 (docs/architecture.md). */
+static inline int csph_terms_compiled(int mask) {
+  return csph_terms_valid(mask) && (!(mask & CSPH_T_WENDLAND) || !(mask & CSPH_T_OPTIONAL));
+}
+
+/* The terms the gradient pre-pass depends on (0: it does not run): L_a with TKC, the particle
+ * gradients with MUSCL, the gradient of S with MUSCL and strength, and the kernel. */
+static inline int csph_terms_gradient(int mask) {
+  if (!(mask & (CSPH_T_TKC | CSPH_T_MUSCL))) return 0;
+  return mask & (CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_WENDLAND | ((mask & CSPH_T_MUSCL) ? CSPH_T_STRENGTH : 0));
+}
+
+#endif /* CSPH_TERMS_H */

@@ -1,0 +1,111 @@
+/* The value-only pieces of the pair loop against hand-computed states: the acoustic contact
+ * solver (METHOD 3.3), the slope limiters and the reconstruction (METHOD 4.3), the kernel
+ * correction's blend and normals (METHOD 5.2, 5.4). */
+#include <float.h>
+#include <math.h>
+
+#include "check.h"
+#include "pair/contact.h"
+#include "pair/correction.h"
+#include "pair/reconstruct.h"
+#include "scenes.h"
+
+static int close_to(double got, double want) { return fabs(got - want) <= 4.0 * DBL_EPSILON * fmax(1.0, fabs(want)); }
+
+static void normal_part(void) {
+  /* fluids at rest, p_L = 2, p_R = 1, Z_L = 1, Z_R = 3: the contact moves toward R at
+   * (p_L - p_R)/(Z_L + Z_R) = 1/4, and P* = (Z_R p_L + Z_L p_R)/(Z_L + Z_R) = 7/4 */
+  const double inv = 1.0 / 4.0, tl = -2.0, tr = -1.0;
+  CHECK(close_to(csph_contact_velocity(1.0, 3.0, 0.0, 0.0, tr - tl, inv), 0.25));
+  CHECK(close_to(csph_contact_traction(1.0, 3.0, tl, tr, 1.0 * 3.0 * 0.0, inv), -1.75));
+  /* symmetric impact u_L = 1, u_R = -1, Z = 2, no stress: u* = 0, t* = -Z v = -2 (compressive) */
+  CHECK(close_to(csph_contact_velocity(2.0, 2.0, 1.0, -1.0, 0.0, 0.25), 0.0));
+  CHECK(close_to(csph_contact_traction(2.0, 2.0, 0.0, 0.0, 2.0 * 2.0 * (-1.0 - 1.0), 0.25), -2.0));
+  /* receding halves under tension: u_L = -1, u_R = 1, Z = 2: t* = +2 (tensile) */
+  CHECK(close_to(csph_contact_traction(2.0, 2.0, 0.0, 0.0, 2.0 * 2.0 * (1.0 + 1.0), 0.25), 2.0));
+  /* a pressure reservoir on the right (Z_R = 0, METHOD 8.2): t* = t_R, u* = u_L + (t_R - t_L)/Z_L */
+  CHECK(close_to(csph_contact_traction(5.0, 0.0, -3.0, -1.0, 0.0, 0.2), -1.0));
+  CHECK(close_to(csph_contact_velocity(5.0, 0.0, 0.5, 9.0, -1.0 - (-3.0), 0.2), 0.5 + 2.0 / 5.0));
+}
+
+static void tangential_part(void) {
+  /* solid (Z^t_L = 3) against a fluid (Z^t_R = 0), coupled: free slip, t*^tau = t_R^tau = 0, and the
+   * solid's side relaxes to u_L + (t_R - t_L)/Z^t_L */
+  const double tl = 1.5, tr = 0.0, vl = 0.2, vr = 7.0, inv = 1.0 / 3.0;
+  CHECK(close_to(csph_contact_traction(3.0, 0.0, tl, tr, 1.0 * 3.0 * 0.0 * (vr - vl), inv), 0.0));
+  CHECK(close_to(csph_contact_velocity(3.0, 0.0, vl, vr, tr - tl, inv), vl - 0.5));
+  /* two fluids (the fluid rule, no coupling): Z^l-weighted means, (1 * 0.2 + 3 * 7)/4 */
+  CHECK(close_to(csph_contact_velocity(1.0, 3.0, vl, vr, 0.0, 0.25), (0.2 + 21.0) / 4.0));
+  CHECK(close_to(csph_contact_traction(1.0, 3.0, 4.0, 8.0, 0.0, 0.25), (3.0 * 4.0 + 8.0) / 4.0));
+}
+
+/* Reversing the pair (L <-> R, n -> -n: normal velocities change sign, normal tractions do not)
+ * gives the opposite contact velocity and the same traction, bit for bit, for random states. */
+static void reversal(void) {
+  uint64_t seed = 99;
+  for (int k = 0; k < 1000; ++k) {
+    const double zl = 0.1 + test_rand(&seed), zr = 0.1 + 10.0 * test_rand(&seed);
+    const double ul = test_rand(&seed) - 0.5, ur = test_rand(&seed) - 0.5;
+    const double tl = 3.0 * (test_rand(&seed) - 0.5), tr = 3.0 * (test_rand(&seed) - 0.5);
+    const double inv = 1.0 / (zl + zr), inv_rev = 1.0 / (zr + zl);
+    const double u = csph_contact_velocity(zl, zr, ul, ur, tr - tl, inv);
+    const double u_rev = csph_contact_velocity(zr, zl, -ur, -ul, tl - tr, inv_rev);
+    const double t = csph_contact_traction(zl, zr, tl, tr, zl * zr * (ur - ul), inv);
+    const double t_rev = csph_contact_traction(zr, zl, tr, tl, zr * zl * (-ul - (-ur)), inv_rev);
+    CHECK(u_rev == -u);
+    CHECK(t_rev == t);
+  }
+}
+
+static void limiters(void) {
+  CHECK(csph_limit(0, 1.0, 2.0) == 1.0);  /* minmod: the smaller slope */
+  CHECK(csph_limit(0, -3.0, -2.0) == -2.0);
+  CHECK(csph_limit(0, -1.0, 2.0) == 0.0); /* slopes of opposite sign: first order */
+  CHECK(csph_limit(1, 1.0, 3.0) == 1.5);  /* van Leer: 2 * 1 * 3 / (1 + 3) */
+  CHECK(csph_limit(1, 1.0, -3.0) == 0.0);
+  CHECK(csph_limit(1, 0.0, 0.0) == 0.0);  /* flat: no NaN from 0/0 */
+  uint64_t seed = 5;
+  for (int k = 0; k < 1000; ++k) { /* odd in both arguments: the pair stays symmetric */
+    const double a = test_rand(&seed) - 0.5, b = test_rand(&seed) - 0.5;
+    for (int v = 0; v < 2; ++v) CHECK(csph_limit(v, -a, -b) == -csph_limit(v, a, b));
+  }
+  /* q_a = 0, q_b = 1, slopes 0.4 over the pair: minmod moves each side 0.2 toward the other */
+  double ql, qr;
+  csph_reconstruct(0, 0.5, 0.0, 1.0, 0.4, 0.4, &ql, &qr);
+  CHECK(close_to(ql, 0.2) && close_to(qr, 0.8));
+  csph_reconstruct(0, 0.0, 0.0, 1.0, 0.4, 0.4, &ql, &qr); /* first order across an interface */
+  CHECK(ql == 0.0 && qr == 1.0);
+}
+
+static void correction(void) {
+  /* full support, L = I: C = I; a flat free surface, L = I/2 (lambda 0.5 >= 0.25): C = L^-1 = 2 I;
+   * lambda_min = 0.175, half way through the blend: C = 0.5 L^-1 + 0.5 I */
+  const double id[4] = {1, 0, 0, 1}, half[4] = {0.5, 0, 0, 0.5}, weak[4] = {0.175, 0, 0, 1.0};
+  double C[4];
+  csph_correction_blend(2, id, 8, C);
+  CHECK(close_to(C[0], 1.0) && C[1] == 0.0 && close_to(C[3], 1.0));
+  csph_correction_blend(2, half, 8, C);
+  CHECK(close_to(C[0], 2.0) && close_to(C[3], 2.0));
+  csph_correction_blend(2, weak, 8, C);
+  CHECK(close_to(C[0], 0.5 / 0.175 + 0.5) && close_to(C[3], 1.0));
+  csph_correction_blend(2, half, 2, C); /* fewer than d + 1 neighbours: no correction */
+  CHECK(C[0] == 1.0 && C[3] == 1.0);
+  /* C2 normal: the mean of the two corrections applied to n, the same from both sides */
+  const double Ca[4] = {2.0, 0.5, 0.5, 1.0}, Cb[4] = {1.0, -0.25, -0.25, 3.0}, n[2] = {0.6, 0.8};
+  double nt[2], nt_rev[2], c[2];
+  csph_c2_normal(2, Ca, Cb, n, nt);
+  csph_c2_normal(2, Cb, Ca, n, nt_rev);
+  CHECK(close_to(nt[0], 0.5 * (3.0 * 0.6 + 0.25 * 0.8)) && close_to(nt[1], 0.5 * (0.25 * 0.6 + 4.0 * 0.8)));
+  CHECK(nt[0] == nt_rev[0] && nt[1] == nt_rev[1]);
+  csph_correct_normal(2, Ca, n, c);
+  CHECK(close_to(c[0], 2.0 * 0.6 + 0.5 * 0.8) && close_to(c[1], 0.5 * 0.6 + 0.8));
+}
+
+int main(void) {
+  normal_part();
+  tangential_part();
+  reversal();
+  limiters();
+  correction();
+  CHECK_DONE();
+}
