@@ -40,6 +40,9 @@ DT_LIMITS = {c.CSPH_DT_CFL: "cfl", c.CSPH_DT_ACCEL: "accel", c.CSPH_DT_GROWTH: "
              c.CSPH_DT_END: "end", c.CSPH_DT_USER: "user"}
 ACCESS = {c.CSPH_FIELD_INPUT: "input", c.CSPH_FIELD_STATE: "state",
           c.CSPH_FIELD_DERIVED: "derived", c.CSPH_FIELD_INTERNAL: "internal"}
+#: Shape kind of a field (csph_field_shape), as field_info reports it.
+SHAPES = {c.CSPH_SHAPE_SCALAR: "scalar", c.CSPH_SHAPE_VECTOR: "vector", c.CSPH_SHAPE_MATRIX: "matrix",
+          c.CSPH_SHAPE_TENSOR: "tensor", c.CSPH_SHAPE_TENSOR_GRADIENT: "tensor_gradient"}
 _DTYPES = {c.CSPH_TYPE_REAL: np.float64, c.CSPH_TYPE_INT32: np.int32, c.CSPH_TYPE_INT64: np.int64}
 _TYPENUMS = {c.CSPH_TYPE_REAL: cnp.NPY_FLOAT64, c.CSPH_TYPE_INT32: cnp.NPY_INT32,
              c.CSPH_TYPE_INT64: cnp.NPY_INT64}
@@ -88,39 +91,6 @@ cdef inline int _check(Context ctx, int rc) except -1:
     if rc == c.CSPH_OK:
         return 0
     return _raise(rc, (<bytes>c.csph_ctx_last_error(ctx.ptr)).decode(errors="replace"))
-
-
-def _field_shapes():
-    """Shape kind of every registry field: 'scalar', 'vector', 'matrix' or 'tensor'.
-
-    Read from a throwaway 3D simulation, where the component counts 1, 3 and 9
-    tell scalars, vectors and dim x dim matrices apart (in 1D a vector also
-    has one component); any other count is a tensor of fixed size (the
-    symmetric 3x3 tensors have 6 components in every dimension).
-    """
-    cdef c.csph_ctx *ctx = NULL
-    cdef c.csph_sim *sim = NULL
-    cdef c.csph_config cfg
-    cdef c.csph_field_info info
-    kinds = {1: "scalar", 3: "vector", 9: "matrix"}
-    shapes = {}
-    if c.csph_ctx_create(&ctx) != c.CSPH_OK:
-        raise MemoryError("cannot create a libcsph context")
-    try:
-        c.csph_config_default(&cfg, 3)
-        if c.csph_sim_create(ctx, &cfg, &sim) != c.CSPH_OK:
-            raise RuntimeError((<bytes>c.csph_ctx_last_error(ctx)).decode())
-        for f in range(c.csph_field_count()):
-            c.csph_sim_field_info(sim, f, &info)
-            shapes[(<bytes>info.name).decode()] = kinds.get(info.ncomp, "tensor")
-    finally:
-        c.csph_sim_destroy(&sim)
-        c.csph_ctx_destroy(&ctx)
-    return shapes
-
-
-#: Shape kind of each field of the registry, by name.
-FIELD_SHAPES = _field_shapes()
 
 
 # ---------------------------------------------------------------- materials
@@ -433,14 +403,15 @@ cdef class Simulation:
 
     def field_info(self, name):
         """Description of a field: dict with name, units, doc, ncomp, shape
-        ('scalar', 'vector', 'matrix' or 'tensor'), dtype, access ('input', 'state',
-        'derived', 'internal') and allocated (bool)."""
+        ('scalar', 'vector', 'matrix', 'tensor' (symmetric 3x3, 6 components) or
+        'tensor_gradient' (6 x dim)), dtype, access ('input', 'state', 'derived', 'internal')
+        and allocated (bool)."""
         cdef c.csph_field_info info
         cdef int fid = self._lookup(name)
         _check(self.context, c.csph_sim_field_info(self.ptr, fid, &info))
         fname = (<bytes>info.name).decode()
         return dict(name=fname, units=(<bytes>info.units).decode(), doc=(<bytes>info.doc).decode(),
-                    ncomp=info.ncomp, shape=FIELD_SHAPES[fname], dtype=np.dtype(_DTYPES[info.type]),
+                    ncomp=info.ncomp, shape=SHAPES[info.shape], dtype=np.dtype(_DTYPES[info.type]),
                     access=ACCESS[info.access], allocated=bool(info.allocated))
 
     def field(self, name):
@@ -469,7 +440,7 @@ cdef class Simulation:
         dims[1] = stride
         whole = cnp.PyArray_SimpleNewFromData(2, dims, _TYPENUMS[info.type], data)
         cnp.set_array_base(whole, self)
-        if FIELD_SHAPES[(<bytes>info.name).decode()] == "scalar":
+        if info.shape == c.CSPH_SHAPE_SCALAR:
             view = whole[0, :n]
         else:
             view = whole[:, :n]

@@ -136,12 +136,19 @@ cdef extern from "csph.h" nogil:
         CSPH_FIELD_STATE
         CSPH_FIELD_DERIVED
         CSPH_FIELD_INTERNAL
+    enum csph_field_shape:
+        CSPH_SHAPE_SCALAR
+        CSPH_SHAPE_VECTOR
+        CSPH_SHAPE_MATRIX
+        CSPH_SHAPE_TENSOR
+        CSPH_SHAPE_TENSOR_GRADIENT
 
     ctypedef struct csph_field_info:
         const char *name
         const char *units
         const char *doc
         int ncomp
+        int shape
         int type
         int access
         int allocated

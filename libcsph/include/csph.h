@@ -166,12 +166,22 @@ enum csph_field_access {
   CSPH_FIELD_DERIVED = 2,  /* computed by the library (p, cs, rates); read-only by convention */
   CSPH_FIELD_INTERNAL = 3  /* integrator scratch (stage copies); not part of output or restart */
 };
+/* How the components of a field are laid out. */
+enum csph_field_shape {
+  CSPH_SHAPE_SCALAR = 0,         /* one component */
+  CSPH_SHAPE_VECTOR = 1,         /* one per dimension (positions, velocities, gradients of scalars) */
+  CSPH_SHAPE_MATRIX = 2,         /* dim x dim, row-major */
+  CSPH_SHAPE_TENSOR = 3,         /* symmetric 3x3 in every dimension: xx, yy, zz, xy, xz, yz */
+  CSPH_SHAPE_TENSOR_GRADIENT = 4 /* gradient of a tensor: 6 x dim, tensor component c and direction k
+                                    at c * dim + k */
+};
 
 typedef struct csph_field_info {
   const char *name;   /* "x", "v", "rho", ... */
   const char *units;  /* "m", "m/s", ... */
   const char *doc;    /* one-line description */
   int ncomp;          /* components in this simulation (dimension-dependent fields) */
+  int shape;          /* csph_field_shape */
   int type;           /* csph_field_type */
   int access;         /* csph_field_access */
   int allocated;      /* 1 if this simulation's scheme uses the field */

@@ -1,28 +1,59 @@
 /*
- * comm.h - the one interface through which particles that a rank does not own enter the
- * neighbour loops: mirror ghosts of rigid walls, periodic images (METHOD 9.2-9.3) and, with
- * MPI, halo copies of other ranks' particles (DESIGN section 6). Physics code reads ghosts as
- * ordinary particles at indices n .. n+ng-1 and never asks where they came from.
+ * comm.h - the parallel boundary of libcsph (DESIGN section 6): the reductions over all ranks
+ * and the halo, the particles a rank does not own that enter its neighbour loops (mirror ghosts
+ * of rigid walls, periodic images, METHOD 9.2-9.3, and with several ranks the copies of other
+ * ranks' particles). Physics code reads ghosts as ordinary particles at indices n .. n+ng-1 and
+ * never asks where they came from. comm_serial.c implements it for one rank.
+ *
+ * Which reductions are global: whatever every rank must agree on - the time step, whether a
+ * guard tripped, whether the lists are rebuilt, the reach of the ghosts and the diagnostics.
+ * Loops that size or bin a rank's own particles (cell grids, candidate buffers, the sort) stay
+ * local. Inside a rank, threads reduce first (OpenMP, in an order that does not depend on the
+ * thread count); the rank-level combine goes through these functions.
  */
 #ifndef CSPH_COMM_H
 #define CSPH_COMM_H
 
+#include <stdint.h>
+
 struct csph_sim;
 
-/* Which fields a halo refresh copies. */
+/* ---- reductions over all ranks: each rank passes its own values and gets the global ones */
+enum { CSPH_COMM_MIN, CSPH_COMM_MAX, CSPH_COMM_SUM };
+/* values[0 .. count) combined element by element with op; sums in rank order. */
+void csph_comm_reduce(const struct csph_sim *sim, double *values, int count, int op);
+void csph_comm_reduce_i64(const struct csph_sim *sim, int64_t *values, int count, int op);
+
+/* A value and where it was found (a particle's global id, or -1 for nowhere). */
+typedef struct csph_minloc {
+  double value;
+  int64_t where;
+} csph_minloc;
+/* The smaller of a and b, on equal values the one with the lower where (nowhere last): the
+ * choice does not depend on the order in which threads or ranks are combined. */
+static inline csph_minloc csph_minloc_pick(csph_minloc a, csph_minloc b) {
+  if (b.where < 0) return a;
+  if (a.where < 0 || b.value < a.value || (b.value == a.value && b.where < a.where)) return b;
+  return a;
+}
+/* The global minima of count value-location pairs (csph_minloc_pick). */
+void csph_comm_min_loc(const struct csph_sim *sim, csph_minloc *m, int count);
+
+/* ---- the halo */
+/* Which fields a halo refresh copies: the halo column of fields.def. */
 enum {
-  CSPH_HALO_STATE = 1,    /* what the pair loops read: x, v, m, rho, p, cs, h, id, mat (+ S, cl, ct) */
-  CSPH_HALO_GRADIENTS = 2 /* pre-pass results: kgc, grad_v, grad_p, grad_S */
+  CSPH_HALO_NONE = 0,
+  CSPH_HALO_STATE = 1,     /* what the pair loops read */
+  CSPH_HALO_GRADIENTS = 2, /* pre-pass results */
+  CSPH_HALO_REFERENCE = 4  /* the reference positions of the neighbour build (csph_halo_build) */
 };
 
 /* Create the ghost set from the reference positions x_ref/h_ref (at a neighbour build);
- * sets sim->ng and fills the ghosts' x_ref and h_ref. */
+ * sets sim->ng and fills the ghosts' CSPH_HALO_REFERENCE fields. */
 int csph_halo_build(struct csph_sim *sim);
-/* Copy the selected fields from the owners into the ghosts, transformed (mirror, shift). */
+/* Copy the fields of the halo groups `what` from the owners into the ghosts, transformed. */
 void csph_halo_update(struct csph_sim *sim, int what);
 /* Bring real particles that left a periodic box back into it (at a sorted rebuild). */
 void csph_halo_wrap(struct csph_sim *sim);
-/* Reflect real particles that crossed a wall (position and normal velocity). */
-void csph_halo_reflect(struct csph_sim *sim);
 
 #endif /* CSPH_COMM_H */

@@ -1,41 +1,127 @@
 /* fields.c - the field registry (fields.def): shapes, allocation, reordering (DESIGN section 4). */
+#include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "impl.h"
 
-enum { SHAPE_S, SHAPE_V, SHAPE_M, SHAPE_T, SHAPE_G };
+/* The shape column: the public shape, and whether the field is a position (a point). */
+enum { SHAPE_S = CSPH_SHAPE_SCALAR, SHAPE_P = CSPH_SHAPE_VECTOR, SHAPE_V = CSPH_SHAPE_VECTOR,
+       SHAPE_M = CSPH_SHAPE_MATRIX, SHAPE_T = CSPH_SHAPE_TENSOR, SHAPE_G = CSPH_SHAPE_TENSOR_GRADIENT };
+enum { POINT_S = 0, POINT_P = 1, POINT_V = 0, POINT_M = 0, POINT_T = 0, POINT_G = 0 };
 
 typedef struct field_desc {
   const char *name, *units, *doc;
-  int shape, type, access, need;
+  int shape, point, type, access, need;
+  int rate, stage_of; /* field ids, -1: none */
+  int halo, check;
 } field_desc;
 
+/* The need column is an OR of these feature names. */
+#define ALWAYS CSPH_NEED_ALWAYS
+#define RK2 CSPH_NEED_RK2
+#define TKC CSPH_NEED_TKC
+#define MUSCL CSPH_NEED_MUSCL
+#define STRENGTH CSPH_NEED_STRENGTH
+#define STRENGTH_MUSCL CSPH_NEED_STRENGTH_MUSCL
+#define ARTSTRESS CSPH_NEED_ARTSTRESS
 static const field_desc registry[CSPH_NFIELDS] = {
-#define CSPH_FIELD(id, nm, shape, type, access, need, units, doc) \
-  {nm, units, doc, SHAPE_##shape, CSPH_TYPE_##type, CSPH_FIELD_##access, CSPH_NEED_##need},
+#define CSPH_FIELD(id, nm, shape, type, access, need, rate, halo, check, units, doc)                                 \
+  {nm, units, doc, SHAPE_##shape, POINT_##shape, CSPH_TYPE_##type, CSPH_FIELD_##access, need, CSPH_RATE_OF_##rate, \
+   -1, CSPH_HALO_##halo, CSPH_CHECK_##check},
+#include "fields.def"
+#undef CSPH_FIELD
+/* the RK2 stage copies of the evolved fields: integrator scratch, present with their field */
+#define CSPH_FIELD(id, nm, shape, type, access, need, rate, halo, check, units, doc)                           \
+  CSPH_IF_EVOLVED_##rate({nm "0", units, "RK2 stage copy of " nm, SHAPE_##shape, POINT_##shape, CSPH_TYPE_##type, \
+                          CSPH_FIELD_INTERNAL, need, -1, CSPH_F_##id, CSPH_HALO_NONE, CSPH_CHECK_NONE}, )
 #include "fields.def"
 #undef CSPH_FIELD
 };
+#undef ALWAYS
+#undef RK2
+#undef TKC
+#undef MUSCL
+#undef STRENGTH
+#undef STRENGTH_MUSCL
+#undef ARTSTRESS
 
 int csph_field_count(void) { return CSPH_NFIELDS; }
 
+int csph_fields_need(const csph_sim *sim) {
+  const int t = sim->terms, strength = (t & CSPH_T_STRENGTH) != 0;
+  return CSPH_NEED_ALWAYS | (sim->cfg.integrator == CSPH_INT_RK2 ? CSPH_NEED_RK2 : 0) |
+         (t & CSPH_T_TKC ? CSPH_NEED_TKC : 0) | (t & CSPH_T_MUSCL ? CSPH_NEED_MUSCL : 0) |
+         (strength ? CSPH_NEED_STRENGTH : 0) | (strength && (t & CSPH_T_MUSCL) ? CSPH_NEED_STRENGTH_MUSCL : 0) |
+         (t & CSPH_T_ARTSTRESS ? CSPH_NEED_ARTSTRESS : 0);
+}
+
 int csph_fields_ncomp(const csph_sim *sim, int field) {
   switch (registry[field].shape) {
-    case SHAPE_V: return sim->dim;
-    case SHAPE_M: return sim->dim * sim->dim;
-    case SHAPE_T: return 6;
-    case SHAPE_G: return 6 * sim->dim;
+    case CSPH_SHAPE_VECTOR: return sim->dim;
+    case CSPH_SHAPE_MATRIX: return sim->dim * sim->dim;
+    case CSPH_SHAPE_TENSOR: return 6;
+    case CSPH_SHAPE_TENSOR_GRADIENT: return 6 * sim->dim;
     default: return 1;
   }
 }
 
 int csph_fields_type(int field) { return registry[field].type; }
 int csph_fields_access(int field) { return registry[field].access; }
+int csph_fields_rate(int field) { return registry[field].rate; }
+int csph_fields_halo(int field) { return registry[field].halo; }
+
+int csph_fields_stage(int field) {
+  for (int f = 0; f < CSPH_NFIELDS; ++f)
+    if (registry[f].stage_of == field) return f;
+  return -1;
+}
+
+unsigned csph_fields_mirror(const csph_sim *sim, int field, int comp) {
+  /* the axes of the tensor components xx yy zz xy xz yz that appear once: R_ii R_jj = -1 */
+  static const unsigned tensor[6] = {0, 0, 0, 3, 5, 6};
+  const int dim = sim->dim;
+  if (registry[field].point) return CSPH_MIRROR_POINT;
+  switch (registry[field].shape) {
+    case CSPH_SHAPE_VECTOR: return 1u << comp;
+    case CSPH_SHAPE_MATRIX: return (1u << (comp / dim)) ^ (1u << (comp % dim));
+    case CSPH_SHAPE_TENSOR: return tensor[comp];
+    case CSPH_SHAPE_TENSOR_GRADIENT: return tensor[comp / dim] ^ (1u << (comp % dim));
+    default: return 0;
+  }
+}
+
+int64_t csph_fields_first_bad(const csph_sim *sim, int check, int *field, int *comp) {
+  const int64_t n = sim->n, st = sim->stride;
+  int64_t bad = n;
+  /* each thread scans its block of every row; only real fields are checked */
+#pragma omp parallel num_threads(csph_team(sim->ctx, n)) reduction(min : bad)
+  for (int f = 0; f < CSPH_NFIELDS; ++f) {
+    if (registry[f].check != check || !sim->field[f]) continue;
+    for (int c = 0; c < csph_fields_ncomp(sim, f); ++c) {
+      const double *q = (const double *)sim->field[f] + c * st;
+#pragma omp for schedule(static) nowait
+      for (int64_t i = 0; i < n; ++i)
+        if (!isfinite(q[i])) bad = i < bad ? i : bad;
+    }
+  }
+  if (bad == n) return -1;
+  for (int f = 0; f < CSPH_NFIELDS; ++f) {
+    if (registry[f].check != check || !sim->field[f]) continue;
+    for (int c = 0; c < csph_fields_ncomp(sim, f); ++c)
+      if (!isfinite(((const double *)sim->field[f])[c * st + bad])) {
+        *field = f;
+        *comp = c;
+        return bad;
+      }
+  }
+  return bad;
+}
 
 int csph_fields_allocated(const csph_sim *sim, int field) {
-  return (registry[field].need & sim->need) != 0;
+  const field_desc *d = &registry[field];
+  return (d->need & sim->need) != 0 && (d->stage_of < 0 || (sim->need & CSPH_NEED_RK2));
 }
 
 size_t csph_fields_elem_size(int field) {
@@ -66,6 +152,7 @@ int csph_sim_field_info(const csph_sim *sim, int field, csph_field_info *info) {
   info->units = d->units;
   info->doc = d->doc;
   info->ncomp = csph_fields_ncomp(sim, field);
+  info->shape = d->shape;
   info->type = d->type;
   info->access = d->access;
   info->allocated = csph_fields_allocated(sim, field);

@@ -5,7 +5,8 @@
 #include "grid.h"
 #include "impl.h"
 
-/* A grid of cubic cells of edge >= cell over the points [0, count) of the rows x. */
+/* A grid of cubic cells of edge >= cell over the points [0, count) of the rows x; its bounds are
+ * those of these points only (a rank's cell list, comm.h). */
 void csph_grid_make(const csph_ctx *ctx, csph_grid *g, const double *x, int64_t st, int dim, int64_t count, double cell) {
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   for (int k = 0; k < dim; ++k) {

@@ -9,9 +9,21 @@
 
 #include "csph.h"
 
-/* Field ids, generated from the registry. */
+/* The rate column of fields.def: NONE, or RATE(F) for a field evolved by dq/dt = F. An evolved
+ * field has an RK2 stage copy, generated after the listed fields with CSPH_IF_EVOLVED. */
+#define CSPH_RATE_OF_NONE (-1)
+#define CSPH_RATE_OF_RATE(f) CSPH_F_##f
+#define CSPH_IF_EVOLVED_NONE(...)
+#define CSPH_IF_EVOLVED_RATE(f) CSPH_EXPAND
+#define CSPH_EXPAND(...) __VA_ARGS__
+
+/* Field ids, generated from the registry: the listed fields, then the stage copies. */
 enum csph_field_id {
-#define CSPH_FIELD(id, name, shape, type, access, need, units, doc) CSPH_F_##id,
+#define CSPH_FIELD(id, name, shape, type, access, need, rate, halo, check, units, doc) CSPH_F_##id,
+#include "fields.def"
+#undef CSPH_FIELD
+#define CSPH_FIELD(id, name, shape, type, access, need, rate, halo, check, units, doc) \
+  CSPH_IF_EVOLVED_##rate(CSPH_F_##id##0, )
 #include "fields.def"
 #undef CSPH_FIELD
   CSPH_NFIELDS
@@ -20,14 +32,16 @@ enum csph_field_id {
 /* Scheme features that decide which fields exist (the "need" column of fields.def). */
 enum {
   CSPH_NEED_ALWAYS = 1,
-  CSPH_NEED_RK2 = 2,
+  CSPH_NEED_RK2 = 2, /* the RK2 integrator (stage copies) */
   CSPH_NEED_TKC = 4,
   CSPH_NEED_MUSCL = 8,
   CSPH_NEED_STRENGTH = 16,
-  CSPH_NEED_STRENGTH_RK2 = 32,  /* strength together with RK2 (stage copy of S) */
-  CSPH_NEED_STRENGTH_MUSCL = 64, /* strength together with MUSCL (gradient of S) */
-  CSPH_NEED_ARTSTRESS = 128      /* strength with the artificial stress on (its tensor R) */
+  CSPH_NEED_STRENGTH_MUSCL = 32, /* strength together with MUSCL (gradient of S) */
+  CSPH_NEED_ARTSTRESS = 64       /* strength with the artificial stress on (its tensor R) */
 };
+
+/* When a field is checked for finiteness (the "check" column of fields.def). */
+enum { CSPH_CHECK_NONE = 0, CSPH_CHECK_STATE = 1, CSPH_CHECK_RATE = 2 };
 
 /* Compile-time term mask of the pair loops (DESIGN section 5). */
 enum {
@@ -51,13 +65,7 @@ struct csph_ctx {
   int nthreads; /* 0: OpenMP runtime default */
 };
 
-/* One ghost particle: a copy of real particle src transformed per axis. */
-enum { CSPH_GOP_NONE = 0, CSPH_GOP_SHIFT_UP = 1, CSPH_GOP_SHIFT_DOWN = 2,
-       CSPH_GOP_MIRROR_LO = 3, CSPH_GOP_MIRROR_HI = 4 };
-typedef struct csph_ghost {
-  int32_t src;
-  int8_t op[3];
-} csph_ghost;
+struct csph_ghost; /* one ghost: its owner and transform (boundaries.h) */
 
 struct csph_sim {
   csph_ctx *ctx;
@@ -77,11 +85,13 @@ struct csph_sim {
   void *block[CSPH_NFIELDS]; /* allocation behind field[] */
   uint64_t generation;
   int initialized;
+  int64_t next_id; /* global id of the next added particle; 0: not yet known (parts.c) */
 
-  csph_ghost *ghost;
+  struct csph_ghost *ghost;
   int64_t ghost_cap;
 
   /* neighbour lists (CSR over real particles; entries index real or ghost particles) */
+  int lists_stale; /* particles were added or removed since the lists were built */
   int64_t *nb_start;
   int64_t nb_start_cap;
   int32_t *nb_list;
@@ -132,16 +142,39 @@ int csph_team(const csph_ctx *ctx, int64_t work); /* threads for a loop over wor
   } while (0)
 
 /* ---- fields (fields.c) */
+/* The features of the simulation's scheme (CSPH_NEED_*), from its terms and integrator. */
+int csph_fields_need(const csph_sim *sim);
 int csph_fields_ncomp(const csph_sim *sim, int field);
 int csph_fields_type(int field);
 int csph_fields_access(int field);
 int csph_fields_allocated(const csph_sim *sim, int field);
 size_t csph_fields_elem_size(int field);
+/* The field holding dq/dt of an evolved field q, and its RK2 stage copy; -1 if not evolved. */
+int csph_fields_rate(int field);
+int csph_fields_stage(int field);
+/* The CSPH_HALO_* group that copies the field into the ghosts (0: none). */
+int csph_fields_halo(int field);
+/* How a wall mirror transforms component comp: bit k set if a reflection of axis k flips its
+ * sign (a product of R factors, METHOD 9.2), or CSPH_MIRROR_POINT for a position. */
+#define CSPH_MIRROR_POINT 8
+unsigned csph_fields_mirror(const csph_sim *sim, int field, int comp);
+/* The first real particle with a non-finite value in a field checked at `check` (CSPH_CHECK_*),
+ * or -1; *field and *comp are the first such field (registry order) and component there. */
+int64_t csph_fields_first_bad(const csph_sim *sim, int check, int *field, int *comp);
 /* (Re)allocate every needed field to hold cap particles, keeping the first keep ones. */
 int csph_fields_reserve(csph_sim *sim, int64_t cap, int64_t keep);
 void csph_fields_free(csph_sim *sim);
-/* Reorder real particles: new index i holds old index perm[i]. */
+/* Reorder real particles: new index i holds old index perm[i] (i < n, the new count). */
 int csph_fields_permute(csph_sim *sim, const int64_t *perm);
+
+/* ---- adding and removing particles (parts.c) */
+/* Drop every particle and allocate the fields of the current scheme for n zeroed ones. */
+int csph_parts_reset(csph_sim *sim, int64_t n);
+/* Append count particles with every field zero at indices *first .. *first + count - 1; once the
+ * simulation is initialised they get fresh global ids. */
+int csph_parts_add(csph_sim *sim, int64_t count, int64_t *first);
+/* Keep the particles i with keep[i] != 0, in their order. */
+int csph_parts_remove(csph_sim *sim, const uint8_t *keep);
 
 #define CSPH_R(sim, id) ((double *)(sim)->field[CSPH_F_##id])
 #define CSPH_I32(sim, id) ((int32_t *)(sim)->field[CSPH_F_##id])
@@ -173,8 +206,12 @@ int csph_eos_store(const csph_material *m, double rho, double e, int64_t i, doub
  * step derives them with the state); returns the first particle where they are not finite, or -1 */
 int64_t csph_eos_update(csph_sim *sim);
 
-/* ---- ghosts and halos (comm.h / ghosts.c) */
+/* ---- the parallel boundary: reductions and the halo (comm.h, comm_serial.c) */
 #include "comm.h"
+
+/* ---- walls (boundaries.c) */
+/* Reflect real particles that crossed a wall (position and normal velocity). */
+void csph_boundary_reflect(csph_sim *sim);
 
 /* ---- neighbours (neighbors.c) */
 /* Rebuild lists if particles moved (or, within lookahead seconds, may move) more than the skin
@@ -193,8 +230,10 @@ int64_t csph_pair_split(const csph_sim *sim, int t, int parts);
 
 /* ---- right-hand side (step.c), pair loops (flux_*.c), pre-pass (pass_gradient.c) */
 int csph_rhs(csph_sim *sim);
-/* CSPH_ERR_PHYSICS naming particle i (index), its position, the quantity and the pass. */
+/* CSPH_ERR_PHYSICS naming particle i (index), its position, the quantity and the pass; of
+ * component comp of a field, by the field's description, name and value. */
 int csph_guard_error(csph_sim *sim, int64_t i, const char *what, const char *where);
+int csph_guard_field(csph_sim *sim, int64_t i, int field, int comp, const char *where);
 typedef void (*csph_flux_fn)(csph_sim *sim);
 csph_flux_fn csph_flux_select(int dim, int terms);
 void csph_flux_generic(csph_sim *sim, int terms);

@@ -8,12 +8,13 @@
 
 /* The state derived from the evolved one: rho = rho0 exp(-eps) (METHOD 1.1), e = E - v^2/2,
  * h = k_h (m/rho)^(1/d) (METHOD 2.3) and the EOS outputs (METHOD 11), in one pass that also checks
- * them: returns the first particle whose state is not finite (what names the quantity), or -1. */
-static int64_t derive_state(csph_sim *sim, const char **what) {
+ * them: returns the first particle whose density is not positive and finite or whose EOS outputs
+ * are not finite, or n. */
+static int64_t derive_state(csph_sim *sim) {
   const int64_t n = sim->n, st = sim->stride;
   const int dim = sim->dim, evolve_h = sim->cfg.h_mode == CSPH_H_EVOLVE;
   const double k_h = sim->cfg.k_h;
-  const double *x = CSPH_R(sim, X), *v = CSPH_R(sim, V), *m = CSPH_R(sim, M), *rho0 = CSPH_R(sim, RHO0);
+  const double *v = CSPH_R(sim, V), *m = CSPH_R(sim, M), *rho0 = CSPH_R(sim, RHO0);
   const double *eps = CSPH_R(sim, EPS), *E = CSPH_R(sim, E_TOT);
   double *rho = CSPH_R(sim, RHO), *e = CSPH_R(sim, E_INT), *h = CSPH_R(sim, H);
   double *p = CSPH_R(sim, P), *cs = CSPH_R(sim, CS), *cl = CSPH_R(sim, CL), *ct = CSPH_R(sim, CT);
@@ -22,32 +23,35 @@ static int64_t derive_state(csph_sim *sim, const char **what) {
 #pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n)) reduction(min : bad)
   for (int64_t i = 0; i < n; ++i) {
     rho[i] = rho0[i] * exp(-eps[i]);
-    double v2 = 0.0, s = E[i];
-    for (int k = 0; k < dim; ++k) {
-      v2 += v[k * st + i] * v[k * st + i];
-      s += x[k * st + i] + v[k * st + i];
-    }
+    double v2 = 0.0;
+    for (int k = 0; k < dim; ++k) v2 += v[k * st + i] * v[k * st + i];
     e[i] = E[i] - 0.5 * v2;
     if (evolve_h) h[i] = csph_smoothing_length(k_h, m[i] / rho[i], dim);
     int ok = csph_eos_store(&sim->mats[mat[i]], rho[i], e[i], i, p, cs, cl, ct);
-    if (!ok || !isfinite(s) || !(rho[i] > 0.0) || !isfinite(rho[i])) bad = i < bad ? i : bad;
+    if (!ok || !(rho[i] > 0.0) || !isfinite(rho[i])) bad = i < bad ? i : bad;
   }
-  if (bad == n) return -1;
-  int ok_x = 1;
-  for (int k = 0; k < dim; ++k) ok_x &= isfinite(x[k * st + bad]) && isfinite(v[k * st + bad]);
-  *what = !isfinite(E[bad]) ? "energy E"
-          : !(rho[bad] > 0.0) || !isfinite(rho[bad]) ? "density"
-          : !ok_x ? "position or velocity"
-                  : "pressure or sound speed";
   return bad;
 }
 
-/* q <- q + dt * rate for the evolved state (one forward-Euler stage). */
-static void euler_stage(csph_sim *sim, double dt, int symplectic) {
+/* The state after an update: derived (derive_state) and checked, the evolved fields that
+ * fields.def marks for it finite first. CSPH_ERR_PHYSICS naming the first bad particle. */
+static int update_state(csph_sim *sim, const char *where) {
+  const int64_t derived = derive_state(sim);
+  int field = 0, comp = 0;
+  const int64_t bad = csph_fields_first_bad(sim, CSPH_CHECK_STATE, &field, &comp);
+  if (bad >= 0 && bad <= derived) return csph_guard_field(sim, bad, field, comp, where);
+  if (derived == sim->n) return CSPH_OK;
+  const double rho = CSPH_R(sim, RHO)[derived];
+  return csph_guard_error(sim, derived, !(rho > 0.0) || !isfinite(rho) ? "density" : "pressure or sound speed", where);
+}
+
+/* x and v and E advance together (METHOD 10.1 step 3): symplectic, the position takes the new
+ * velocity and E the work of gravity along it; otherwise the old velocity. */
+static void kinematic_stage(csph_sim *sim, double dt, int symplectic) {
   const int64_t n = sim->n, st = sim->stride;
   const int dim = sim->dim;
-  double *x = CSPH_R(sim, X), *v = CSPH_R(sim, V), *E = CSPH_R(sim, E_TOT), *eps = CSPH_R(sim, EPS);
-  const double *dv = CSPH_R(sim, DV), *dE = CSPH_R(sim, DE), *deps = CSPH_R(sim, DEPS);
+  double *x = CSPH_R(sim, X), *v = CSPH_R(sim, V), *E = CSPH_R(sim, E_TOT);
+  const double *dv = CSPH_R(sim, DV), *dE = CSPH_R(sim, DE);
   const double *g = sim->cfg.gravity;
 #pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))
   for (int64_t i = 0; i < n; ++i) {
@@ -56,107 +60,93 @@ static void euler_stage(csph_sim *sim, double dt, int symplectic) {
       double vold = v[k * st + i];
       double vnew = vold + dt * dv[k * st + i];
       v[k * st + i] = vnew;
-      x[k * st + i] += dt * (symplectic ? vnew : vold); /* METHOD 10.1 step 3 */
+      x[k * st + i] += dt * (symplectic ? vnew : vold);
       if (symplectic) work += g[k] * (vnew - vold);
     }
     E[i] += dt * (dE[i] + work); /* dE holds g.v^n (step.c) */
-    eps[i] += dt * deps[i];
-  }
-  if (sim->terms & CSPH_T_STRENGTH) {
-    double *S = CSPH_R(sim, S);
-    const double *dS = CSPH_R(sim, DS);
-#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))
-    for (int64_t i = 0; i < n; ++i)
-      for (int c = 0; c < 6; ++c) S[c * st + i] += dt * dS[c * st + i]; /* METHOD 10.1 step 2 */
   }
 }
 
-static const int stage_fields[][2] = {{CSPH_F_X, CSPH_F_X0},
-                                      {CSPH_F_V, CSPH_F_V0},
-                                      {CSPH_F_E_TOT, CSPH_F_E0},
-                                      {CSPH_F_EPS, CSPH_F_EPS0},
-                                      {CSPH_F_S, CSPH_F_S0}};
-#define NSTAGE ((int)(sizeof(stage_fields) / sizeof(stage_fields[0])))
+static int kinematic(int field) { return field == CSPH_F_X || field == CSPH_F_V || field == CSPH_F_E_TOT; }
 
+/* One forward-Euler stage q <- q + dt dq/dt of every evolved field of the registry (METHOD 10.1
+ * step 2 for S): x, v and E by kinematic_stage, the others row by row. */
+static void euler_stage(csph_sim *sim, double dt, int symplectic) {
+  kinematic_stage(sim, dt, symplectic);
+  const int64_t n = sim->n, st = sim->stride;
+#pragma omp parallel num_threads(csph_team(sim->ctx, sim->n))
+  for (int f = 0; f < CSPH_NFIELDS; ++f) {
+    if (csph_fields_rate(f) < 0 || kinematic(f) || !sim->field[f]) continue;
+    for (int c = 0; c < csph_fields_ncomp(sim, f); ++c) {
+      double *q = (double *)sim->field[f] + c * st;
+      const double *r = (const double *)sim->field[csph_fields_rate(f)] + c * st;
+#pragma omp for schedule(static) nowait
+      for (int64_t i = 0; i < n; ++i) q[i] += dt * r[i];
+    }
+  }
+}
+
+/* Copy every evolved field into its RK2 stage copy (to_stage) or back. */
 static void copy_state(csph_sim *sim, int to_stage) {
-  for (int f = 0; f < NSTAGE; ++f) {
-    int src = stage_fields[f][to_stage ? 0 : 1], dst = stage_fields[f][to_stage ? 1 : 0];
-    if (!sim->field[src]) continue; /* S exists only with strength */
-    const int nc = csph_fields_ncomp(sim, src);
-    const int64_t n = sim->n, st = sim->stride;
-    const double *from = sim->field[src];
-    double *to = sim->field[dst];
-#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))
-    for (int64_t i = 0; i < n; ++i)
-      for (int k = 0; k < nc; ++k) to[k * st + i] = from[k * st + i];
+  const int64_t n = sim->n, st = sim->stride;
+  for (int f = 0; f < CSPH_NFIELDS; ++f) {
+    if (csph_fields_rate(f) < 0 || !sim->field[f]) continue;
+    const int stage = csph_fields_stage(f);
+    for (int c = 0; c < csph_fields_ncomp(sim, f); ++c) {
+      double *field = (double *)sim->field[f] + c * st, *copy = (double *)sim->field[stage] + c * st;
+      csph_copy_parallel(sim->ctx, to_stage ? copy : field, to_stage ? field : copy, (size_t)n * sizeof(double));
+    }
   }
 }
 
-/* Heun's final average q = (q0 + q1 + dt rate(q1))/2 (METHOD 10.2). */
+/* Heun's final average q = (q0 + q1 + dt rate(q1))/2 of every evolved field (METHOD 10.2), in
+ * registry order: x before v, so that x takes the rate v1. */
 static void rk2_average(csph_sim *sim, double dt) {
   const int64_t n = sim->n, st = sim->stride;
-  const int dim = sim->dim;
-  double *x = CSPH_R(sim, X), *v = CSPH_R(sim, V), *E = CSPH_R(sim, E_TOT), *eps = CSPH_R(sim, EPS);
-  const double *x0 = CSPH_R(sim, X0), *v0 = CSPH_R(sim, V0), *E0 = CSPH_R(sim, E0), *eps0 = CSPH_R(sim, EPS0);
-  const double *dv = CSPH_R(sim, DV), *dE = CSPH_R(sim, DE), *deps = CSPH_R(sim, DEPS);
-#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))
-  for (int64_t i = 0; i < n; ++i) {
-    for (int k = 0; k < dim; ++k) {
-      int64_t c = k * st + i;
-      double v1 = v[c];
-      x[c] = 0.5 * (x0[c] + x[c] + dt * v1);
-      v[c] = 0.5 * (v0[c] + v1 + dt * dv[c]);
+#pragma omp parallel num_threads(csph_team(sim->ctx, sim->n))
+  for (int f = 0; f < CSPH_NFIELDS; ++f) {
+    if (csph_fields_rate(f) < 0 || !sim->field[f]) continue;
+    for (int c = 0; c < csph_fields_ncomp(sim, f); ++c) {
+      double *q = (double *)sim->field[f] + c * st;
+      const double *q0 = (const double *)sim->field[csph_fields_stage(f)] + c * st;
+      const double *r = (const double *)sim->field[csph_fields_rate(f)] + c * st;
+#pragma omp for schedule(static) nowait
+      for (int64_t i = 0; i < n; ++i) q[i] = 0.5 * (q0[i] + q[i] + dt * r[i]);
     }
-    E[i] = 0.5 * (E0[i] + E[i] + dt * dE[i]);
-    eps[i] = 0.5 * (eps0[i] + eps[i] + dt * deps[i]);
-  }
-  if (sim->terms & CSPH_T_STRENGTH) {
-    double *S = CSPH_R(sim, S);
-    const double *S0 = CSPH_R(sim, S0), *dS = CSPH_R(sim, DS);
-#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))
-    for (int64_t i = 0; i < n; ++i)
-      for (int c = 0; c < 6; ++c) S[c * st + i] = 0.5 * (S0[c * st + i] + S[c * st + i] + dt * dS[c * st + i]);
   }
 }
+
+#pragma omp declare reduction(minloc : csph_minloc : omp_out = csph_minloc_pick(omp_out, omp_in)) \
+    initializer(omp_priv = omp_orig)
 
 /* dt = min(C_CFL h/v_sig, 0.25 sqrt(h/|a|), growth, user, end) (METHOD 10.3). */
 static double choose_dt(csph_sim *sim, double t_end, double dt_max) {
   const int64_t n = sim->n, st = sim->stride;
   const double *h = CSPH_R(sim, H), *vsig = CSPH_R(sim, VSIG), *dv = CSPH_R(sim, DV);
-  double cfl_min = INFINITY, acc_min = INFINITY;
-  int64_t cfl_i = -1, acc_i = -1;
-  /* per-thread minima, merged by (value, then lowest index): the same particle on any thread count */
-#pragma omp parallel num_threads(csph_team(sim->ctx, sim->n))
-  {
-    double cm = INFINITY, am = INFINITY;
-    int64_t ci = -1, ai = -1;
-#pragma omp for schedule(static) nowait
-    for (int64_t i = 0; i < n; ++i) {
-      double tc = h[i] / vsig[i];
-      if (tc < cm) {
-        cm = tc;
-        ci = i;
-      }
-      double a2 = 0.0;
-      for (int k = 0; k < sim->dim; ++k) a2 += dv[k * st + i] * dv[k * st + i];
-      double ta = a2 > 0.0 ? h[i] / sqrt(a2) : INFINITY; /* squared time scale h/|a| */
-      if (ta < am) {
-        am = ta;
-        ai = i;
-      }
+  const int64_t *id = CSPH_I64(sim, ID);
+  /* the smallest time scales and their particles, by index within the rank (threads merge by
+   * value, then index: the same particle on any thread count), then by global id over ranks */
+  csph_minloc cfl = {INFINITY, -1}, acc = {INFINITY, -1};
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n)) reduction(minloc : cfl, acc)
+  for (int64_t i = 0; i < n; ++i) {
+    double tc = h[i] / vsig[i];
+    if (tc < cfl.value) {
+      cfl.value = tc;
+      cfl.where = i;
     }
-#pragma omp critical(csph_choose_dt)
-    {
-      if (ci >= 0 && (cm < cfl_min || (cm == cfl_min && ci < cfl_i))) {
-        cfl_min = cm;
-        cfl_i = ci;
-      }
-      if (ai >= 0 && (am < acc_min || (am == acc_min && ai < acc_i))) {
-        acc_min = am;
-        acc_i = ai;
-      }
+    double a2 = 0.0;
+    for (int k = 0; k < sim->dim; ++k) a2 += dv[k * st + i] * dv[k * st + i];
+    double ta = a2 > 0.0 ? h[i] / sqrt(a2) : INFINITY; /* squared time scale h/|a| */
+    if (ta < acc.value) {
+      acc.value = ta;
+      acc.where = i;
     }
   }
+  csph_minloc lim[2] = {cfl, acc};
+  for (int k = 0; k < 2; ++k) lim[k].where = lim[k].where >= 0 ? id[lim[k].where] : -1;
+  csph_comm_min_loc(sim, lim, 2);
+  const double cfl_min = lim[0].value, acc_min = lim[1].value;
+  const int64_t cfl_i = lim[0].where, acc_i = lim[1].where;
   double dt = sim->cfg.cfl * cfl_min;
   sim->dt_limit = CSPH_DT_CFL;
   sim->dt_pid = cfl_i;
@@ -185,7 +175,6 @@ static double choose_dt(csph_sim *sim, double t_end, double dt_max) {
     dt = 0.5 * rem; /* two equal steps instead of one full and one sliver */
     sim->dt_limit = CSPH_DT_END;
   }
-  if (sim->dt_pid >= 0) sim->dt_pid = CSPH_I64(sim, ID)[sim->dt_pid];
   return dt;
 }
 
@@ -202,20 +191,18 @@ static int one_step(csph_sim *sim, double t_end, double dt_max) {
                       (long long)sim->step, sim->t, dt, sim->cfg.dt_min,
                       sim->dt_limit == CSPH_DT_CFL ? "the CFL condition" : "the acceleration condition", (long long)i);
   }
-  const char *what = "";
   const int strength = (sim->terms & CSPH_T_STRENGTH) != 0;
   if (sim->cfg.integrator == CSPH_INT_RK2) {
     copy_state(sim, 1);
     euler_stage(sim, dt, 0);
     if (strength) csph_strength_return(sim, 0);
-    csph_halo_reflect(sim);
-    int64_t bad = derive_state(sim, &what);
-    int rc = bad >= 0 ? csph_guard_error(sim, bad, what, "RK2 predictor") : CSPH_OK;
+    csph_boundary_reflect(sim);
+    int rc = update_state(sim, "RK2 predictor");
     if (rc == CSPH_OK) rc = csph_neighbors_refresh(sim, 0, 0.0);
     if (rc == CSPH_OK) rc = csph_rhs(sim);
     if (rc != CSPH_OK) {
       copy_state(sim, 0); /* back to the last good step */
-      derive_state(sim, &what);
+      derive_state(sim);
       sim->dt_prev = saved_dt_prev;
       return rc;
     }
@@ -224,9 +211,8 @@ static int one_step(csph_sim *sim, double t_end, double dt_max) {
     euler_stage(sim, dt, 1);
   }
   if (strength) csph_strength_return(sim, 1);
-  csph_halo_reflect(sim);
-  int64_t bad = derive_state(sim, &what);
-  if (bad >= 0) return csph_guard_error(sim, bad, what, "state update");
+  csph_boundary_reflect(sim);
+  CSPH_CALL(update_state(sim, "state update"));
   sim->t = sim->dt_limit == CSPH_DT_END && dt == t_end - sim->t ? t_end : sim->t + dt;
   sim->dt_last = dt;
   sim->step++;
@@ -245,7 +231,7 @@ int csph_sim_advance(csph_sim *sim, double t_end, int64_t max_steps, double dt_m
 }
 
 /* The sums of csph_sim_stats are taken over this many fixed blocks of particles and the block
- * sums added in block order: the same bits on any thread count. */
+ * sums added in block order: the same bits on any thread count; then over ranks (comm.h). */
 enum { STATS_BLOCKS = 256, STATS_SUMS = 7 };
 
 int csph_sim_stats(csph_sim *sim, csph_stats *s) {
@@ -258,9 +244,12 @@ int csph_sim_stats(csph_sim *sim, csph_stats *s) {
   s->dt_limit = sim->dt_limit;
   s->dt_particle = sim->dt_pid;
   s->rebuilds = sim->rebuilds;
-  s->pairs = sim->nb_start && sim->initialized ? sim->nb_start[sim->n] : 0;
   s->ghosts = sim->ng;
   if (!sim->initialized) return CSPH_OK;
+  int64_t counts[2] = {sim->lists_stale ? 0 : sim->nb_start[sim->n], sim->ng}; /* no lists since an add or remove */
+  csph_comm_reduce_i64(sim, counts, 2, CSPH_COMM_SUM);
+  s->pairs = counts[0];
+  s->ghosts = counts[1];
   const int64_t n = sim->n, st = sim->stride, per_block = (n + STATS_BLOCKS - 1) / STATS_BLOCKS;
   const int dim = sim->dim;
   const double *x = CSPH_R(sim, X), *v = CSPH_R(sim, V), *m = CSPH_R(sim, M), *E = CSPH_R(sim, E_TOT);
@@ -283,12 +272,14 @@ int csph_sim_stats(csph_sim *sim, csph_stats *s) {
     }
     memcpy(part[b], sum, sizeof(sum));
   }
-  for (int b = 0; b < STATS_BLOCKS; ++b) {
-    s->mass += part[b][0];
-    s->energy += part[b][1];
-    s->kinetic += part[b][2];
-    s->potential += part[b][3];
-    for (int k = 0; k < 3; ++k) s->momentum[k] += part[b][4 + k];
-  }
+  double total[STATS_SUMS] = {0, 0, 0, 0, 0, 0, 0};
+  for (int b = 0; b < STATS_BLOCKS; ++b)
+    for (int k = 0; k < STATS_SUMS; ++k) total[k] += part[b][k];
+  csph_comm_reduce(sim, total, STATS_SUMS, CSPH_COMM_SUM);
+  s->mass = total[0];
+  s->energy = total[1];
+  s->kinetic = total[2];
+  s->potential = total[3];
+  for (int k = 0; k < 3; ++k) s->momentum[k] = total[4 + k];
   return CSPH_OK;
 }

@@ -116,7 +116,7 @@ static int has_real(const csph_sim *sim, int64_t cell) {
   return j0 < sim->cell_start[cell + 1] && sim->cell_item[j0] < sim->n;
 }
 
-/* Largest candidate count of any cell holding a real particle (sizes the buffers). */
+/* Largest candidate count of any cell holding a real particle (sizes this rank's buffers). */
 static int64_t max_candidates(const csph_sim *sim, const search_grid *s) {
   int64_t best = 0;
 #pragma omp parallel for schedule(dynamic, 64) num_threads(csph_team(sim->ctx, sim->n)) reduction(max : best)
@@ -162,7 +162,7 @@ static void scan_cells(csph_sim *sim, const search_grid *s, int64_t mcap, int fi
 static int make_search_grid(csph_sim *sim, search_grid *s) {
   const int64_t all = sim->n + sim->ng;
   const double *hr = CSPH_R(sim, H_REF);
-  double hmax = 0.0;
+  double hmax = 0.0; /* local: the grid holds this rank's particles and its halo */
   for (int64_t i = 0; i < all; ++i) hmax = hr[i] > hmax ? hr[i] : hmax;
   const double reach = (CSPH_KAPPA + sim->cfg.skin) * hmax;
   csph_grid_make(sim->ctx, &s->g, CSPH_R(sim, X_REF), sim->stride, sim->dim, all, reach / CELLS_PER_REACH[sim->dim]);
@@ -206,6 +206,7 @@ int csph_neighbors_rebuild_lists(csph_sim *sim) {
   memset(sim->nb_list + sim->nb_start[n], 0, CSPH_LANES * sizeof(int32_t));
   scan_cells(sim, &s, mcap, 1);
   sim->rebuilds++;
+  sim->lists_stale = 0;
   return CSPH_OK;
 }
 

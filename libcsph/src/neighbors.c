@@ -16,7 +16,7 @@ static int sort_particles(csph_sim *sim, double cell) {
 
 int csph_neighbors_build(csph_sim *sim, int sort) {
   const int64_t n = sim->n, st = sim->stride;
-  double hmax = 0.0;
+  double hmax = 0.0; /* local: the cells of the sort order this rank's particles */
   const double *h = CSPH_R(sim, H);
 #pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, n)) reduction(max : hmax)
   for (int64_t i = 0; i < n; ++i) hmax = h[i] > hmax ? h[i] : hmax;
@@ -35,6 +35,7 @@ int csph_neighbors_build(csph_sim *sim, int sort) {
 }
 
 int csph_neighbors_refresh(csph_sim *sim, int allow_sort, double lookahead) {
+  if (sim->lists_stale) return csph_neighbors_build(sim, allow_sort);
   const int64_t n = sim->n, st = sim->stride;
   const int dim = sim->dim;
   const double *x = CSPH_R(sim, X), *xr = CSPH_R(sim, X_REF), *h = CSPH_R(sim, H), *hr = CSPH_R(sim, H_REF);
@@ -58,6 +59,7 @@ int csph_neighbors_refresh(csph_sim *sim, int allow_sort, double lookahead) {
     double used = (sqrt(d2) + lookahead * sqrt(v2) + 0.5 * CSPH_KAPPA * (dh > 0.0 ? dh : 0.0)) / hr[i];
     worst = used > worst ? used : worst;
   }
+  csph_comm_reduce(sim, &worst, 1, CSPH_COMM_MAX); /* every rank rebuilds, the halo with the lists */
   if (worst >= 0.5 * sim->cfg.skin) return csph_neighbors_build(sim, allow_sort);
   return CSPH_OK;
 }
@@ -82,7 +84,7 @@ int csph_neighbors_check_overlap(csph_sim *sim) {
     int same = 1;
     for (int k = 0; k < sim->dim; ++k) same &= x[k * st + b] == x[k * st + bad];
     if (!same) continue;
-    if (b < n)
+    if (id[b] != id[bad]) /* b is a real particle or the ghost of another one */
       return csph_error(sim->ctx, CSPH_ERR_INPUT, "particles %lld and %lld overlap exactly at x[0] = %.17g",
                         (long long)id[bad], (long long)id[b], x[bad]);
     return csph_error(sim->ctx, CSPH_ERR_INPUT,

@@ -95,8 +95,7 @@ int csph_sim_create(csph_ctx *ctx, const csph_config *cfg, csph_sim **out) {
                (cfg->correction == CSPH_CORR_TKC ? CSPH_T_TKC : 0) |
                (cfg->kernel == CSPH_KERNEL_WENDLAND_C2 ? CSPH_T_WENDLAND : 0) |
                (cfg->conduction > 0.0 ? CSPH_T_CONDUCT : 0);
-  sim->need = CSPH_NEED_ALWAYS | (cfg->integrator == CSPH_INT_RK2 ? CSPH_NEED_RK2 : 0) |
-              (sim->terms & CSPH_T_TKC ? CSPH_NEED_TKC : 0) | (sim->terms & CSPH_T_MUSCL ? CSPH_NEED_MUSCL : 0);
+  sim->need = csph_fields_need(sim);
   sim->dt_pid = -1;
   *out = sim;
   return CSPH_OK;
@@ -180,15 +179,8 @@ int csph_sim_resize(csph_sim *sim, int64_t n) {
                       sim->terms & CSPH_T_CONDUCT ? "heat conduction" : "the vanleer-shock limiter");
   sim->terms = (sim->terms & ~(CSPH_T_STRENGTH | CSPH_T_CONTACT | CSPH_T_ARTSTRESS)) | (strength ? CSPH_T_STRENGTH : 0) |
                (contact ? CSPH_T_CONTACT : 0) | (artstress ? CSPH_T_ARTSTRESS : 0);
-  sim->need &= ~(CSPH_NEED_STRENGTH | CSPH_NEED_STRENGTH_RK2 | CSPH_NEED_STRENGTH_MUSCL | CSPH_NEED_ARTSTRESS);
-  if (strength)
-    sim->need |= CSPH_NEED_STRENGTH | (sim->cfg.integrator == CSPH_INT_RK2 ? CSPH_NEED_STRENGTH_RK2 : 0) |
-                 (sim->terms & CSPH_T_MUSCL ? CSPH_NEED_STRENGTH_MUSCL : 0) | (artstress ? CSPH_NEED_ARTSTRESS : 0);
-  csph_fields_free(sim);
-  sim->cap = 0;
-  sim->n = n;
-  sim->ng = 0;
-  return csph_fields_reserve(sim, n + n / 4 + 16, 0);
+  sim->need = csph_fields_need(sim);
+  return csph_parts_reset(sim, n);
 }
 
 int csph_sim_count(const csph_sim *sim, int64_t *n) {

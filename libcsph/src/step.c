@@ -1,24 +1,9 @@
 /* step.c - one right-hand-side evaluation, the schedule of METHOD Appendix A in plain C:
  * a pass whose term is off never runs. */
 #include <math.h>
+#include <stdio.h>
 
 #include "impl.h"
-
-/* First real particle with a non-finite rate, or -1. */
-static int64_t first_bad_rate(const csph_sim *sim, const char **what) {
-  const int64_t n = sim->n, st = sim->stride;
-  const double *deps = CSPH_R(sim, DEPS), *dv = CSPH_R(sim, DV), *dE = CSPH_R(sim, DE);
-  int64_t bad = n;
-#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n)) reduction(min : bad)
-  for (int64_t i = 0; i < n; ++i) {
-    double s = deps[i] + dE[i];
-    for (int k = 0; k < sim->dim; ++k) s += dv[k * st + i];
-    if (!isfinite(s)) bad = i < bad ? i : bad;
-  }
-  if (bad == n) return -1;
-  *what = !isfinite(deps[bad]) ? "strain rate deps/dt" : (!isfinite(dE[bad]) ? "energy rate dE/dt" : "acceleration dv/dt");
-  return bad;
-}
 
 int csph_guard_error(csph_sim *sim, int64_t i, const char *what, const char *where) {
   const double *x = CSPH_R(sim, X);
@@ -28,6 +13,16 @@ int csph_guard_error(csph_sim *sim, int64_t i, const char *what, const char *whe
   return csph_error(sim->ctx, CSPH_ERR_PHYSICS,
                     "step %lld, t = %.9g: particle %lld at (%.9g, %.9g, %.9g) has a non-finite %s (%s)",
                     (long long)sim->step, sim->t, (long long)CSPH_I64(sim, ID)[i], pos[0], pos[1], pos[2], what, where);
+}
+
+int csph_guard_field(csph_sim *sim, int64_t i, int field, int comp, const char *where) {
+  csph_field_info info;
+  csph_sim_field_info(sim, field, &info);
+  char what[160], index[16] = "";
+  if (info.ncomp > 1) snprintf(index, sizeof(index), "[%d]", comp);
+  snprintf(what, sizeof(what), "%s, field '%s'%s = %g", info.doc, info.name, index,
+           ((const double *)sim->field[field])[comp * sim->stride + i]);
+  return csph_guard_error(sim, i, what, where);
 }
 
 int csph_rhs(csph_sim *sim) {
@@ -51,8 +46,7 @@ int csph_rhs(csph_sim *sim) {
         dE[i] += g[k] * v[k * st + i]; /* METHOD 1.1: dE/dt gets g.U */
       }
   }
-  const char *what = "";
-  int64_t bad = first_bad_rate(sim, &what);
-  if (bad >= 0) return csph_guard_error(sim, bad, what, "pair loop");
-  return CSPH_OK;
+  int field = 0, comp = 0;
+  const int64_t bad = csph_fields_first_bad(sim, CSPH_CHECK_RATE, &field, &comp);
+  return bad >= 0 ? csph_guard_field(sim, bad, field, comp, "pair loop") : CSPH_OK;
 }

@@ -11,7 +11,8 @@ Layout of a snapshot file ``<prefix>_<step>.h5``
         one dataset per field in global-id order (row k is the particle with
         ``id = k``): shape ``(n,)`` for scalars, ``(n, ncomp)`` otherwise;
         attributes ``units``, ``doc``, ``shape`` (scalar, vector, matrix,
-        tensor) and ``components`` (e.g. ``"x y"``, ``"xx yy zz xy xz yz"``).
+        tensor, tensor_gradient) and ``components`` (e.g. ``"x y"``,
+        ``"xx yy zz xy xz yz"``, ``"xx,x xx,y ..."`` for d S_xx/dx, d S_xx/dy).
     ``/topology``
         ``0 .. n-1``, the Polyvertex connectivity of the XDMF index.
     ``/geometry``
@@ -84,9 +85,10 @@ def _components(info, dim):
         return " ".join(_AXES[:ncomp])
     if shape == "matrix":
         return " ".join(a + b for a in _AXES[:dim] for b in _AXES[:dim])
-    if ncomp == 6:
+    if shape == "tensor":
         return _TENSOR
-    return " ".join(str(k) for k in range(ncomp))
+    # a tensor gradient: the derivative of tensor component c along axis k at c * dim + k
+    return " ".join(f"{c},{k}" for c in _TENSOR.split() for k in _AXES[:dim])
 
 
 def _global_order(view, ids):

@@ -1,9 +1,11 @@
-/* ghosts.c - serial implementation of comm.h: wall mirror ghosts and periodic images
- * (METHOD 9.2-9.4). A ghost is a copy of one real particle transformed per axis; corners get
- * ghosts of ghosts, composed into one transform of the real owner. */
+/* boundaries.c - the ghosts of the domain boundaries (METHOD 9.2-9.4): mirror images at rigid
+ * walls and periodic images. A ghost is a copy of one real particle transformed per axis; corners
+ * get ghosts of ghosts, composed into one transform of the real owner. Which fields a ghost
+ * carries, and how a mirror transforms each, comes from the registry (fields.def). */
 #include <math.h>
 #include <string.h>
 
+#include "boundaries.h"
 #include "impl.h"
 
 static double ghost_coord(const csph_config *cfg, int k, int op, double x) {
@@ -16,44 +18,47 @@ static double ghost_coord(const csph_config *cfg, int k, int op, double x) {
   }
 }
 
-static int mirrored(int op) { return op == CSPH_GOP_MIRROR_LO || op == CSPH_GOP_MIRROR_HI; }
-
 /* Append a ghost: a copy of parent (or of real particle src) with axis k transformed by op.
  * parent is taken by value: growing the ghost array may move it. */
 static int add_ghost(csph_sim *sim, csph_ghost parent, int k, int op) {
   CSPH_CALL(csph_grow(sim->ctx, (void **)&sim->ghost, &sim->ghost_cap, sim->ng + 1, sizeof(csph_ghost), "ghosts"));
   parent.op[k] = (int8_t)op;
+  if (op == CSPH_GOP_MIRROR_LO || op == CSPH_GOP_MIRROR_HI) parent.flip |= (uint8_t)(1u << k);
   sim->ghost[sim->ng++] = parent;
   return CSPH_OK;
 }
 
-int csph_halo_build(csph_sim *sim) {
+int csph_boundary_ghosts(csph_sim *sim) {
   const csph_config *cfg = &sim->cfg;
   const int64_t n = sim->n;
   const double *xr = CSPH_R(sim, X_REF), *hr = CSPH_R(sim, H_REF);
   const int64_t st = sim->stride;
-  double hmax = 0.0;
+  double hmax = 0.0; /* global: a particle of any rank may reach the image of one of this rank */
 #pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, n)) reduction(max : hmax)
   for (int64_t i = 0; i < n; ++i) hmax = hr[i] > hmax ? hr[i] : hmax;
+  csph_comm_reduce(sim, &hmax, 1, CSPH_COMM_MAX);
   sim->ng = 0;
   for (int k = 0; k < sim->dim; ++k) {
     int lo = cfg->bc_lo[k], hi = cfg->bc_hi[k];
     if (lo == CSPH_BC_FREE && hi == CSPH_BC_FREE) continue;
-    /* particles may have left a periodic box since the last wrap: widen the opposite range */
+    /* particles (of any rank) may have left a periodic box since the last wrap: widen the
+     * opposite range */
     double out_lo = 0.0, out_hi = 0.0;
 #pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, n)) reduction(max : out_lo, out_hi)
     for (int64_t i = 0; i < n; ++i) {
       out_lo = fmax(out_lo, cfg->box_lo[k] - xr[k * st + i]);
       out_hi = fmax(out_hi, xr[k * st + i] - cfg->box_hi[k]);
     }
+    double out[2] = {out_lo, out_hi};
+    csph_comm_reduce(sim, out, 2, CSPH_COMM_MAX);
     int64_t count = n + sim->ng;
     for (int64_t i = 0; i < count; ++i) {
-      csph_ghost parent = {(int32_t)i, {0, 0, 0}};
+      csph_ghost parent = {(int32_t)i, {0, 0, 0}, 0};
       if (i >= n) parent = sim->ghost[i - n];
       const int32_t src = parent.src;
       double xk = ghost_coord(cfg, k, parent.op[k], xr[k * st + src]);
       double range = (CSPH_KAPPA + sim->cfg.skin) * 0.5 * (hr[src] + hmax); /* largest list reach */
-      int near_lo = xk - cfg->box_lo[k] < range + out_hi, near_hi = cfg->box_hi[k] - xk < range + out_lo;
+      int near_lo = xk - cfg->box_lo[k] < range + out[1], near_hi = cfg->box_hi[k] - xk < range + out[0];
       if (lo == CSPH_BC_PERIODIC) {
         if (near_lo) CSPH_CALL(add_ghost(sim, parent, k, CSPH_GOP_SHIFT_UP));
         if (near_hi) CSPH_CALL(add_ghost(sim, parent, k, CSPH_GOP_SHIFT_DOWN));
@@ -63,71 +68,46 @@ int csph_halo_build(csph_sim *sim) {
       if (hi == CSPH_BC_WALL && near_hi) CSPH_CALL(add_ghost(sim, parent, k, CSPH_GOP_MIRROR_HI));
     }
   }
-  if (n + sim->ng > sim->cap) CSPH_CALL(csph_fields_reserve(sim, n + sim->ng + (n + sim->ng) / 8, n));
-  /* reference positions of the ghosts, for the neighbour build (storage may have moved) */
-  double *xw = CSPH_R(sim, X_REF), *hw = CSPH_R(sim, H_REF);
-  const int64_t sw = sim->stride;
-  for (int64_t g = 0; g < sim->ng; ++g) {
-    const csph_ghost *gh = &sim->ghost[g];
-    for (int k = 0; k < sim->dim; ++k)
-      xw[k * sw + n + g] = ghost_coord(cfg, k, gh->op[k], xw[k * sw + gh->src]);
-    hw[n + g] = hw[gh->src];
-  }
   return CSPH_OK;
 }
 
-static void copy_scalar(csph_sim *sim, int f, int64_t dst, int64_t src) {
-  if (!sim->field[f]) return;
-  size_t es = csph_fields_elem_size(f);
-  memcpy((char *)sim->field[f] + dst * es, (char *)sim->field[f] + src * es, es);
-}
+/* (-1)^(set bits) of an axis mask: the sign a mirror gives a component (csph_fields_mirror). */
+static const double parity_sign[8] = {1.0, -1.0, -1.0, 1.0, -1.0, 1.0, 1.0, -1.0};
 
-void csph_halo_update(csph_sim *sim, int what) {
+void csph_boundary_fill(csph_sim *sim, int what) {
   const csph_config *cfg = &sim->cfg;
   const int64_t n = sim->n, ng = sim->ng, st = sim->stride;
-  const int dim = sim->dim;
-  double *x = CSPH_R(sim, X), *v = CSPH_R(sim, V);
-  double *kgc = CSPH_R(sim, KGC), *gv = CSPH_R(sim, GRAD_V), *gp = CSPH_R(sim, GRAD_P), *gS = CSPH_R(sim, GRAD_S);
-  double *S = CSPH_R(sim, S);
-  static const int scalars[] = {CSPH_F_M, CSPH_F_RHO, CSPH_F_E_INT, CSPH_F_P, CSPH_F_CS, CSPH_F_H,
-                                CSPH_F_ID, CSPH_F_MAT, CSPH_F_CL, CSPH_F_CT};
-  static const int tensor_axes[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
-#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))
-  for (int64_t g = 0; g < ng; ++g) {
-    const csph_ghost *gh = &sim->ghost[g];
-    const int64_t i = n + g, s = gh->src;
-    double sign[3] = {1.0, 1.0, 1.0};
-    for (int k = 0; k < dim; ++k) sign[k] = mirrored(gh->op[k]) ? -1.0 : 1.0;
-    if (what & CSPH_HALO_STATE) {
-      for (int k = 0; k < dim; ++k) {
-        x[k * st + i] = ghost_coord(cfg, k, gh->op[k], x[k * st + s]);
-        v[k * st + i] = sign[k] * v[k * st + s]; /* free-slip mirror, wall at rest */
+  const csph_ghost *gh = sim->ghost;
+  /* one row at a time: rows are independent (owners are real particles), so no barrier between */
+#pragma omp parallel num_threads(csph_team(sim->ctx, sim->n))
+  for (int f = 0; f < CSPH_NFIELDS; ++f) {
+    if (!(csph_fields_halo(f) & what) || !sim->field[f]) continue;
+    const size_t es = csph_fields_elem_size(f);
+    for (int c = 0; c < csph_fields_ncomp(sim, f); ++c) {
+      char *row = (char *)sim->field[f] + (size_t)c * (size_t)st * es;
+      const unsigned mirror = csph_fields_mirror(sim, f, c);
+      if (mirror == CSPH_MIRROR_POINT) { /* a position: reflected about the wall, shifted by the period */
+        double *q = (double *)row;
+#pragma omp for schedule(static) nowait
+        for (int64_t g = 0; g < ng; ++g) q[n + g] = ghost_coord(cfg, c, gh[g].op[c], q[gh[g].src]);
+      } else if (mirror) {
+        double *q = (double *)row;
+#pragma omp for schedule(static) nowait
+        for (int64_t g = 0; g < ng; ++g) q[n + g] = parity_sign[gh[g].flip & mirror] * q[gh[g].src];
+      } else if (es == sizeof(int32_t)) {
+        int32_t *q = (int32_t *)row;
+#pragma omp for schedule(static) nowait
+        for (int64_t g = 0; g < ng; ++g) q[n + g] = q[gh[g].src];
+      } else {
+        uint64_t *q = (uint64_t *)row;
+#pragma omp for schedule(static) nowait
+        for (int64_t g = 0; g < ng; ++g) q[n + g] = q[gh[g].src];
       }
-      for (size_t f = 0; f < sizeof(scalars) / sizeof(scalars[0]); ++f) copy_scalar(sim, scalars[f], i, s);
-      if (S) /* deviatoric stress S_g = R S R */
-        for (int c = 0; c < 6; ++c) S[c * st + i] = sign[tensor_axes[c][0]] * sign[tensor_axes[c][1]] * S[c * st + s];
-    }
-    if (what & CSPH_HALO_GRADIENTS) {
-      /* matrices X_g = R X R, vectors R x (METHOD 7.5, 9.2) */
-      for (int a = 0; a < dim; ++a)
-        for (int b = 0; b < dim; ++b) {
-          int64_t c = (int64_t)(a * dim + b) * st;
-          if (kgc) kgc[c + i] = sign[a] * sign[b] * kgc[c + s];
-          if (gv) gv[c + i] = sign[a] * sign[b] * gv[c + s];
-        }
-      if (gp)
-        for (int k = 0; k < dim; ++k) gp[k * st + i] = sign[k] * gp[k * st + s];
-      if (gS) /* (grad S)_ijk = dS_ij/dx_k mirrors with R_ii R_jj R_kk */
-        for (int c = 0; c < 6; ++c)
-          for (int k = 0; k < dim; ++k) {
-            int64_t r = (int64_t)(c * dim + k) * st;
-            gS[r + i] = sign[tensor_axes[c][0]] * sign[tensor_axes[c][1]] * sign[k] * gS[r + s];
-          }
     }
   }
 }
 
-void csph_halo_wrap(csph_sim *sim) {
+void csph_boundary_wrap(csph_sim *sim) {
   const csph_config *cfg = &sim->cfg;
   double *x = CSPH_R(sim, X);
   for (int k = 0; k < sim->dim; ++k) {
@@ -142,7 +122,7 @@ void csph_halo_wrap(csph_sim *sim) {
   }
 }
 
-void csph_halo_reflect(csph_sim *sim) {
+void csph_boundary_reflect(csph_sim *sim) {
   const csph_config *cfg = &sim->cfg;
   double *x = CSPH_R(sim, X), *v = CSPH_R(sim, V), *E = CSPH_R(sim, E_TOT);
   for (int k = 0; k < sim->dim; ++k) {

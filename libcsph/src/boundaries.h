@@ -1,0 +1,27 @@
+/* boundaries.h - the ghosts of the domain boundaries, wall mirrors and periodic images
+ * (METHOD 9.2-9.4), which the serial halo consists of (comm_serial.c). */
+#ifndef CSPH_BOUNDARIES_H
+#define CSPH_BOUNDARIES_H
+
+#include <stdint.h>
+
+struct csph_sim;
+
+/* One ghost: a copy of real particle src transformed per axis by op. */
+enum { CSPH_GOP_NONE = 0, CSPH_GOP_SHIFT_UP = 1, CSPH_GOP_SHIFT_DOWN = 2,
+       CSPH_GOP_MIRROR_LO = 3, CSPH_GOP_MIRROR_HI = 4 };
+typedef struct csph_ghost {
+  int32_t src;
+  int8_t op[3];
+  uint8_t flip; /* bit k: axis k is mirrored */
+} csph_ghost;
+
+/* The ghosts of the real particles near walls and periodic ends, from x_ref/h_ref: sets sim->ng
+ * (their storage is sized by the caller). */
+int csph_boundary_ghosts(struct csph_sim *sim);
+/* Copy the fields of the halo groups `what` (fields.def) from the owners into the ghosts. */
+void csph_boundary_fill(struct csph_sim *sim, int what);
+/* Bring real particles that left a periodic box back into it. */
+void csph_boundary_wrap(struct csph_sim *sim);
+
+#endif /* CSPH_BOUNDARIES_H */
