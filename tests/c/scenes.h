@@ -42,6 +42,22 @@ TEST_MAYBE_UNUSED static csph_sim *test_sim_of(csph_ctx *ctx, const csph_config 
   return sim;
 }
 
+/* A solid of unit scale whose random state (|v| ~ 0.3 c) drives it plastic: G comparable to the
+ * bulk modulus rho c0^2 = 1, yield stress below the stresses the motion produces. */
+TEST_MAYBE_UNUSED static csph_material test_plastic_solid(void) {
+  csph_material solid;
+  csph_material_default(&solid);
+  solid.eos = CSPH_EOS_MIE_GRUNEISEN;
+  solid.rho0 = 1.0;
+  solid.c0 = 1.0;
+  solid.s = 1.5;
+  solid.gamma0 = 2.0;
+  solid.p_min = -INFINITY;
+  solid.shear_modulus = 0.5;
+  solid.yield_stress = 0.05;
+  return solid;
+}
+
 /*
  * A periodic box of side 1 with n^dim particles on a jittered lattice and a random state
  * (rho in [0.8, 1.2], p in [0.5, 1.5], |v_k| < 0.3): the "random-state periodic box" of the

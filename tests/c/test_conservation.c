@@ -24,18 +24,7 @@ int main(void) {
       {CSPH_RECON_MUSCL, CSPH_CORR_NONE, "MUSCL"},
       {CSPH_RECON_NONE, CSPH_CORR_TKC, "TKC"},
       {CSPH_RECON_MUSCL, CSPH_CORR_TKC, "TKC-MUSCL"}};
-  /* a solid of unit scale whose random state (|v| ~ 0.3 c) drives it plastic: G comparable to
-   * the bulk modulus rho c0^2 = 1, yield stress below the stresses the motion produces */
-  csph_material solid;
-  csph_material_default(&solid);
-  solid.eos = CSPH_EOS_MIE_GRUNEISEN;
-  solid.rho0 = 1.0;
-  solid.c0 = 1.0;
-  solid.s = 1.5;
-  solid.gamma0 = 2.0;
-  solid.p_min = -INFINITY;
-  solid.shear_modulus = 0.5;
-  solid.yield_stress = 0.05;
+  const csph_material solid = test_plastic_solid();
   for (int dim = 1; dim <= 3; ++dim)
     for (int s = 0; s < 8; ++s) {
       csph_config cfg;

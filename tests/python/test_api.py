@@ -192,6 +192,22 @@ def test_field_shapes_and_dtypes(dim):
     assert "grad_v" in sim.field_names()
 
 
+@pytest.mark.parametrize("dim", [1, 2, 3])
+def test_field_shapes_come_from_the_registry(dim):
+    """In 1D a vector has one component like a scalar: the shape is the registry's, not a guess
+    from the component count."""
+    steel = cs.LinearElastic(rho0=7800.0, c0=4500.0, shear_modulus=80e9)
+    scene = cs.Scene(dim=dim, scheme=cs.Scheme(reconstruction="muscl"))
+    scene.add_block(steel, lo=(0.0,) * dim, hi=(4e-3,) * dim, rho=7800.0, p=0.0, dx=1e-3)
+    sim = cs.Simulation(scene, threads=1, progress=False)
+    kinds = {name: (sim.field_info(name)["shape"], sim.field_info(name)["ncomp"])
+             for name in ("x", "m", "grad_u", "S", "grad_S")}
+    assert kinds == {"x": ("vector", dim), "m": ("scalar", 1), "grad_u": ("matrix", dim * dim),
+                     "S": ("tensor", 6), "grad_S": ("tensor_gradient", 6 * dim)}
+    assert sim.x.shape == (dim, sim.n) and sim.m.shape == (sim.n,)
+    assert sim.field("grad_S").shape == (6 * dim, sim.n)
+
+
 def test_fields_not_used_by_the_scheme_are_absent():
     first_order = cs.Scheme(integrator="euler", reconstruction="none", correction="none")
     sim = cs.Simulation(sod_scene(20, first_order), threads=1, progress=False)

@@ -79,6 +79,18 @@ def test_solid_snapshot_holds_stress_and_plastic_strain(tmp_path):
     assert "x_ref" not in everything and "x0" not in everything
 
 
+def test_snapshot_names_the_components_of_a_tensor_gradient(tmp_path):
+    steel = cs.LinearElastic(rho0=7800.0, c0=4500.0, shear_modulus=80e9)
+    scene = cs.Scene(dim=2, scheme=cs.Scheme(integrator="euler", reconstruction="muscl"))
+    scene.add_block(steel, lo=(0.0, 0.0), hi=(0.01, 0.01), rho=7800.0, p=0.0, dx=1e-3)
+    sim = cs.Simulation(scene, threads=1, progress=False)
+    sim.run(1.0, max_steps=1)
+    with h5py.File(cs.io.write_snapshot(sim, tmp_path / "all.h5", fields="all"), "r") as f:
+        grad = f["fields/grad_S"]
+        assert grad.shape == (sim.n, 12) and grad.attrs["shape"] == "tensor_gradient"
+        assert grad.attrs["components"].split()[:3] == ["xx,x", "xx,y", "yy,x"]
+
+
 def test_xdmf_of_a_2d_run_opens_as_a_time_series_in_meshio(tmp_path):
     """meshio's XDMF TimeSeriesReader (an independent reader) finds every snapshot with
     every field on all particles. meshio keeps the points of the first grid only (its
