@@ -5,11 +5,13 @@
  * ranks' particles). Physics code reads ghosts as ordinary particles at indices n .. n+ng-1 and
  * never asks where they came from. comm_serial.c implements it for one rank.
  *
- * Which reductions are global: whatever every rank must agree on - the time step, whether a
- * guard tripped, whether the lists are rebuilt, the reach of the ghosts and the diagnostics.
- * Loops that size or bin a rank's own particles (cell grids, candidate buffers, the sort) stay
- * local. Inside a rank, threads reduce first (OpenMP, in an order that does not depend on the
- * thread count); the rank-level combine goes through these functions.
+ * Which reductions are global: what every rank must agree on - the time step and its particle,
+ * whether the lists are rebuilt, the reach of the ghosts, the diagnostics and the next global
+ * id. Loops that size or bin a rank's own particles (cell grids, candidate buffers, the sort)
+ * stay local, and so do the guards (a non-finite value, overlapping particles): they look at the
+ * rank's own particles, and a tripped one is a failed call of that rank. Inside a rank, threads
+ * reduce first (OpenMP, in an order that does not depend on the thread count); the rank-level
+ * combine goes through these functions.
  */
 #ifndef CSPH_COMM_H
 #define CSPH_COMM_H

@@ -1,4 +1,5 @@
-/* fields.c - the field registry (fields.def): shapes, allocation, reordering (DESIGN section 4). */
+/* fields.c - the field registry (fields.def): shapes, allocation, reordering, and what the
+ * integrator, the halo and the guards do with each field (DESIGN section 4). */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -20,7 +21,6 @@ typedef struct field_desc {
 
 /* The need column is an OR of these feature names. */
 #define ALWAYS CSPH_NEED_ALWAYS
-#define RK2 CSPH_NEED_RK2
 #define TKC CSPH_NEED_TKC
 #define MUSCL CSPH_NEED_MUSCL
 #define STRENGTH CSPH_NEED_STRENGTH
@@ -40,7 +40,6 @@ static const field_desc registry[CSPH_NFIELDS] = {
 #undef CSPH_FIELD
 };
 #undef ALWAYS
-#undef RK2
 #undef TKC
 #undef MUSCL
 #undef STRENGTH
@@ -95,15 +94,29 @@ unsigned csph_fields_mirror(const csph_sim *sim, int field, int comp) {
 int64_t csph_fields_first_bad(const csph_sim *sim, int check, int *field, int *comp) {
   const int64_t n = sim->n, st = sim->stride;
   int64_t bad = n;
-  /* each thread scans its block of every row; only real fields are checked */
+  /* each thread its block of every row (the checked fields are real), first in integer
+   * arithmetic, which vectorises and which no floating-point flag may rewrite: the exponent bits
+   * plus their lowest one carry into bit 63 only when they are all set (inf or NaN); the block
+   * is searched only then */
+  const uint64_t exponent = 0x7ff0000000000000u, carry = 0x0010000000000000u;
 #pragma omp parallel num_threads(csph_team(sim->ctx, n)) reduction(min : bad)
-  for (int f = 0; f < CSPH_NFIELDS; ++f) {
-    if (registry[f].check != check || !sim->field[f]) continue;
-    for (int c = 0; c < csph_fields_ncomp(sim, f); ++c) {
-      const double *q = (const double *)sim->field[f] + c * st;
-#pragma omp for schedule(static) nowait
-      for (int64_t i = 0; i < n; ++i)
-        if (!isfinite(q[i])) bad = i < bad ? i : bad;
+  {
+    const int t = csph_thread_id(), team = csph_thread_count();
+    const int64_t lo = n * t / team, hi = n * (t + 1) / team;
+    for (int f = 0; f < CSPH_NFIELDS; ++f) {
+      if (registry[f].check != check || !sim->field[f]) continue;
+      for (int c = 0; c < csph_fields_ncomp(sim, f); ++c) {
+        const double *q = (const double *)sim->field[f] + c * st;
+        uint64_t any = 0;
+        for (int64_t i = lo; i < hi; ++i) {
+          uint64_t bits;
+          memcpy(&bits, q + i, sizeof(bits));
+          any |= (bits & exponent) + carry;
+        }
+        if (!(any >> 63)) continue;
+        for (int64_t i = lo; i < hi && i < bad; ++i)
+          if (!isfinite(q[i])) bad = i;
+      }
     }
   }
   if (bad == n) return -1;

@@ -33,8 +33,9 @@ static int64_t derive_state(csph_sim *sim) {
   return bad;
 }
 
-/* The state after an update: derived (derive_state) and checked, the evolved fields that
- * fields.def marks for it finite first. CSPH_ERR_PHYSICS naming the first bad particle. */
+/* The state after an update, derived (derive_state) and checked: CSPH_ERR_PHYSICS naming the
+ * first particle with a non-finite field that fields.def checks at a state update, or with a bad
+ * derived state; at one particle the field, the cause, is named (E, not the pressure from it). */
 static int update_state(csph_sim *sim, const char *where) {
   const int64_t derived = derive_state(sim);
   int field = 0, comp = 0;

@@ -200,6 +200,18 @@ static void run_time_guards(csph_ctx *ctx) {
   CHECK(after.step == before.step && after.t == before.t);
   csph_sim_destroy(&sim);
 
+  /* a pressure made non-finite between calls reaches the pair loop (the EOS outputs are derived
+   * at the end of a step): its rates trip the guard before any state changes */
+  sim = small_sim(ctx, 1);
+  OK(ctx, csph_sim_init(sim, CSPH_INIT_FROM_PRESSURE));
+  OK(ctx, csph_sim_advance(sim, 1.0, 3, 0.0));
+  OK(ctx, csph_sim_stats(sim, &before));
+  ((double *)test_field(ctx, sim, "p", NULL))[3] = INFINITY;
+  EXPECT_ERR(ctx, csph_sim_advance(sim, 1.0, 3, 0.0), CSPH_ERR_PHYSICS, "non-finite", "field 'd", "pair loop");
+  OK(ctx, csph_sim_stats(sim, &after));
+  CHECK(after.step == before.step && after.energy == before.energy);
+  csph_sim_destroy(&sim);
+
   csph_config cfg;
   sim = small_sim(ctx, 1);
   OK(ctx, csph_sim_get_config(sim, &cfg));
