@@ -92,8 +92,7 @@ int csph_sim_create(csph_ctx *ctx, const csph_config *cfg, csph_sim **out) {
   if (sim->cfg.k_h == 0.0) sim->cfg.k_h = cfg->geometry == 1 ? 1.45 : (cfg->geometry == 2 ? 1.55 : 1.3);
   sim->dim = cfg->geometry;
   sim->terms = terms;
-  sim->need = CSPH_NEED_ALWAYS | (cfg->integrator == CSPH_INT_RK2 ? CSPH_NEED_RK2 : 0) |
-              (sim->terms & CSPH_T_TKC ? CSPH_NEED_TKC : 0) | (sim->terms & CSPH_T_MUSCL ? CSPH_NEED_MUSCL : 0);
+  sim->need = csph_fields_need(sim);
   sim->dt_pid = -1;
   *out = sim;
   return CSPH_OK;
@@ -165,16 +164,8 @@ int csph_sim_resize(csph_sim *sim, int64_t n) {
   if (n < 1 || n > INT32_MAX / 2)
     return csph_error(sim->ctx, CSPH_ERR_ARG, "particle count %lld outside [1, %d]", (long long)n, INT32_MAX / 2);
   CSPH_CALL(csph_terms_of(sim->ctx, &sim->cfg, sim->mats, sim->nmat, &sim->terms));
-  const int strength = (sim->terms & CSPH_T_STRENGTH) != 0, artstress = (sim->terms & CSPH_T_ARTSTRESS) != 0;
-  sim->need &= ~(CSPH_NEED_STRENGTH | CSPH_NEED_STRENGTH_RK2 | CSPH_NEED_STRENGTH_MUSCL | CSPH_NEED_ARTSTRESS);
-  if (strength)
-    sim->need |= CSPH_NEED_STRENGTH | (sim->cfg.integrator == CSPH_INT_RK2 ? CSPH_NEED_STRENGTH_RK2 : 0) |
-                 (sim->terms & CSPH_T_MUSCL ? CSPH_NEED_STRENGTH_MUSCL : 0) | (artstress ? CSPH_NEED_ARTSTRESS : 0);
-  csph_fields_free(sim);
-  sim->cap = 0;
-  sim->n = n;
-  sim->ng = 0;
-  return csph_fields_reserve(sim, n + n / 4 + 16, 0);
+  sim->need = csph_fields_need(sim);
+  return csph_parts_reset(sim, n);
 }
 
 int csph_sim_count(const csph_sim *sim, int64_t *n) {
