@@ -42,7 +42,7 @@ config_h = configure_file(input : 'include/csph_config.h.in', output : 'csph_con
 
 csph_inc = include_directories('include', '.')
 csph_sources = files(
-  'src/ctx.c', 'src/memory.c', 'src/fields.c', 'src/eos.c', 'src/sim.c', 'src/init.c',
+  'src/ctx.c', 'src/memory.c', 'src/fields.c', 'src/params.c', 'src/options.c', 'src/eos.c', 'src/sim.c', 'src/init.c',
   'src/ghosts.c', 'src/grid.c', 'src/neighbors.c', 'src/neighbor_lists.c', 'src/step.c', 'src/integrate.c', 'src/pass_strength.c',
   'src/flux_dispatch.c')
 # The pair loops: -O3 for the loop vectoriser's full cost model. Their neighbour sums are

@@ -54,7 +54,8 @@ CSPH_API const char *csph_build_info(void);
 CSPH_API const char *csph_status_name(int status);
 
 /* ---------------------------------------------------------------- scheme and scene settings */
-enum csph_geometry { CSPH_GEOM_1D = 1, CSPH_GEOM_2D = 2, CSPH_GEOM_3D = 3 };
+/* CSPH_GEOM_RZ: axisymmetric (r, z), reserved: csph_config_check refuses it (CSPH_ERR_UNSUPPORTED) until it exists */
+enum csph_geometry { CSPH_GEOM_1D = 1, CSPH_GEOM_2D = 2, CSPH_GEOM_3D = 3, CSPH_GEOM_RZ = 4 };
 enum csph_kernel { CSPH_KERNEL_CUBIC = 0, CSPH_KERNEL_WENDLAND_C2 = 1 };
 enum csph_integrator { CSPH_INT_EULER = 0, CSPH_INT_RK2 = 1 };
 enum csph_boundary { CSPH_BC_FREE = 0, CSPH_BC_WALL = 1, CSPH_BC_PERIODIC = 2 };
@@ -98,8 +99,15 @@ typedef struct csph_config {
   double gravity[3];   /* body acceleration g (METHOD 1.1) */
 } csph_config;
 
-/** Fill *cfg with the documented defaults for the given dimension (1, 2 or 3). */
+/** Fill *cfg with the documented defaults of a geometry (1, 2, 3, or CSPH_GEOM_RZ with those of 2). */
 CSPH_API int csph_config_default(csph_config *cfg, int dim);
+/**
+ * Check every setting against its rule (csph_param_describe) and the boundaries against the
+ * geometry; CSPH_ERR_ARG (CSPH_ERR_UNSUPPORTED for the geometry) with a message naming the setting,
+ * e.g. "k_h = 10 must be in [0.8, 3]". *param (if not NULL) gets the table index of the setting at
+ * fault, -1 for the geometry and the boundaries. csph_sim_create makes the same check.
+ */
+CSPH_API int csph_config_check(csph_ctx *ctx, const csph_config *cfg, int *param);
 
 /* ---------------------------------------------------------------- materials */
 enum csph_eos {
@@ -127,12 +135,81 @@ typedef struct csph_material {
 
 /** Fill *mat with the defaults of an ideal gas with gamma = 1.4 and no strength. */
 CSPH_API int csph_material_default(csph_material *mat);
-/** Pressure from density and specific internal energy. */
+/**
+ * Check the parameters the material's eos uses against their rules (csph_param_describe);
+ * CSPH_ERR_ARG with a message naming the parameter, e.g. "gamma = 1 must be finite and > 1".
+ * *param (if not NULL) gets the table index of the parameter at fault, -1 for a fault between
+ * parameters (an ideal gas with p_inf != 0). csph_sim_add_material makes the same check.
+ */
+CSPH_API int csph_material_check(csph_ctx *ctx, const csph_material *mat, int *param);
+
+/** What csph_material_eval computes, from density and the second input. */
+enum csph_eval_quantity {
+  CSPH_EVAL_PRESSURE = 0,    /* p(rho, e), clamped at p_min */
+  CSPH_EVAL_ENERGY = 1,      /* e(rho, p), the inverse of the EOS */
+  CSPH_EVAL_SOUND_SPEED = 2  /* bulk c_s(rho, e), clamped at cs_floor (0 here: no floor) */
+};
+/**
+ * The EOS at n states: out[i] = quantity(rho[i], x[i]), x being e or p as the quantity says.
+ * The material is checked (CSPH_ERR_ARG), and every state as csph_sim_init checks a particle's:
+ * CSPH_ERR_INPUT at the first bad one, its index to *bad (if not NULL; -1 when none), the
+ * message naming the field, value and rule ("field 'p' = -1 is below the range of its material's
+ * EOS ..."). out before that index is computed. p and c_s are bit for bit those of the library's
+ * per-step EOS, e those of csph_sim_init. A single loop, no threads.
+ */
+CSPH_API int csph_material_eval(csph_ctx *ctx, const csph_material *mat, int quantity, int64_t n, const double *rho,
+                                const double *x, double *out, int64_t *bad);
+/** Pressure from density and specific internal energy (csph_material_eval of one state; CSPH_ERR_ARG if bad). */
 CSPH_API int csph_material_pressure(const csph_material *mat, double rho, double e, double *p);
-/** Specific internal energy from density and pressure (inverse of the EOS). */
+/** Specific internal energy from density and pressure (inverse of the EOS; one state as above). */
 CSPH_API int csph_material_energy(const csph_material *mat, double rho, double p, double *e);
-/** Bulk sound speed from density and specific internal energy. */
+/** Bulk sound speed from density and specific internal energy (one state as above). */
 CSPH_API int csph_material_sound_speed(const csph_material *mat, double rho, double e, double *cs);
+
+/* ---------------------------------------------------------------- settings and parameters by name */
+/*
+ * The members of csph_config (but geometry) and of csph_material are rows of two tables in the
+ * library (libcsph/src/options.def, materials.def): name, kind, rule, default and a one-line doc.
+ * The tables make the defaults and the checks above, and let a binding set, get and list the
+ * members by name without a copy of them. A per-axis setting is named per component, "gravity[1]".
+ * Setting stores without checking the rule (csph_config_check and csph_material_check do), but a
+ * choice must be one of its names or a whole number; the choice of value k is name k.
+ */
+enum csph_param_table { CSPH_PARAMS_CONFIG = 0, CSPH_PARAMS_MATERIAL = 1 };
+enum csph_param_kind {
+  CSPH_PARAM_CHOICE = 0, /* an enum member (int): values 0 .. nchoices-1, each with a name */
+  CSPH_PARAM_REAL = 1    /* a double member with a range */
+};
+
+typedef struct csph_param_info {
+  const char *name;   /* the member: "k_h", "bc_lo", "gamma", "eos" */
+  const char *doc;    /* one-line description (units, what 0 selects where it does) */
+  int kind;           /* csph_param_kind */
+  int ncomp;          /* 1, or 3 for a setting per axis */
+  int nchoices;       /* choice: number of values (names from csph_param_choice) */
+  int automatic;      /* real: 1 if 0 is accepted, and selects a value the library derives (see doc) */
+  double lo, hi;      /* real: ends of the range */
+  char rule[128];     /* the rule as messages state it: "must be in [0.8, 3]", "must be one of 'euler', 'rk2'" */
+  unsigned eos_mask;  /* material parameters: bit e set if eos e uses it (only then is it checked); settings 0 */
+} csph_param_info;
+
+/** Number of rows of a table (csph_param_table), or CSPH_ERR_ARG. */
+CSPH_API int csph_param_count(int table);
+/** Description of row param of a table. */
+CSPH_API int csph_param_describe(int table, int param, csph_param_info *info);
+/** Name of value `value` of a choice row; NULL for a real row or a value out of range. Static string. */
+CSPH_API const char *csph_param_choice(int table, int param, int value);
+
+/** Set a setting by name ("k_h", "gravity[1]"); a choice by its value. CSPH_ERR_NOTFOUND: unknown name. */
+CSPH_API int csph_config_set(csph_ctx *ctx, csph_config *cfg, const char *name, double value);
+/** Set a choice setting by the name of the choice: csph_config_set_choice(ctx, &cfg, "bc_lo[0]", "wall"). */
+CSPH_API int csph_config_set_choice(csph_ctx *ctx, csph_config *cfg, const char *name, const char *choice);
+/** A setting by name; a choice as its value. */
+CSPH_API int csph_config_get(csph_ctx *ctx, const csph_config *cfg, const char *name, double *value);
+/** The same for the parameters of a material ("gamma"; "eos" is the choice). */
+CSPH_API int csph_material_set(csph_ctx *ctx, csph_material *mat, const char *name, double value);
+CSPH_API int csph_material_set_choice(csph_ctx *ctx, csph_material *mat, const char *name, const char *choice);
+CSPH_API int csph_material_get(csph_ctx *ctx, const csph_material *mat, const char *name, double *value);
 
 /* ---------------------------------------------------------------- simulation */
 typedef struct csph_sim csph_sim;

@@ -1,74 +1,102 @@
-/* eos.c - material parameters, their checks and the per-particle EOS pass (METHOD 11). */
+/* eos.c - materials: their parameters by name (materials.def), their check, the EOS on arrays of
+ * states, and the per-particle EOS pass (METHOD 11). */
 #include <math.h>
+#include <string.h>
 
 #include "eos.h"
-#include "impl.h"
+#include "params.h"
 
 int csph_material_default(csph_material *mat) {
   if (!mat) return CSPH_ERR_ARG;
-  mat->eos = CSPH_EOS_IDEAL;
-  mat->gamma = 1.4;
-  mat->p_inf = 0.0;
-  mat->rho0 = 0.0;
-  mat->c0 = 0.0;
-  mat->s = 0.0;
-  mat->gamma0 = 0.0;
-  mat->p_min = 0.0;
-  mat->cs_floor = 0.0;
-  mat->shear_modulus = 0.0;
-  mat->yield_stress = INFINITY;
-  mat->hardening = 0.0;
+  memset(mat, 0, sizeof(*mat));
+  csph_param_defaults(&csph_material_params, mat, 1);
   return CSPH_OK;
 }
 
-#define BAD(cond, ...) \
-  do {                 \
-    if (cond) return csph_error(ctx, CSPH_ERR_ARG, __VA_ARGS__); \
-  } while (0)
+int csph_material_set(csph_ctx *ctx, csph_material *mat, const char *name, double value) {
+  if (!mat) return csph_error(ctx, CSPH_ERR_ARG, "csph_material_set: NULL material");
+  return csph_param_set(ctx, &csph_material_params, mat, name, value);
+}
 
-int csph_material_check(csph_ctx *ctx, const csph_material *m, int id) {
-  BAD(m->eos < CSPH_EOS_IDEAL || m->eos > CSPH_EOS_LINEAR, "material %d: unknown eos %d", id, m->eos);
-  if (m->eos == CSPH_EOS_IDEAL || m->eos == CSPH_EOS_STIFFENED) {
-    BAD(!(m->gamma > 1.0) || !isfinite(m->gamma), "material %d: gamma = %g must be finite and > 1", id, m->gamma);
-    BAD(!(m->p_inf >= 0.0) || !isfinite(m->p_inf), "material %d: p_inf = %g must be finite and >= 0", id, m->p_inf);
-    BAD(m->eos == CSPH_EOS_IDEAL && m->p_inf != 0.0,
-        "material %d: an ideal gas has p_inf = 0 (got %g); use the stiffened-gas eos", id, m->p_inf);
-  } else {
-    BAD(!(m->rho0 > 0.0) || !isfinite(m->rho0), "material %d: rho0 = %g must be finite and > 0", id, m->rho0);
-    BAD(!(m->c0 > 0.0) || !isfinite(m->c0), "material %d: c0 = %g must be finite and > 0", id, m->c0);
-  }
-  if (m->eos == CSPH_EOS_MIE_GRUNEISEN) {
-    BAD(!(m->s >= 0.0) || !isfinite(m->s), "material %d: Hugoniot slope s = %g must be finite and >= 0", id, m->s);
-    BAD(!(m->gamma0 > 0.0) || !isfinite(m->gamma0), "material %d: gamma0 = %g must be finite and > 0", id, m->gamma0);
-  }
-  BAD(isnan(m->p_min) || m->p_min == INFINITY, "material %d: p_min = %g must be a number below +inf", id, m->p_min);
-  BAD(!(m->cs_floor >= 0.0) || !isfinite(m->cs_floor), "material %d: cs_floor = %g must be finite and >= 0", id,
-      m->cs_floor);
-  BAD(!(m->shear_modulus >= 0.0) || !isfinite(m->shear_modulus),
-      "material %d: shear_modulus = %g must be finite and >= 0", id, m->shear_modulus);
-  BAD(!(m->yield_stress >= 0.0), "material %d: yield_stress = %g must be >= 0 (inf: elastic)", id, m->yield_stress);
-  BAD(!(m->hardening >= 0.0) || !isfinite(m->hardening), "material %d: hardening = %g must be finite and >= 0", id,
-      m->hardening);
+int csph_material_set_choice(csph_ctx *ctx, csph_material *mat, const char *name, const char *choice) {
+  if (!mat) return csph_error(ctx, CSPH_ERR_ARG, "csph_material_set_choice: NULL material");
+  return csph_param_set_choice(ctx, &csph_material_params, mat, name, choice);
+}
+
+int csph_material_get(csph_ctx *ctx, const csph_material *mat, const char *name, double *value) {
+  if (!mat) return csph_error(ctx, CSPH_ERR_ARG, "csph_material_get: NULL material");
+  return csph_param_get(ctx, &csph_material_params, mat, name, value);
+}
+
+int csph_material_check(csph_ctx *ctx, const csph_material *mat, int *param) {
+  if (param) *param = -1;
+  if (!mat) return csph_error(ctx, CSPH_ERR_ARG, "csph_material_check: NULL material");
+  const int eos = mat->eos;
+  if (eos < CSPH_EOS_IDEAL || eos > CSPH_EOS_LINEAR) /* the eos row alone: it selects the other rows */
+    return csph_param_check(ctx, &csph_material_params, mat, -1, param);
+  CSPH_CALL(csph_param_check(ctx, &csph_material_params, mat, eos, param));
+  if (eos == CSPH_EOS_IDEAL && mat->p_inf != 0.0)
+    return csph_error(ctx, CSPH_ERR_ARG, "an ideal gas has p_inf = 0 (got %g); use the stiffened-gas eos", mat->p_inf);
   return CSPH_OK;
 }
-#undef BAD
+
+const char *csph_eos_state_problem(const csph_material *m, int energy_from, double rho, double x, const char **field) {
+  *field = "rho";
+  if (!(rho > 0.0) || !isfinite(rho)) return "must be positive and finite";
+  const double lowest = fmax(csph_eos_p_lowest(m), m->p_min);
+  if (energy_from == CSPH_INIT_FROM_PRESSURE) {
+    *field = "p";
+    if (!isfinite(x)) return "is not finite";
+    return x >= lowest ? NULL : "is below the range of its material's EOS (p >= max(-p_inf, p_min))";
+  }
+  *field = "e";
+  if (!isfinite(x)) return "is not finite";
+  return csph_eos_p_raw(m, rho, x) >= lowest ? NULL : "gives a pressure below the range of its material's EOS";
+}
+
+int csph_material_eval(csph_ctx *ctx, const csph_material *mat, int quantity, int64_t n, const double *rho,
+                       const double *x, double *out, int64_t *bad) {
+  if (bad) *bad = -1;
+  if (!mat || n < 0 || (n > 0 && (!rho || !x || !out)))
+    return csph_error(ctx, CSPH_ERR_ARG, "csph_material_eval: NULL argument or n = %lld < 0", (long long)n);
+  if (quantity < CSPH_EVAL_PRESSURE || quantity > CSPH_EVAL_SOUND_SPEED)
+    return csph_error(ctx, CSPH_ERR_ARG, "csph_material_eval: quantity %d is none of pressure (0), energy (1), sound speed (2)",
+                      quantity);
+  CSPH_CALL(csph_material_check(ctx, mat, NULL));
+  const int given = quantity == CSPH_EVAL_ENERGY ? CSPH_INIT_FROM_PRESSURE : CSPH_INIT_FROM_ENERGY;
+  for (int64_t i = 0; i < n; ++i) {
+    const char *field, *rule = csph_eos_state_problem(mat, given, rho[i], x[i], &field);
+    if (rule) {
+      if (bad) *bad = i;
+      return csph_error(ctx, CSPH_ERR_INPUT, "field '%s' = %.17g %s", field, strcmp(field, "rho") ? x[i] : rho[i], rule);
+    }
+    if (quantity == CSPH_EVAL_ENERGY) {
+      out[i] = csph_eos_e(mat, rho[i], x[i]); /* as csph_sim_init derives e */
+      continue;
+    }
+    double pi, ci; /* the per-step EOS of the library, bit for bit */
+    csph_eos_store(mat, rho[i], x[i], 0, &pi, &ci, NULL, NULL);
+    out[i] = quantity == CSPH_EVAL_PRESSURE ? pi : ci;
+  }
+  return CSPH_OK;
+}
+
+/* One state: CSPH_ERR_ARG for an invalid material or state, as these functions always reported. */
+static int eval_one(const csph_material *mat, int quantity, double rho, double x, double *out) {
+  if (!out) return CSPH_ERR_ARG;
+  return csph_material_eval(NULL, mat, quantity, 1, &rho, &x, out, NULL) == CSPH_OK ? CSPH_OK : CSPH_ERR_ARG;
+}
 
 int csph_material_pressure(const csph_material *mat, double rho, double e, double *p) {
-  if (!mat || !p || csph_material_check(NULL, mat, 0) || !(rho > 0.0) || !isfinite(e)) return CSPH_ERR_ARG;
-  *p = csph_eos_p(mat, rho, e);
-  return CSPH_OK;
+  return eval_one(mat, CSPH_EVAL_PRESSURE, rho, e, p);
 }
 
 int csph_material_energy(const csph_material *mat, double rho, double p, double *e) {
-  if (!mat || !e || csph_material_check(NULL, mat, 0) || !(rho > 0.0) || !isfinite(p)) return CSPH_ERR_ARG;
-  *e = csph_eos_e(mat, rho, p);
-  return CSPH_OK;
+  return eval_one(mat, CSPH_EVAL_ENERGY, rho, p, e);
 }
 
 int csph_material_sound_speed(const csph_material *mat, double rho, double e, double *cs) {
-  if (!mat || !cs || csph_material_check(NULL, mat, 0) || !(rho > 0.0) || !isfinite(e)) return CSPH_ERR_ARG;
-  *cs = csph_eos_cs(mat, rho, csph_eos_p(mat, rho, e));
-  return CSPH_OK;
+  return eval_one(mat, CSPH_EVAL_SOUND_SPEED, rho, e, cs);
 }
 
 /* One compiled copy (never inlined), used by the EOS pass here and by the per-step state pass

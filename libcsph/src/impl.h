@@ -158,7 +158,10 @@ int csph_grow(csph_ctx *ctx, void **p, int64_t *cap, int64_t need, size_t elem, 
 void csph_copy_parallel(const csph_ctx *ctx, void *dst, const void *src, size_t bytes);
 
 /* ---- equation of state (eos.c) */
-int csph_material_check(csph_ctx *ctx, const csph_material *mat, int id);
+/* What is wrong with (rho, x) as the initial state of a particle of material m, x being its e or p
+ * (energy_from, csph_init_energy): NULL if nothing, else the rule it breaks ("is not finite"), the
+ * field at fault ("rho", "e", "p") in *field. */
+const char *csph_eos_state_problem(const csph_material *m, int energy_from, double rho, double x, const char **field);
 #if defined(__GNUC__)
 #define CSPH_NOINLINE __attribute__((noinline))
 #else

@@ -38,7 +38,6 @@ static int validate_inputs(csph_sim *sim, int energy_from, int resuming) {
         return bad_real(sim, i, "x", k, xk, "is not inside the upper wall");
     }
     if (!(m[i] > 0.0) || !isfinite(m[i])) return bad_real(sim, i, "m", -1, m[i], "must be positive and finite");
-    if (!(rho[i] > 0.0) || !isfinite(rho[i])) return bad_real(sim, i, "rho", -1, rho[i], "must be positive and finite");
     if (mat[i] < 0 || mat[i] >= sim->nmat) {
       const int64_t *id = CSPH_I64(sim, ID);
       return csph_error(sim->ctx, CSPH_ERR_INPUT, "particle %lld: field 'mat' = %d is not a registered material (%d exist)",
@@ -46,17 +45,9 @@ static int validate_inputs(csph_sim *sim, int energy_from, int resuming) {
     }
     if (h_given && (!(h[i] > 0.0) || !isfinite(h[i])))
       return bad_real(sim, i, "h", -1, h[i], "must be positive and finite (or leave every h at 0 to derive it)");
-    const csph_material *mt = &sim->mats[mat[i]];
-    const double lowest = fmax(csph_eos_p_lowest(mt), mt->p_min);
-    if (energy_from == CSPH_INIT_FROM_PRESSURE) {
-      if (!isfinite(p[i])) return bad_real(sim, i, "p", -1, p[i], "is not finite");
-      if (!(p[i] >= lowest))
-        return bad_real(sim, i, "p", -1, p[i], "is below the range of its material's EOS (p >= max(-p_inf, p_min))");
-    } else {
-      if (!isfinite(e[i])) return bad_real(sim, i, "e", -1, e[i], "is not finite");
-      if (!(csph_eos_p_raw(mt, rho[i], e[i]) >= lowest))
-        return bad_real(sim, i, "e", -1, e[i], "gives a pressure below the range of its material's EOS");
-    }
+    const double given = energy_from == CSPH_INIT_FROM_PRESSURE ? p[i] : e[i];
+    const char *field, *rule = csph_eos_state_problem(&sim->mats[mat[i]], energy_from, rho[i], given, &field);
+    if (rule) return bad_real(sim, i, field, -1, strcmp(field, "rho") ? given : rho[i], rule);
   }
   return CSPH_OK;
 }

@@ -1,87 +1,14 @@
-/* sim.c - simulation handle: settings, materials, particle storage and field access. */
-#include <math.h>
+/* sim.c - simulation handle: creation from checked settings, materials, particle storage and field access. */
 #include <stdlib.h>
 #include <string.h>
 
 #include "impl.h"
 
-int csph_config_default(csph_config *cfg, int dim) {
-  if (!cfg || dim < 1 || dim > 3) return CSPH_ERR_ARG;
-  memset(cfg, 0, sizeof(*cfg));
-  cfg->geometry = dim;
-  cfg->kernel = CSPH_KERNEL_CUBIC;
-  cfg->integrator = CSPH_INT_RK2;
-  cfg->reconstruction = CSPH_RECON_NONE;
-  cfg->limiter = CSPH_LIM_VANLEER;
-  cfg->correction = CSPH_CORR_NONE;
-  cfg->h_mode = CSPH_H_EVOLVE;
-  cfg->interfaces = CSPH_INTERFACE_OPEN;
-  cfg->k_h = 0.0;
-  cfg->cfl = 0.0;
-  cfg->dt_growth = 1.1;
-  cfg->dt_min = 0.0;
-  /* 1D lists are short (about 6 entries at k_h 1.45, one block of CSPH_LANES): a wide skin adds
-   * no work to the pair loops there and saves rebuilds (docs/performance.md) */
-  cfg->skin = dim == 1 ? 1.0 : 0.25;
-  cfg->artificial_stress = 0.0;
-  return CSPH_OK;
-}
-
-static int config_check(csph_ctx *ctx, const csph_config *c) {
-  if (c->geometry < CSPH_GEOM_1D || c->geometry > CSPH_GEOM_3D)
-    return csph_error(ctx, CSPH_ERR_UNSUPPORTED, "geometry %d: only 1 (1D), 2 (2D plane) and 3 (3D) exist", c->geometry);
-  if (c->kernel != CSPH_KERNEL_CUBIC && c->kernel != CSPH_KERNEL_WENDLAND_C2)
-    return csph_error(ctx, CSPH_ERR_ARG, "kernel %d is unknown", c->kernel);
-  if (c->integrator != CSPH_INT_EULER && c->integrator != CSPH_INT_RK2)
-    return csph_error(ctx, CSPH_ERR_ARG, "integrator %d is unknown", c->integrator);
-  if (c->reconstruction != CSPH_RECON_NONE && c->reconstruction != CSPH_RECON_MUSCL)
-    return csph_error(ctx, CSPH_ERR_ARG, "reconstruction %d is unknown", c->reconstruction);
-  if (c->limiter != CSPH_LIM_MINMOD && c->limiter != CSPH_LIM_VANLEER && c->limiter != CSPH_LIM_VANLEER_SHOCK)
-    return csph_error(ctx, CSPH_ERR_ARG, "limiter %d is unknown", c->limiter);
-  if (c->correction != CSPH_CORR_NONE && c->correction != CSPH_CORR_TKC)
-    return csph_error(ctx, CSPH_ERR_ARG, "correction %d is unknown", c->correction);
-  if (c->interfaces != CSPH_INTERFACE_BONDED && c->interfaces != CSPH_INTERFACE_OPEN)
-    return csph_error(ctx, CSPH_ERR_ARG, "interfaces %d is unknown", c->interfaces);
-  if (c->h_mode != CSPH_H_EVOLVE && c->h_mode != CSPH_H_CONSTANT)
-    return csph_error(ctx, CSPH_ERR_ARG, "h_mode %d is unknown", c->h_mode);
-  if (c->k_h != 0.0 && !(c->k_h >= 0.8 && c->k_h <= 3.0))
-    return csph_error(ctx, CSPH_ERR_ARG, "k_h = %g outside the usable range [0.8, 3]", c->k_h);
-  if (!(c->cfl >= 0.0 && c->cfl <= 1.0)) return csph_error(ctx, CSPH_ERR_ARG, "cfl = %g outside [0, 1]", c->cfl);
-  if (!(c->dt_growth >= 1.0 && isfinite(c->dt_growth)))
-    return csph_error(ctx, CSPH_ERR_ARG, "dt_growth = %g must be >= 1", c->dt_growth);
-  if (!(c->dt_min >= 0.0) || !isfinite(c->dt_min))
-    return csph_error(ctx, CSPH_ERR_ARG, "dt_min = %g must be finite and >= 0", c->dt_min);
-  if (!(c->skin > 0.0 && c->skin <= 2.0)) return csph_error(ctx, CSPH_ERR_ARG, "skin = %g outside (0, 2]", c->skin);
-  if (!(c->artificial_stress >= 0.0 && c->artificial_stress <= 5.0))
-    return csph_error(ctx, CSPH_ERR_ARG, "artificial_stress = %g outside [0, 5]", c->artificial_stress);
-  if (!(c->conduction >= 0.0 && c->conduction <= 2.0))
-    return csph_error(ctx, CSPH_ERR_ARG, "conduction = %g outside [0, 2]", c->conduction);
-  for (int k = 0; k < 3; ++k) {
-    if (!isfinite(c->gravity[k])) return csph_error(ctx, CSPH_ERR_ARG, "gravity[%d] = %g is not finite", k, c->gravity[k]);
-    int lo = c->bc_lo[k], hi = c->bc_hi[k];
-    if (lo < CSPH_BC_FREE || lo > CSPH_BC_PERIODIC || hi < CSPH_BC_FREE || hi > CSPH_BC_PERIODIC)
-      return csph_error(ctx, CSPH_ERR_ARG, "axis %d: unknown boundary kind (%d, %d)", k, lo, hi);
-    if (k >= c->geometry) {
-      if (lo != CSPH_BC_FREE || hi != CSPH_BC_FREE)
-        return csph_error(ctx, CSPH_ERR_ARG, "axis %d: boundary set on an axis the %dD geometry does not have", k,
-                          c->geometry);
-      continue;
-    }
-    if ((lo == CSPH_BC_PERIODIC) != (hi == CSPH_BC_PERIODIC))
-      return csph_error(ctx, CSPH_ERR_ARG, "axis %d: periodic must be set at both ends", k);
-    if ((lo != CSPH_BC_FREE || hi != CSPH_BC_FREE) && !(c->box_hi[k] > c->box_lo[k] && isfinite(c->box_lo[k]) &&
-                                                       isfinite(c->box_hi[k])))
-      return csph_error(ctx, CSPH_ERR_ARG, "axis %d: box [%g, %g] must be finite with lo < hi for walls/periodic", k,
-                        c->box_lo[k], c->box_hi[k]);
-  }
-  return CSPH_OK;
-}
-
 int csph_sim_create(csph_ctx *ctx, const csph_config *cfg, csph_sim **out) {
   CSPH_CHECK_HANDLE(ctx);
   if (!cfg || !out) return csph_error(ctx, CSPH_ERR_ARG, "csph_sim_create: NULL argument");
   *out = NULL;
-  CSPH_CALL(config_check(ctx, cfg));
+  CSPH_CALL(csph_config_check(ctx, cfg, NULL));
   csph_sim *sim = calloc(1, sizeof(*sim));
   if (!sim) return csph_error(ctx, CSPH_ERR_NOMEM, "out of memory for the simulation");
   sim->ctx = ctx;
@@ -137,7 +64,11 @@ int csph_sim_add_material(csph_sim *sim, const csph_material *mat, int *id) {
   if (sim->n > 0 && mat->shear_modulus > 0.0 && !(sim->need & CSPH_NEED_STRENGTH))
     return csph_error(sim->ctx, CSPH_ERR_STATE,
                       "material %d has strength: add solid materials before csph_sim_resize (stress fields)", sim->nmat);
-  CSPH_CALL(csph_material_check(sim->ctx, mat, sim->nmat));
+  if (csph_material_check(sim->ctx, mat, NULL) != CSPH_OK) {
+    char why[sizeof(sim->ctx->msg)];
+    strcpy(why, sim->ctx->msg);
+    return csph_error(sim->ctx, CSPH_ERR_ARG, "material %d: %s", sim->nmat, why);
+  }
   csph_material *m = realloc(sim->mats, (size_t)(sim->nmat + 1) * sizeof(*m));
   if (!m) return csph_error(sim->ctx, CSPH_ERR_NOMEM, "out of memory for materials");
   sim->mats = m;

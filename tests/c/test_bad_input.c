@@ -165,7 +165,8 @@ typedef struct {
   double value;
 } bad_material;
 
-static void set_material(csph_material *m, const bad_material *c) {
+/* The material of one bad parameter: the defaults of its eos (valid), then the bad value. */
+static void set_material(csph_ctx *ctx, csph_material *m, const bad_material *c) {
   csph_material_default(m);
   m->eos = c->eos;
   if (c->eos == CSPH_EOS_STIFFENED) m->p_inf = 1e8;
@@ -175,18 +176,7 @@ static void set_material(csph_material *m, const bad_material *c) {
     m->s = 1.49;
     m->gamma0 = 2.0;
   }
-  double *slot = !strcmp(c->name, "gamma")           ? &m->gamma
-                 : !strcmp(c->name, "p_inf")         ? &m->p_inf
-                 : !strcmp(c->name, "p_min")         ? &m->p_min
-                 : !strcmp(c->name, "cs_floor")      ? &m->cs_floor
-                 : !strcmp(c->name, "rho0")          ? &m->rho0
-                 : !strcmp(c->name, "c0")            ? &m->c0
-                 : !strcmp(c->name, "s")             ? &m->s
-                 : !strcmp(c->name, "gamma0")        ? &m->gamma0
-                 : !strcmp(c->name, "shear_modulus") ? &m->shear_modulus
-                 : !strcmp(c->name, "yield_stress")  ? &m->yield_stress
-                                                     : &m->hardening;
-  *slot = c->value;
+  OK(ctx, csph_material_set(ctx, m, c->name, c->value));
 }
 
 static void check_bad_materials(csph_ctx *ctx) {
@@ -211,7 +201,7 @@ static void check_bad_materials(csph_ctx *ctx) {
     csph_sim *sim;
     OK(ctx, csph_sim_create(ctx, &cfg, &sim));
     csph_material m;
-    set_material(&m, &cases[i]);
+    set_material(ctx, &m, &cases[i]);
     int id = -7;
     char what[64];
     snprintf(what, sizeof(what), "%s = %g", cases[i].name, cases[i].value);
@@ -228,8 +218,8 @@ static void check_bad_materials(csph_ctx *ctx) {
     csph_material_default(&m);
     m.eos = eos_ids[k];
     int id;
-    char what[32];
-    snprintf(what, sizeof(what), "unknown eos %d", eos_ids[k]);
+    char what[64];
+    snprintf(what, sizeof(what), "eos = %d must be one of 'ideal', 'stiffened'", eos_ids[k]);
     EXPECT_ERR(ctx, csph_sim_add_material(sim, &m, &id), CSPH_ERR_ARG, "material 0: ", what);
     csph_sim_destroy(&sim);
   }
@@ -237,94 +227,68 @@ static void check_bad_materials(csph_ctx *ctx) {
 
 /* ---------------------------------------------------------------- settings */
 typedef struct {
-  const char *name;
+  const char *name; /* a setting by name (csph_config_set), or "geometry" */
   double value;
   int code;
   const char *words;
+  const char *first; /* a valid setting made before (a wall needs its box), or NULL */
+  double first_value;
 } bad_setting;
-
-static void apply_setting(csph_config *c, const bad_setting *s) {
-  const double v = s->value;
-  const char *n = s->name;
-  if (!strcmp(n, "geometry")) c->geometry = (int)v;
-  else if (!strcmp(n, "kernel")) c->kernel = (int)v;
-  else if (!strcmp(n, "integrator")) c->integrator = (int)v;
-  else if (!strcmp(n, "reconstruction")) c->reconstruction = (int)v;
-  else if (!strcmp(n, "limiter")) c->limiter = (int)v;
-  else if (!strcmp(n, "conduction")) c->conduction = v;
-  else if (!strcmp(n, "correction")) c->correction = (int)v;
-  else if (!strcmp(n, "h_mode")) c->h_mode = (int)v;
-  else if (!strcmp(n, "interfaces")) c->interfaces = (int)v;
-  else if (!strcmp(n, "k_h")) c->k_h = v;
-  else if (!strcmp(n, "cfl")) c->cfl = v;
-  else if (!strcmp(n, "dt_growth")) c->dt_growth = v;
-  else if (!strcmp(n, "dt_min")) c->dt_min = v;
-  else if (!strcmp(n, "skin")) c->skin = v;
-  else if (!strcmp(n, "artificial_stress")) c->artificial_stress = v;
-  else if (!strcmp(n, "gravity[0]")) c->gravity[0] = v;
-  else if (!strcmp(n, "bc_lo[0]")) c->bc_lo[0] = (int)v;
-  else if (!strcmp(n, "bc_lo[1]")) c->bc_lo[1] = (int)v; /* an axis 1D does not have */
-  else if (!strcmp(n, "bc_hi[0] periodic")) c->bc_hi[0] = CSPH_BC_PERIODIC;
-  else if (!strcmp(n, "box_hi[0] wall")) c->bc_lo[0] = CSPH_BC_WALL, c->box_hi[0] = v;
-}
 
 static void check_bad_settings(csph_ctx *ctx) {
   const bad_setting cases[] = {
-      {"geometry", 0, CSPH_ERR_UNSUPPORTED, "geometry 0"},
-      {"geometry", 4, CSPH_ERR_UNSUPPORTED, "geometry 4"},
-      {"kernel", 2, CSPH_ERR_ARG, "kernel 2"},
-      {"integrator", -1, CSPH_ERR_ARG, "integrator -1"},
-      {"reconstruction", 2, CSPH_ERR_ARG, "reconstruction 2"},
-      {"limiter", 3, CSPH_ERR_ARG, "limiter 3"},
-      {"correction", 2, CSPH_ERR_ARG, "correction 2"},
-      {"h_mode", 2, CSPH_ERR_ARG, "h_mode 2"},
-      {"interfaces", 2, CSPH_ERR_ARG, "interfaces 2 is unknown"},
-      {"k_h", 0.5, CSPH_ERR_ARG, "k_h = 0.5"},
-      {"k_h", 3.5, CSPH_ERR_ARG, "k_h = 3.5"},
-      {"k_h", -1.0, CSPH_ERR_ARG, "k_h = -1"},
-      {"k_h", NAN, CSPH_ERR_ARG, "k_h = nan"},
-      {"cfl", -0.1, CSPH_ERR_ARG, "cfl = -0.1"},
-      {"cfl", 1.5, CSPH_ERR_ARG, "cfl = 1.5"},
-      {"cfl", NAN, CSPH_ERR_ARG, "cfl = nan"},
-      {"dt_growth", 0.9, CSPH_ERR_ARG, "dt_growth = 0.9"},
-      {"dt_growth", INFINITY, CSPH_ERR_ARG, "dt_growth = inf"},
-      {"dt_growth", NAN, CSPH_ERR_ARG, "dt_growth = nan"},
-      {"dt_min", -1.0, CSPH_ERR_ARG, "dt_min = -1"},
-      {"dt_min", NAN, CSPH_ERR_ARG, "dt_min = nan"},
-      {"conduction", -0.1, CSPH_ERR_ARG, "conduction = -0.1"},
-      {"conduction", 2.5, CSPH_ERR_ARG, "conduction = 2.5"},
-      {"conduction", NAN, CSPH_ERR_ARG, "conduction = nan"},
-      {"skin", 0.0, CSPH_ERR_ARG, "skin = 0"},
-      {"skin", 2.5, CSPH_ERR_ARG, "skin = 2.5"},
-      {"skin", NAN, CSPH_ERR_ARG, "skin = nan"},
-      {"artificial_stress", -0.5, CSPH_ERR_ARG, "artificial_stress = -0.5 outside [0, 5]"},
-      {"artificial_stress", 6.0, CSPH_ERR_ARG, "artificial_stress = 6"},
-      {"artificial_stress", NAN, CSPH_ERR_ARG, "artificial_stress = nan"},
-      {"gravity[0]", NAN, CSPH_ERR_ARG, "gravity[0] = nan"},
-      {"gravity[0]", -INFINITY, CSPH_ERR_ARG, "gravity[0] = -inf"},
-      {"bc_lo[0]", 3, CSPH_ERR_ARG, "axis 0: unknown boundary kind (3, 0)"},
-      {"bc_lo[0]", -1, CSPH_ERR_ARG, "axis 0: unknown boundary kind (-1, 0)"},
-      {"bc_lo[1]", CSPH_BC_WALL, CSPH_ERR_ARG, "axis 1: boundary set on an axis the 1D geometry does not have"},
-      {"bc_hi[0] periodic", 0, CSPH_ERR_ARG, "axis 0: periodic must be set at both ends"},
-      {"box_hi[0] wall", 0.0, CSPH_ERR_ARG, "axis 0: box [0, 0]"},
-      {"box_hi[0] wall", NAN, CSPH_ERR_ARG, "axis 0: box [0, nan]"},
+      {"geometry", 0, CSPH_ERR_UNSUPPORTED, "geometry 0: only 1 (1D), 2 (2D plane), 3 (3D) and 4", NULL, 0},
+      {"geometry", 4, CSPH_ERR_UNSUPPORTED, "geometry 4 (axisymmetric r-z) is not implemented yet", NULL, 0},
+      {"geometry", 5, CSPH_ERR_UNSUPPORTED, "geometry 5", NULL, 0},
+      {"kernel", 2, CSPH_ERR_ARG, "kernel = 2 must be one of 'cubic', 'wendland' (values 0 to 1)", NULL, 0},
+      {"integrator", -1, CSPH_ERR_ARG, "integrator = -1 must be one of 'euler', 'rk2'", NULL, 0},
+      {"reconstruction", 2, CSPH_ERR_ARG, "reconstruction = 2 must be one of 'none', 'muscl'", NULL, 0},
+      {"limiter", 3, CSPH_ERR_ARG, "limiter = 3 must be one of 'minmod', 'vanleer', 'vanleer-shock'", NULL, 0},
+      {"correction", 2, CSPH_ERR_ARG, "correction = 2 must be one of 'none', 'tkc'", NULL, 0},
+      {"h_mode", 2, CSPH_ERR_ARG, "h_mode = 2 must be one of 'evolve', 'constant'", NULL, 0},
+      {"interfaces", 2, CSPH_ERR_ARG, "interfaces = 2 must be one of 'bonded', 'open'", NULL, 0},
+      {"k_h", 0.5, CSPH_ERR_ARG, "k_h = 0.5 must be in [0.8, 3]", NULL, 0},
+      {"k_h", 3.5, CSPH_ERR_ARG, "k_h = 3.5", NULL, 0},
+      {"k_h", -1.0, CSPH_ERR_ARG, "k_h = -1", NULL, 0},
+      {"k_h", NAN, CSPH_ERR_ARG, "k_h = nan", NULL, 0},
+      {"cfl", -0.1, CSPH_ERR_ARG, "cfl = -0.1 must be in (0, 1]", NULL, 0},
+      {"cfl", 1.5, CSPH_ERR_ARG, "cfl = 1.5", NULL, 0},
+      {"cfl", NAN, CSPH_ERR_ARG, "cfl = nan", NULL, 0},
+      {"dt_growth", 0.9, CSPH_ERR_ARG, "dt_growth = 0.9 must be finite and >= 1", NULL, 0},
+      {"dt_growth", INFINITY, CSPH_ERR_ARG, "dt_growth = inf", NULL, 0},
+      {"dt_growth", NAN, CSPH_ERR_ARG, "dt_growth = nan", NULL, 0},
+      {"dt_min", -1.0, CSPH_ERR_ARG, "dt_min = -1 must be finite and >= 0", NULL, 0},
+      {"dt_min", NAN, CSPH_ERR_ARG, "dt_min = nan", NULL, 0},
+      {"dt_min", INFINITY, CSPH_ERR_ARG, "dt_min = inf", NULL, 0}, /* no step could satisfy it */
+      {"conduction", -0.1, CSPH_ERR_ARG, "conduction = -0.1 must be in [0, 2]", NULL, 0},
+      {"conduction", 2.5, CSPH_ERR_ARG, "conduction = 2.5", NULL, 0},
+      {"conduction", NAN, CSPH_ERR_ARG, "conduction = nan", NULL, 0},
+      {"skin", 0.0, CSPH_ERR_ARG, "skin = 0 must be in (0, 2]", NULL, 0},
+      {"skin", 2.5, CSPH_ERR_ARG, "skin = 2.5", NULL, 0},
+      {"skin", NAN, CSPH_ERR_ARG, "skin = nan", NULL, 0},
+      {"artificial_stress", -0.5, CSPH_ERR_ARG, "artificial_stress = -0.5 must be in [0, 5]", NULL, 0},
+      {"artificial_stress", 6.0, CSPH_ERR_ARG, "artificial_stress = 6", NULL, 0},
+      {"artificial_stress", NAN, CSPH_ERR_ARG, "artificial_stress = nan", NULL, 0},
+      {"gravity[0]", NAN, CSPH_ERR_ARG, "gravity[0] = nan must be finite", NULL, 0},
+      {"gravity[0]", -INFINITY, CSPH_ERR_ARG, "gravity[0] = -inf", NULL, 0},
+      {"bc_lo[0]", 3, CSPH_ERR_ARG, "bc_lo[0] = 3 must be one of 'free', 'wall', 'periodic'", NULL, 0},
+      {"bc_hi[2]", -1, CSPH_ERR_ARG, "bc_hi[2] = -1 must be one of", NULL, 0},
+      {"bc_lo[1]", CSPH_BC_WALL, CSPH_ERR_ARG, "axis 1: boundary set on an axis the 1D geometry does not have", NULL, 0},
+      {"bc_hi[0]", CSPH_BC_PERIODIC, CSPH_ERR_ARG, "axis 0: periodic must be set at both ends", NULL, 0},
+      {"box_hi[0]", 0.0, CSPH_ERR_ARG, "axis 0: box [0, 0]", "bc_lo[0]", CSPH_BC_WALL},
+      {"box_hi[0]", INFINITY, CSPH_ERR_ARG, "axis 0: box [0, inf]", "bc_lo[0]", CSPH_BC_WALL},
+      {"box_lo[0]", NAN, CSPH_ERR_ARG, "box_lo[0] = nan must be a number", NULL, 0},
   };
   for (size_t i = 0; i < sizeof(cases) / sizeof(cases[0]); ++i) {
     csph_config cfg;
     OK(ctx, csph_config_default(&cfg, 1));
-    apply_setting(&cfg, &cases[i]);
+    if (cases[i].first) OK(ctx, csph_config_set(ctx, &cfg, cases[i].first, cases[i].first_value));
+    if (!strcmp(cases[i].name, "geometry")) cfg.geometry = (int)cases[i].value;
+    else OK(ctx, csph_config_set(ctx, &cfg, cases[i].name, cases[i].value));
     csph_sim *sim = (csph_sim *)&cfg; /* must be reset to NULL by the failing call */
     EXPECT_ERR(ctx, csph_sim_create(ctx, &cfg, &sim), cases[i].code, cases[i].words);
     CHECK(sim == NULL);
   }
-  /* dt_min = +inf passes the check (>= 0) although no step can satisfy it */
-  csph_config cfg;
-  OK(ctx, csph_config_default(&cfg, 1));
-  cfg.dt_min = INFINITY;
-  csph_sim *sim = NULL;
-  int rc = csph_sim_create(ctx, &cfg, &sim);
-  CHECK(rc == CSPH_ERR_ARG);
-  csph_sim_destroy(&sim);
 }
 
 int main(void) {

@@ -56,7 +56,7 @@ static void context_and_static_functions(csph_ctx *ctx) {
   csph_config cfg;
   EXPECT_ERR(NULL, csph_config_default(NULL, 1), CSPH_ERR_ARG, "");
   EXPECT_ERR(NULL, csph_config_default(&cfg, 0), CSPH_ERR_ARG, "");
-  EXPECT_ERR(NULL, csph_config_default(&cfg, 4), CSPH_ERR_ARG, "");
+  EXPECT_ERR(NULL, csph_config_default(&cfg, 5), CSPH_ERR_ARG, "");
 
   csph_material gas, bad;
   double out;

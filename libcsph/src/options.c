@@ -1,0 +1,62 @@
+/* options.c - the scheme and scene settings (csph_config): defaults, access by name and the check,
+ * all driven by the table of options.def except the geometry and the relations between axes. */
+#include <math.h>
+#include <string.h>
+
+#include "params.h"
+
+int csph_config_default(csph_config *cfg, int dim) {
+  if (!cfg || dim < CSPH_GEOM_1D || dim > CSPH_GEOM_RZ) return CSPH_ERR_ARG;
+  memset(cfg, 0, sizeof(*cfg));
+  cfg->geometry = dim;
+  csph_param_defaults(&csph_config_params, cfg, dim);
+  return CSPH_OK;
+}
+
+int csph_config_set(csph_ctx *ctx, csph_config *cfg, const char *name, double value) {
+  if (!cfg) return csph_error(ctx, CSPH_ERR_ARG, "csph_config_set: NULL config");
+  return csph_param_set(ctx, &csph_config_params, cfg, name, value);
+}
+
+int csph_config_set_choice(csph_ctx *ctx, csph_config *cfg, const char *name, const char *choice) {
+  if (!cfg) return csph_error(ctx, CSPH_ERR_ARG, "csph_config_set_choice: NULL config");
+  return csph_param_set_choice(ctx, &csph_config_params, cfg, name, choice);
+}
+
+int csph_config_get(csph_ctx *ctx, const csph_config *cfg, const char *name, double *value) {
+  if (!cfg) return csph_error(ctx, CSPH_ERR_ARG, "csph_config_get: NULL config");
+  return csph_param_get(ctx, &csph_config_params, cfg, name, value);
+}
+
+/* Walls and periodic axes: only on the axes of the geometry, periodic at both ends, inside a box. */
+static int check_axes(csph_ctx *ctx, const csph_config *c) {
+  for (int k = 0; k < 3; ++k) {
+    const int lo = c->bc_lo[k], hi = c->bc_hi[k];
+    if (k >= c->geometry) {
+      if (lo != CSPH_BC_FREE || hi != CSPH_BC_FREE)
+        return csph_error(ctx, CSPH_ERR_ARG, "axis %d: boundary set on an axis the %dD geometry does not have", k,
+                          c->geometry);
+      continue;
+    }
+    if ((lo == CSPH_BC_PERIODIC) != (hi == CSPH_BC_PERIODIC))
+      return csph_error(ctx, CSPH_ERR_ARG, "axis %d: periodic must be set at both ends", k);
+    if ((lo != CSPH_BC_FREE || hi != CSPH_BC_FREE) &&
+        !(c->box_hi[k] > c->box_lo[k] && isfinite(c->box_lo[k]) && isfinite(c->box_hi[k])))
+      return csph_error(ctx, CSPH_ERR_ARG, "axis %d: box [%g, %g] must be finite with lo < hi for walls/periodic", k,
+                        c->box_lo[k], c->box_hi[k]);
+  }
+  return CSPH_OK;
+}
+
+int csph_config_check(csph_ctx *ctx, const csph_config *cfg, int *param) {
+  if (param) *param = -1;
+  if (!cfg) return csph_error(ctx, CSPH_ERR_ARG, "csph_config_check: NULL config");
+  if (cfg->geometry == CSPH_GEOM_RZ)
+    return csph_error(ctx, CSPH_ERR_UNSUPPORTED, "geometry %d (axisymmetric r-z) is not implemented yet", cfg->geometry);
+  if (cfg->geometry < CSPH_GEOM_1D || cfg->geometry > CSPH_GEOM_3D)
+    return csph_error(ctx, CSPH_ERR_UNSUPPORTED,
+                      "geometry %d: only 1 (1D), 2 (2D plane), 3 (3D) and 4 (axisymmetric r-z, not implemented yet) exist",
+                      cfg->geometry);
+  CSPH_CALL(csph_param_check(ctx, &csph_config_params, cfg, -1, param));
+  return check_axes(ctx, cfg);
+}
