@@ -24,8 +24,6 @@ from .scene import Scene
 from .scheme import Scheme
 from .simulation import Simulation
 
-__version__ = "0.1.0"
-
 __all__ = [
     "CheckpointError", "Checkpoints", "IdealGas", "InputError", "LinearElastic", "Material",
     "MieGruneisen", "PhysicsError", "Scene", "Scheme", "Simulation", "Snapshots", "StateError",
@@ -43,3 +41,7 @@ def build_info():
     info = dict(item.split("=", 1) for item in head.split())
     info["flags"] = flags
     return info
+
+
+#: The version of the compiled library, which meson.build's project() sets for the package too.
+__version__ = build_info()["version"]

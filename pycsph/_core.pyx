@@ -2,7 +2,8 @@
 """Thin binding of libcsph: contexts, simulations, field views.
 
 This module is the only place that talks to the C library. It converts
-settings between Python values and the C structs, maps status codes to
+settings and material parameters between Python values and the C structs by
+the library's own tables of them (``_params.pxi``), maps status codes to
 exceptions carrying the library's message, releases the GIL around the calls
 that run particle loops, and hands out numpy views onto library-owned field
 storage. It contains no particle loops. The user-facing API is
@@ -21,21 +22,6 @@ from pycsph.errors import InputError, PhysicsError, StateError, UnknownNameError
 cnp.import_array()
 
 # ---------------------------------------------------------------- name tables
-#: Names accepted for each enumerated setting, mapped to the library's values.
-KERNELS = {"cubic": c.CSPH_KERNEL_CUBIC, "wendland": c.CSPH_KERNEL_WENDLAND_C2}
-INTEGRATORS = {"euler": c.CSPH_INT_EULER, "rk2": c.CSPH_INT_RK2}
-RECONSTRUCTIONS = {"none": c.CSPH_RECON_NONE, "muscl": c.CSPH_RECON_MUSCL}
-LIMITERS = {"minmod": c.CSPH_LIM_MINMOD, "vanleer": c.CSPH_LIM_VANLEER,
-            "vanleer-shock": c.CSPH_LIM_VANLEER_SHOCK}
-CORRECTIONS = {"none": c.CSPH_CORR_NONE, "tkc": c.CSPH_CORR_TKC}
-H_MODES = {"evolve": c.CSPH_H_EVOLVE, "constant": c.CSPH_H_CONSTANT}
-INTERFACES = {"open": c.CSPH_INTERFACE_OPEN, "bonded": c.CSPH_INTERFACE_BONDED}
-BOUNDARIES = {"free": c.CSPH_BC_FREE, "wall": c.CSPH_BC_WALL, "periodic": c.CSPH_BC_PERIODIC}
-EOS_KINDS = {"ideal": c.CSPH_EOS_IDEAL, "stiffened": c.CSPH_EOS_STIFFENED,
-             "mie_gruneisen": c.CSPH_EOS_MIE_GRUNEISEN, "linear": c.CSPH_EOS_LINEAR}
-#: Real-valued material parameters, as named in csph_material.
-MATERIAL_PARAMS = ("gamma", "p_inf", "rho0", "c0", "s", "gamma0", "p_min", "cs_floor",
-                   "shear_modulus", "yield_stress", "hardening")
 DT_LIMITS = {c.CSPH_DT_CFL: "cfl", c.CSPH_DT_ACCEL: "accel", c.CSPH_DT_GROWTH: "growth",
              c.CSPH_DT_END: "end", c.CSPH_DT_USER: "user"}
 ACCESS = {c.CSPH_FIELD_INPUT: "input", c.CSPH_FIELD_STATE: "state",
@@ -43,11 +29,6 @@ ACCESS = {c.CSPH_FIELD_INPUT: "input", c.CSPH_FIELD_STATE: "state",
 _DTYPES = {c.CSPH_TYPE_REAL: np.float64, c.CSPH_TYPE_INT32: np.int32, c.CSPH_TYPE_INT64: np.int64}
 _TYPENUMS = {c.CSPH_TYPE_REAL: cnp.NPY_FLOAT64, c.CSPH_TYPE_INT32: cnp.NPY_INT32,
              c.CSPH_TYPE_INT64: cnp.NPY_INT64}
-
-_ENUM_SETTINGS = {"kernel": KERNELS, "integrator": INTEGRATORS, "reconstruction": RECONSTRUCTIONS,
-                  "limiter": LIMITERS, "correction": CORRECTIONS, "h_mode": H_MODES,
-                  "interfaces": INTERFACES}
-_REAL_SETTINGS = ("k_h", "cfl", "dt_growth", "dt_min", "skin", "artificial_stress", "conduction")
 
 _ERRORS = {
     c.CSPH_ERR_ARG: ValueError,
@@ -123,73 +104,8 @@ def _field_shapes():
 FIELD_SHAPES = _field_shapes()
 
 
-# ---------------------------------------------------------------- materials
-cdef int _material(dict params, c.csph_material *mat) except -1:
-    """Fill mat from a dict with key eos and any of MATERIAL_PARAMS; the others keep
-    the library defaults (csph_material_default)."""
-    c.csph_material_default(mat)
-    unknown = set(params) - set(MATERIAL_PARAMS) - {"eos"}
-    if unknown:
-        raise ValueError(f"unknown material parameter(s) {', '.join(sorted(unknown))}; "
-                         f"known: eos, {', '.join(MATERIAL_PARAMS)}")
-    eos = params.get("eos", "ideal")
-    if eos not in EOS_KINDS:
-        raise ValueError(f"eos {eos!r} is unknown; choose one of {', '.join(EOS_KINDS)}")
-    mat.eos = EOS_KINDS[eos]
-    values = _material_dict(mat)
-    values.update(params)
-    mat.gamma = float(values["gamma"])
-    mat.p_inf = float(values["p_inf"])
-    mat.rho0 = float(values["rho0"])
-    mat.c0 = float(values["c0"])
-    mat.s = float(values["s"])
-    mat.gamma0 = float(values["gamma0"])
-    mat.p_min = float(values["p_min"])
-    mat.cs_floor = float(values["cs_floor"])
-    mat.shear_modulus = float(values["shear_modulus"])
-    mat.yield_stress = float(values["yield_stress"])
-    mat.hardening = float(values["hardening"])
-    return 0
-
-
-cdef dict _material_dict(const c.csph_material *mat):
-    eos = {v: k for k, v in EOS_KINDS.items()}[mat.eos]
-    return dict(eos=eos, gamma=mat.gamma, p_inf=mat.p_inf, rho0=mat.rho0, c0=mat.c0, s=mat.s,
-                gamma0=mat.gamma0, p_min=mat.p_min, cs_floor=mat.cs_floor,
-                shear_modulus=mat.shear_modulus, yield_stress=mat.yield_stress,
-                hardening=mat.hardening)
-
-
-def material_pressure(dict params, double rho, double e):
-    """Pressure of a material (dict as for ``Simulation.add_material``) at density rho
-    and specific internal energy e, clamped to the material's floor p_min."""
-    cdef c.csph_material mat
-    cdef double out = 0.0
-    _material(params, &mat)
-    if c.csph_material_pressure(&mat, rho, e, &out) != c.CSPH_OK:
-        raise ValueError(f"material_pressure: invalid material {params} or rho = {rho} (must be > 0)")
-    return out
-
-
-def material_energy(dict params, double rho, double p):
-    """Specific internal energy of a material at density rho and pressure p."""
-    cdef c.csph_material mat
-    cdef double out = 0.0
-    _material(params, &mat)
-    if c.csph_material_energy(&mat, rho, p, &out) != c.CSPH_OK:
-        raise ValueError(f"material_energy: invalid material {params} or rho = {rho} (must be > 0)")
-    return out
-
-
-def material_sound_speed(dict params, double rho, double e):
-    """Bulk sound speed of a material at density rho and specific internal energy e
-    (the cs_floor of the material applies)."""
-    cdef c.csph_material mat
-    cdef double out = 0.0
-    _material(params, &mat)
-    if c.csph_material_sound_speed(&mat, rho, e, &out) != c.CSPH_OK:
-        raise ValueError(f"material_sound_speed: invalid material {params} or rho = {rho} (must be > 0)")
-    return out
+# ---------------------------------------------------------------- settings and parameters by name
+include "_params.pxi"
 
 
 # ---------------------------------------------------------------- context
@@ -226,41 +142,6 @@ cdef class Context:
 
 
 # ---------------------------------------------------------------- simulation
-cdef int _set_config(c.csph_config *cfg, str key, object value) except -1:
-    """Assign one scalar member of a csph_config by name."""
-    if key == "kernel":
-        cfg.kernel = value
-    elif key == "integrator":
-        cfg.integrator = value
-    elif key == "reconstruction":
-        cfg.reconstruction = value
-    elif key == "limiter":
-        cfg.limiter = value
-    elif key == "correction":
-        cfg.correction = value
-    elif key == "h_mode":
-        cfg.h_mode = value
-    elif key == "interfaces":
-        cfg.interfaces = value
-    elif key == "k_h":
-        cfg.k_h = value
-    elif key == "cfl":
-        cfg.cfl = value
-    elif key == "dt_growth":
-        cfg.dt_growth = value
-    elif key == "dt_min":
-        cfg.dt_min = value
-    elif key == "skin":
-        cfg.skin = value
-    elif key == "artificial_stress":
-        cfg.artificial_stress = value
-    elif key == "conduction":
-        cfg.conduction = value
-    else:
-        raise ValueError(f"unknown setting {key!r}")
-    return 0
-
-
 cdef class Simulation:
     """One libcsph simulation: settings, materials, particles, time stepping.
 
@@ -271,12 +152,10 @@ cdef class Simulation:
     dim : int
         Dimension, 1, 2 or 3.
     settings : dict, optional
-        Overrides of the library defaults: ``kernel``, ``integrator``,
-        ``reconstruction``, ``limiter``, ``correction``, ``h_mode``, ``interfaces`` (names from
-        the tables ``KERNELS``, ...), ``k_h``, ``cfl``, ``dt_growth``,
-        ``dt_min``, ``skin``, ``artificial_stress``, ``conduction`` (floats), ``bc_lo``, ``bc_hi`` (sequences of
-        boundary names per axis), ``box_lo``, ``box_hi``, ``gravity``
-        (sequences of floats per axis).
+        Overrides of the library defaults, keys of ``SETTINGS``: a choice by the name
+        of its value (``SETTINGS[key]["choices"]``), a real by a number, a per-axis
+        setting (``ncomp`` 3: ``bc_lo``, ``bc_hi``, ``box_lo``, ``box_hi``,
+        ``gravity``) by a sequence of up to 3 of those. The library checks them.
 
     Notes
     -----
@@ -296,78 +175,30 @@ cdef class Simulation:
         if c.csph_config_default(&cfg, dim) != c.CSPH_OK:
             raise ValueError(f"dim = {dim}: the dimension must be 1, 2 or 3")
         self.dim = dim
-        for key, value in (settings or {}).items():
-            if key in _ENUM_SETTINGS:
-                table = _ENUM_SETTINGS[key]
-                if value not in table:
-                    raise ValueError(f"{key} = {value!r} is unknown; choose one of {', '.join(table)}")
-                _set_config(&cfg, key, table[value])
-            elif key in _REAL_SETTINGS:
-                _set_config(&cfg, key, float(value))
-            elif key in ("bc_lo", "bc_hi"):
-                kinds = list(value)
-                if len(kinds) > 3:
-                    raise ValueError(f"{key}: at most 3 axes, got {len(kinds)}")
-                for k, kind in enumerate(kinds):
-                    if kind not in BOUNDARIES:
-                        raise ValueError(f"{key}[{k}] = {kind!r} is not a boundary kind; "
-                                         f"choose one of {', '.join(BOUNDARIES)}")
-                    if key == "bc_lo":
-                        cfg.bc_lo[k] = BOUNDARIES[kind]
-                    else:
-                        cfg.bc_hi[k] = BOUNDARIES[kind]
-            elif key in ("box_lo", "box_hi", "gravity"):
-                vals = [float(x) for x in value]
-                if len(vals) > 3:
-                    raise ValueError(f"{key}: at most 3 components, got {len(vals)}")
-                for k, x in enumerate(vals):
-                    if key == "box_lo":
-                        cfg.box_lo[k] = x
-                    elif key == "box_hi":
-                        cfg.box_hi[k] = x
-                    else:
-                        cfg.gravity[k] = x
-            else:
-                raise ValueError(f"unknown setting {key!r}")
+        _apply(context, &cfg, False, settings or {})
         _check(context, c.csph_sim_create(context.ptr, &cfg, &self.ptr))
 
     def __dealloc__(self):
         c.csph_sim_destroy(&self.ptr)
 
     def config(self):
-        """Settings in use, as a dict of the keys accepted by the constructor."""
+        """Settings in use, as a dict of the keys accepted by the constructor and dim."""
         cdef c.csph_config cfg
         _check(self.context, c.csph_sim_get_config(self.ptr, &cfg))
-        names = {key: {v: k for k, v in table.items()} for key, table in _ENUM_SETTINGS.items()}
-        bnames = {v: k for k, v in BOUNDARIES.items()}
-        d = self.dim
-        return dict(
-            dim=cfg.geometry,
-            kernel=names["kernel"][cfg.kernel], integrator=names["integrator"][cfg.integrator],
-            reconstruction=names["reconstruction"][cfg.reconstruction],
-            limiter=names["limiter"][cfg.limiter], correction=names["correction"][cfg.correction],
-            h_mode=names["h_mode"][cfg.h_mode], interfaces=names["interfaces"][cfg.interfaces],
-            k_h=cfg.k_h, cfl=cfg.cfl,
-            dt_growth=cfg.dt_growth, dt_min=cfg.dt_min, skin=cfg.skin,
-            artificial_stress=cfg.artificial_stress, conduction=cfg.conduction,
-            bc_lo=tuple(bnames[cfg.bc_lo[k]] for k in range(d)),
-            bc_hi=tuple(bnames[cfg.bc_hi[k]] for k in range(d)),
-            box_lo=tuple(cfg.box_lo[k] for k in range(d)),
-            box_hi=tuple(cfg.box_hi[k] for k in range(d)),
-            gravity=tuple(cfg.gravity[k] for k in range(d)))
+        return dict(dim=cfg.geometry, **_values(self.context, &cfg, False, self.dim))
 
     # ------------------------------------------------------------ materials
     def add_material(self, dict params):
         """Register a material (before :meth:`init`); returns its id 0, 1, ...
 
-        ``params`` has the key ``eos`` (a name of ``EOS_KINDS``) and any of
-        ``MATERIAL_PARAMS``; missing keys take the library defaults (ideal
+        ``params`` has any of ``MATERIAL_PARAMS``, the ``eos`` by a name of
+        ``EOS_KINDS``; missing keys take the library defaults (ideal
         gas, gamma 1.4, p_min 0, cs_floor 0 = automatic, no strength).
         Solids (shear_modulus > 0) must be added before :meth:`resize`.
         """
         cdef c.csph_material mat
         cdef int mid = -1
-        _material(params, &mat)
+        _material(self.context, params, &mat)
         _check(self.context, c.csph_sim_add_material(self.ptr, &mat, &mid))
         return mid
 
@@ -382,7 +213,7 @@ cdef class Simulation:
         """Parameters of material mid as a dict (cs_floor as resolved by init)."""
         cdef c.csph_material mat
         _check(self.context, c.csph_sim_get_material(self.ptr, mid, &mat))
-        return _material_dict(&mat)
+        return _values(self.context, &mat, True, 1)
 
     # ------------------------------------------------------------ particles and fields
     def resize(self, int64_t n):

@@ -36,6 +36,7 @@ cdef extern from "csph.h" nogil:
         CSPH_GEOM_1D
         CSPH_GEOM_2D
         CSPH_GEOM_3D
+        CSPH_GEOM_RZ
     enum csph_kernel:
         CSPH_KERNEL_CUBIC
         CSPH_KERNEL_WENDLAND_C2
@@ -86,6 +87,7 @@ cdef extern from "csph.h" nogil:
         double gravity[3]
 
     int csph_config_default(csph_config *cfg, int dim)
+    int csph_config_check(csph_ctx *ctx, const csph_config *cfg, int *param)
 
     # ------------------------------------------------------------ materials
     enum csph_eos:
@@ -109,9 +111,47 @@ cdef extern from "csph.h" nogil:
         double hardening
 
     int csph_material_default(csph_material *mat)
+    int csph_material_check(csph_ctx *ctx, const csph_material *mat, int *param)
+
+    enum csph_eval_quantity:
+        CSPH_EVAL_PRESSURE
+        CSPH_EVAL_ENERGY
+        CSPH_EVAL_SOUND_SPEED
+    int csph_material_eval(csph_ctx *ctx, const csph_material *mat, int quantity, int64_t n,
+                           const double *rho, const double *x, double *out, int64_t *bad)
     int csph_material_pressure(const csph_material *mat, double rho, double e, double *p)
     int csph_material_energy(const csph_material *mat, double rho, double p, double *e)
     int csph_material_sound_speed(const csph_material *mat, double rho, double e, double *cs)
+
+    # ------------------------------------------------------------ settings and parameters by name
+    enum csph_param_table:
+        CSPH_PARAMS_CONFIG
+        CSPH_PARAMS_MATERIAL
+    enum csph_param_kind:
+        CSPH_PARAM_CHOICE
+        CSPH_PARAM_REAL
+
+    ctypedef struct csph_param_info:
+        const char *name
+        const char *doc
+        int kind
+        int ncomp
+        int nchoices
+        int automatic
+        double lo
+        double hi
+        char rule[128]
+        unsigned eos_mask
+
+    int csph_param_count(int table)
+    int csph_param_describe(int table, int param, csph_param_info *info)
+    const char *csph_param_choice(int table, int param, int value)
+    int csph_config_set(csph_ctx *ctx, csph_config *cfg, const char *name, double value)
+    int csph_config_set_choice(csph_ctx *ctx, csph_config *cfg, const char *name, const char *choice)
+    int csph_config_get(csph_ctx *ctx, const csph_config *cfg, const char *name, double *value)
+    int csph_material_set(csph_ctx *ctx, csph_material *mat, const char *name, double value)
+    int csph_material_set_choice(csph_ctx *ctx, csph_material *mat, const char *name, const char *choice)
+    int csph_material_get(csph_ctx *ctx, const csph_material *mat, const char *name, double *value)
 
     # ------------------------------------------------------------ simulation
     ctypedef struct csph_sim:

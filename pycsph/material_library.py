@@ -8,30 +8,27 @@ dependence of the Steinberg-Guinan model is not modelled). See docs/materials.md
 
 from .materials import MieGruneisen
 
-
-def copper_test_set():
-    """Copper of the elastoplastic Riemann benchmarks (METHOD 11.3): rho0 8930 kg/m^3,
-    c0 3940 m/s, s 1.49, Gamma0 2.0, G 45 GPa, Y0 90 MPa."""
-    return MieGruneisen(rho0=8930.0, c0=3940.0, s=1.49, gamma0=2.0, shear_modulus=45e9,
-                        yield_stress=90e6, name="copper")
+__all__ = ["copper_test_set", "copper_ofhc", "aluminium_6061", "steel_4340"]
 
 
-def copper_ofhc():
-    """OFHC copper, Steinberg (1996): rho0 8930, C0 3940 m/s, S1 1.489, Gamma0 2.02,
-    G0 47.7 GPa, Y0 120 MPa."""
-    return MieGruneisen(rho0=8930.0, c0=3940.0, s=1.489, gamma0=2.02, shear_modulus=47.7e9,
-                        yield_stress=120e6, name="copper-ofhc")
+def _metal(function, name, source, rho0, c0, s, gamma0, shear_modulus, yield_stress):
+    """A function of no argument returning the named MieGruneisen solid of these parameters; its
+    docstring states them, so that it cannot disagree with them."""
+    def make():
+        return MieGruneisen(rho0=rho0, c0=c0, s=s, gamma0=gamma0, shear_modulus=shear_modulus,
+                            yield_stress=yield_stress, name=name)
+    make.__name__ = make.__qualname__ = function
+    make.__doc__ = (f"{source}: rho0 {rho0:g} kg/m^3, c0 {c0:g} m/s, s {s:g}, Gamma0 {gamma0:g}, "
+                    f"G {shear_modulus / 1e9:g} GPa, Y0 {yield_stress / 1e6:g} MPa.")
+    return make
 
 
-def aluminium_6061():
-    """Aluminium 6061-T6, Steinberg (1996): rho0 2703, C0 5240 m/s, S1 1.40, Gamma0 1.97,
-    G0 27.6 GPa, Y0 290 MPa."""
-    return MieGruneisen(rho0=2703.0, c0=5240.0, s=1.40, gamma0=1.97, shear_modulus=27.6e9,
-                        yield_stress=290e6, name="aluminium-6061")
-
-
-def steel_4340():
-    """Steel 4340, Steinberg (1996): rho0 7850, C0 4578 m/s, S1 1.33, Gamma0 1.67,
-    G0 77.0 GPa, Y0 1.03 GPa."""
-    return MieGruneisen(rho0=7850.0, c0=4578.0, s=1.33, gamma0=1.67, shear_modulus=77.0e9,
-                        yield_stress=1.03e9, name="steel-4340")
+copper_test_set = _metal("copper_test_set", "copper",
+                         "Copper of the elastoplastic Riemann benchmarks (METHOD 11.3)",
+                         8930.0, 3940.0, 1.49, 2.0, 45e9, 90e6)
+copper_ofhc = _metal("copper_ofhc", "copper-ofhc", "OFHC copper, Steinberg (1996)",
+                     8930.0, 3940.0, 1.489, 2.02, 47.7e9, 120e6)
+aluminium_6061 = _metal("aluminium_6061", "aluminium-6061", "Aluminium 6061-T6, Steinberg (1996)",
+                        2703.0, 5240.0, 1.40, 1.97, 27.6e9, 290e6)
+steel_4340 = _metal("steel_4340", "steel-4340", "Steel 4340, Steinberg (1996)",
+                    7850.0, 4578.0, 1.33, 1.67, 77.0e9, 1.03e9)

@@ -19,9 +19,8 @@ import math
 import numbers
 from dataclasses import dataclass, fields
 
-import numpy as np
-
 from . import _core
+from .errors import InputError
 
 __all__ = ["Material", "IdealGas", "StiffenedGas", "MieGruneisen", "LinearElastic"]
 
@@ -29,9 +28,10 @@ __all__ = ["Material", "IdealGas", "StiffenedGas", "MieGruneisen", "LinearElasti
 class Material:
     """Common interface of the materials: library parameters and EOS helpers.
 
-    The helpers evaluate the library's own equation of state one value at a
-    time; they accept scalars or arrays (broadcast) and are meant for setting
-    up and checking states, not for loops over millions of particles.
+    The parameters are checked by the library (``csph_material_check``). The
+    helpers evaluate the library's own equation of state with one call per
+    array; they accept scalars or arrays (broadcast) and check the states as
+    the library checks initial particles.
     """
 
     eos = "ideal"
@@ -47,30 +47,18 @@ class Material:
             if isinstance(value, bool) or not isinstance(value, numbers.Real):
                 raise TypeError(f"{owner}: {f.name} must be a number, got {value!r}")
             object.__setattr__(self, f.name, float(value))
-        for name, ok, rule in self._rules():
-            if not ok:
-                raise ValueError(f"{owner}: {name} = {getattr(self, name)!r} {rule}")
-
-    def _rules(self):
-        """(parameter, condition, rule) triples; the same checks as the library's."""
-        yield ("p_min", not math.isnan(self.p_min) and self.p_min != math.inf,
-               "must be a number below +inf")
-        yield ("cs_floor", self.cs_floor >= 0.0 and math.isfinite(self.cs_floor),
-               "must be finite and >= 0")
+        problem = _core.check_material(self.params())
+        if problem:
+            name, message = problem
+            if name is None:
+                raise ValueError(f"{owner}: {message}")
+            rule = _core.MATERIAL_PARAMS[name]["rule"]
+            raise ValueError(f"{owner}: {name} = {getattr(self, name)!r} {rule}")
 
     def params(self):
         """Parameters as the library takes them: dict with eos and the
         csph_material members this material sets."""
-        out = {"eos": self.eos}
-        for key in _core.MATERIAL_PARAMS:
-            if hasattr(self, key):
-                out[key] = getattr(self, key)
-        return out
-
-    def p_lowest(self):
-        """Lowest pressure (Pa) a state of this material may have: the EOS's
-        own bound (``-p_inf`` for the gases, none for the others) or p_min."""
-        return self.p_min
+        return {key: getattr(self, key) for key in _core.MATERIAL_PARAMS if hasattr(self, key)}
 
     @property
     def label(self):
@@ -80,19 +68,20 @@ class Material:
         first = fields(self)[0].name
         return f"{type(self).__name__}({first}={getattr(self, first):g})"
 
-    def _apply(self, name, a, b):
-        fn = getattr(_core, name)
-        params = self.params()
-        out = np.frompyfunc(lambda x, y: fn(params, x, y), 2, 1)(a, b)
-        return float(out) if np.ndim(out) == 0 else out.astype(np.float64)
+    def _eval(self, quantity, rho, x):
+        try:
+            out = _core.material_eval(self.params(), quantity, rho, x)
+        except InputError as err:
+            raise InputError(f"{self.label}: {quantity} of state {err.index}: {err}") from None
+        return float(out) if out.ndim == 0 else out
 
     def pressure(self, rho, e):
         """Pressure in Pa from density rho (kg/m^3) and specific internal energy e (J/kg)."""
-        return self._apply("material_pressure", rho, e)
+        return self._eval("pressure", rho, e)
 
     def energy(self, rho, p):
         """Specific internal energy in J/kg from density rho (kg/m^3) and pressure p (Pa)."""
-        return self._apply("material_energy", rho, p)
+        return self._eval("energy", rho, p)
 
     def sound_speed(self, rho, e):
         """Bulk sound speed in m/s from density rho and specific internal energy e.
@@ -100,38 +89,33 @@ class Material:
         An automatic floor (``cs_floor = 0``) is resolved only when a simulation
         starts, so here it is no floor.
         """
-        return self._apply("material_sound_speed", rho, e)
-
-
-class _Gas(Material):
-    def _rules(self):
-        yield ("gamma", self.gamma > 1.0 and math.isfinite(self.gamma), "must be finite and > 1")
-        yield ("p_inf", self.p_inf >= 0.0 and math.isfinite(self.p_inf), "must be finite and >= 0")
-        yield from super()._rules()
-
-    def p_lowest(self):
-        return max(-self.p_inf, self.p_min)
+        return self._eval("sound_speed", rho, e)
 
 
 class _Solid(Material):
-    def _rules(self):
-        yield ("rho0", self.rho0 > 0.0 and math.isfinite(self.rho0), "must be finite and > 0")
-        yield ("c0", self.c0 > 0.0 and math.isfinite(self.c0), "must be finite and > 0")
-        yield ("shear_modulus", self.shear_modulus >= 0.0 and math.isfinite(self.shear_modulus),
-               "must be finite and >= 0")
-        yield ("yield_stress", self.yield_stress >= 0.0, "must be >= 0 (inf: purely elastic)")
-        yield ("hardening", self.hardening >= 0.0 and math.isfinite(self.hardening),
-               "must be finite and >= 0")
-        yield from super()._rules()
-
     @property
     def has_strength(self):
         """True if the material carries deviatoric stress (shear_modulus > 0)."""
         return self.shear_modulus > 0.0
 
 
+#: The parameters every solid takes after its own, with their defaults.
+_SOLID_OPTIONS = {"p_min": -math.inf, "cs_floor": 0.0, "shear_modulus": 0.0,
+                  "yield_stress": math.inf, "hardening": 0.0, "name": ""}
+
+
+def _solid(cls):
+    """cls as a frozen dataclass of the parameters it declares followed by _SOLID_OPTIONS."""
+    annotations = dict(cls.__dict__.get("__annotations__", {}))
+    for key, default in _SOLID_OPTIONS.items():
+        annotations[key] = type(default)
+        setattr(cls, key, default)
+    cls.__annotations__ = annotations
+    return dataclass(frozen=True)(cls)
+
+
 @dataclass(frozen=True)
-class IdealGas(_Gas):
+class IdealGas(Material):
     """Ideal gas, p = (gamma - 1) rho e, no negative pressures (p_min = 0).
 
     Parameters
@@ -155,7 +139,7 @@ class IdealGas(_Gas):
 
 
 @dataclass(frozen=True)
-class StiffenedGas(_Gas):
+class StiffenedGas(Material):
     """Stiffened gas, p = (gamma - 1) rho e - gamma p_inf (liquids, e.g. water).
 
     Parameters
@@ -183,7 +167,7 @@ class StiffenedGas(_Gas):
     eos = "stiffened"
 
 
-@dataclass(frozen=True)
+@_solid
 class MieGruneisen(_Solid):
     """Mie-Grueneisen EOS on a linear Us-up Hugoniot (metals, condensed matter),
     optionally a solid with elastic-plastic strength.
@@ -217,22 +201,11 @@ class MieGruneisen(_Solid):
     c0: float
     s: float
     gamma0: float
-    p_min: float = -math.inf
-    cs_floor: float = 0.0
-    shear_modulus: float = 0.0
-    yield_stress: float = math.inf
-    hardening: float = 0.0
-    name: str = ""
 
     eos = "mie_gruneisen"
 
-    def _rules(self):
-        yield ("s", self.s >= 0.0 and math.isfinite(self.s), "must be finite and >= 0")
-        yield ("gamma0", self.gamma0 > 0.0 and math.isfinite(self.gamma0), "must be finite and > 0")
-        yield from super()._rules()
 
-
-@dataclass(frozen=True)
+@_solid
 class LinearElastic(_Solid):
     """Linear EOS p = rho0 c0^2 (rho/rho0 - 1), independent of the internal
     energy (elastic wave tests); with shear_modulus > 0 a linear elastic
@@ -263,11 +236,5 @@ class LinearElastic(_Solid):
 
     rho0: float
     c0: float
-    p_min: float = -math.inf
-    cs_floor: float = 0.0
-    shear_modulus: float = 0.0
-    yield_stress: float = math.inf
-    hardening: float = 0.0
-    name: str = ""
 
     eos = "linear"

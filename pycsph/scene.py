@@ -12,7 +12,6 @@ Particles keep the order in which they were added: the global particle id
 messages name particles by that id.
 """
 
-import math
 import numbers
 from dataclasses import dataclass
 from typing import Optional
@@ -382,7 +381,8 @@ class Scene:
             ``x``, ``v`` (n, dim); ``m``, ``rho``, ``mat`` (n,); ``h`` (n,)
             or None; and either ``p`` or ``e`` (n,), with ``from_pressure``
             telling which. When some groups give p and others e, p is turned
-            into e with the material's EOS (after checking p is in its range).
+            into e by the library's EOS, which checks p as it checks initial
+            particles (InputError naming the first bad particle by its id).
         """
         if not self._groups:
             raise InputError("the scene has no particles: add_block or add_particles first")
@@ -413,17 +413,9 @@ class Scene:
         return out
 
     def _energy_from_pressure(self, g):
-        """e of a group given by p, checked like the library checks p."""
-        mat = self._materials[g.material]
-        p = g.value
-        floor = mat.p_lowest()
-        bad = np.flatnonzero(~np.isfinite(p) | (p < floor) | ~(g.rho > 0.0))
-        if bad.size:
-            i = int(bad[0])
-            field, value = ("rho", g.rho[i]) if not g.rho[i] > 0.0 else ("p", p[i])
-            rule = ("must be positive and finite" if field == "rho" else
-                    "is not finite" if not math.isfinite(value) else
-                    "is below the range of its material's EOS (p >= max(-p_inf, p_min))")
-            raise InputError(f"particle {g.start + i}: field {field!r} = {value:.17g} {rule} "
-                             f"[{g.label}, its particle {i}]")
-        return mat.energy(g.rho, p)
+        """e of a group given by p (csph_material_eval: the checks of csph_sim_init)."""
+        params = self._materials[g.material].params()
+        try:
+            return _core.material_eval(params, "energy", g.rho, g.value)
+        except InputError as err:
+            raise InputError(f"particle {g.start + err.index}: {err}") from None

@@ -1,22 +1,13 @@
 """Numerical scheme: the settings of the CSPH discretisation and time stepping."""
 
-import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import Optional
 
 from . import _core
 
 __all__ = ["Scheme"]
 
-_CHOICES = {
-    "integrator": _core.INTEGRATORS,
-    "reconstruction": _core.RECONSTRUCTIONS,
-    "limiter": _core.LIMITERS,
-    "correction": _core.CORRECTIONS,
-    "kernel": _core.KERNELS,
-    "h_mode": _core.H_MODES,
-    "interfaces": _core.INTERFACES,
-}
+_OR_NONE = " (or None for the default)"
 
 
 def _real(name, value):
@@ -112,52 +103,38 @@ class Scheme:
         self.validate()
 
     def validate(self):
-        """Check every setting; raise ValueError (or TypeError) naming the bad one."""
-        for key, table in _CHOICES.items():
-            value = getattr(self, key)
-            if key == "limiter" and value is None:
-                continue  # chosen by the scene's materials
-            if value not in table:
-                raise ValueError(f"Scheme: {key} = {value!r} is unknown; choose one of "
-                                 f"{', '.join(repr(k) for k in table)}")
-        if self.k_h is not None:
-            k_h = _real("k_h", self.k_h)
-            if not 0.8 <= k_h <= 3.0:
-                raise ValueError(f"Scheme: k_h = {k_h!r} outside the usable range [0.8, 3] "
-                                 "(or None for the default)")
-        if self.cfl is not None:
-            cfl = _real("cfl", self.cfl)
-            if not 0.0 < cfl <= 1.0:
-                raise ValueError(f"Scheme: cfl = {cfl!r} must be in (0, 1] (or None for the default)")
-        if self.skin is not None:
-            skin = _real("skin", self.skin)
-            if not 0.0 < skin <= 2.0:
-                raise ValueError(f"Scheme: skin = {skin!r} must be in (0, 2] (or None for the default)")
-        growth = _real("dt_growth", self.dt_growth)
-        if not (growth >= 1.0 and math.isfinite(growth)):
-            raise ValueError(f"Scheme: dt_growth = {growth!r} must be finite and >= 1")
-        dt_min = _real("dt_min", self.dt_min)
-        if not (dt_min >= 0.0 and math.isfinite(dt_min)):
-            raise ValueError(f"Scheme: dt_min = {dt_min!r} must be finite and >= 0")
-        eps = _real("artificial_stress", self.artificial_stress)
-        if not 0.0 <= eps <= 5.0:
-            raise ValueError(f"Scheme: artificial_stress = {eps!r} must be in [0, 5]")
-        alpha = _real("conduction", self.conduction)
-        if not 0.0 <= alpha <= 2.0:
-            raise ValueError(f"Scheme: conduction = {alpha!r} must be in [0, 2]")
+        """Check every setting with the library (``csph_config_check``); raise ValueError
+        (or TypeError for a non-number) naming the bad one."""
+        problem = _core.check_settings(self._given())
+        if problem:
+            name, message = problem
+            raise ValueError(f"Scheme: {message}{_OR_NONE if name in _OPTIONAL else ''}")
+
+    def _given(self):
+        """The settings but those None that may be (they take the library's default, the
+        limiter one by the materials), reals as floats. An explicit 0 that the library
+        would read as "its default" is refused: None asks for that."""
+        out = {}
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if value is None and f.name in _OPTIONAL:
+                continue
+            row = _core.SETTINGS[f.name]
+            if row["kind"] == "real":
+                value = _real(f.name, value)
+                if value == 0.0 and row["automatic"]:
+                    raise ValueError(f"Scheme: {f.name} = {value!r} {row['rule']}{_OR_NONE}")
+            out[f.name] = value
+        return out
 
     def settings(self, has_strength=False):
         """The scheme as library settings (a dict for ``pycsph._core.Simulation``);
         has_strength picks the default limiter."""
         self.validate()
-        out = {key: getattr(self, key) for key in _CHOICES}
-        if out["limiter"] is None:
-            out["limiter"] = "minmod" if has_strength else "vanleer"
-        for key in ("dt_growth", "dt_min", "artificial_stress", "conduction"):
-            out[key] = float(getattr(self, key))
-        if self.skin is not None:  # else the library's per-dimension default
-            out["skin"] = float(self.skin)
-        for key in ("k_h", "cfl"):  # 0 selects the library default
-            value = getattr(self, key)
-            out[key] = 0.0 if value is None else float(value)
+        out = self._given()
+        out.setdefault("limiter", "minmod" if has_strength else "vanleer")
         return out
+
+
+#: The settings of a Scheme that may be None.
+_OPTIONAL = {f.name for f in fields(Scheme) if f.default is None}

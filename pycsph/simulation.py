@@ -86,6 +86,19 @@ class Simulation:
             resume.check_scene(scene, state["meta"], restart)
             self._resume(state, restart)
             return
+        try:
+            self._init_core(scene)
+        except InputError as err:
+            raise InputError(self._locate(str(err))) from None
+        self._initial = self.stats()
+        v = self.v
+        self._momentum_scale = float(np.sum(self.m * np.sqrt(np.sum(v * v, axis=0))))
+        if self._momentum_scale == 0.0:
+            self._momentum_scale = math.sqrt(2.0 * self._initial["mass"] * self._initial["energy"])
+
+    def _init_core(self, scene):
+        """The library simulation of the scene, initialised: its settings, materials and
+        particles (the library checks them all)."""
         data = scene.particles()
         self.core = _core.Simulation(self._context, scene.dim, scene.settings())
         for mat in self.materials:
@@ -96,15 +109,7 @@ class Simulation:
             names.append("h")
         for name in names:
             self.core.field(name)[...] = data[name].T
-        try:
-            self.core.init(data["from_pressure"])
-        except InputError as err:
-            raise InputError(self._locate(str(err))) from None
-        self._initial = self.stats()
-        v = self.v
-        self._momentum_scale = float(np.sum(self.m * np.sqrt(np.sum(v * v, axis=0))))
-        if self._momentum_scale == 0.0:
-            self._momentum_scale = math.sqrt(2.0 * self._initial["mass"] * self._initial["energy"])
+        self.core.init(data["from_pressure"])
 
     def _configure(self, threads, progress, output, log, metadata):
         """Check and keep the options shared by a new and a restarted simulation."""
@@ -213,25 +218,10 @@ class Simulation:
         return f"<pycsph.Simulation dim={self.dim} n={self.n} t={self.t:.6g} step={self.step}>"
 
     # ------------------------------------------------------------ state
-    @property
-    def dim(self):
-        """Dimension, 1, 2 or 3."""
-        return self.core.dim
-
-    @property
-    def n(self):
-        """Number of particles."""
-        return self.core.n
-
-    @property
-    def t(self):
-        """Simulated time (s)."""
-        return self.core.clock()["t"]
-
-    @property
-    def step(self):
-        """Steps taken since the start."""
-        return self.core.clock()["step"]
+    dim = property(lambda self: self.core.dim, doc="Dimension, 1, 2 or 3.")
+    n = property(lambda self: self.core.n, doc="Number of particles.")
+    t = property(lambda self: self.core.clock()["t"], doc="Simulated time (s).")
+    step = property(lambda self: self.core.clock()["step"], doc="Steps taken since the start.")
 
     def field(self, name):
         """View of a field by name: shape (n,) for scalars, (ncomp, n) otherwise.

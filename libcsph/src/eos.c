@@ -13,21 +13,6 @@ int csph_material_default(csph_material *mat) {
   return CSPH_OK;
 }
 
-int csph_material_set(csph_ctx *ctx, csph_material *mat, const char *name, double value) {
-  if (!mat) return csph_error(ctx, CSPH_ERR_ARG, "csph_material_set: NULL material");
-  return csph_param_set(ctx, &csph_material_params, mat, name, value);
-}
-
-int csph_material_set_choice(csph_ctx *ctx, csph_material *mat, const char *name, const char *choice) {
-  if (!mat) return csph_error(ctx, CSPH_ERR_ARG, "csph_material_set_choice: NULL material");
-  return csph_param_set_choice(ctx, &csph_material_params, mat, name, choice);
-}
-
-int csph_material_get(csph_ctx *ctx, const csph_material *mat, const char *name, double *value) {
-  if (!mat) return csph_error(ctx, CSPH_ERR_ARG, "csph_material_get: NULL material");
-  return csph_param_get(ctx, &csph_material_params, mat, name, value);
-}
-
 int csph_material_check(csph_ctx *ctx, const csph_material *mat, int *param) {
   if (param) *param = -1;
   if (!mat) return csph_error(ctx, CSPH_ERR_ARG, "csph_material_check: NULL material");
@@ -60,15 +45,16 @@ int csph_material_eval(csph_ctx *ctx, const csph_material *mat, int quantity, in
   if (!mat || n < 0 || (n > 0 && (!rho || !x || !out)))
     return csph_error(ctx, CSPH_ERR_ARG, "csph_material_eval: NULL argument or n = %lld < 0", (long long)n);
   if (quantity < CSPH_EVAL_PRESSURE || quantity > CSPH_EVAL_SOUND_SPEED)
-    return csph_error(ctx, CSPH_ERR_ARG, "csph_material_eval: quantity %d is none of pressure (0), energy (1), sound speed (2)",
-                      quantity);
+    return csph_error(ctx, CSPH_ERR_ARG,
+                      "csph_material_eval: quantity %d is none of pressure (0), energy (1), sound speed (2)", quantity);
   CSPH_CALL(csph_material_check(ctx, mat, NULL));
   const int given = quantity == CSPH_EVAL_ENERGY ? CSPH_INIT_FROM_PRESSURE : CSPH_INIT_FROM_ENERGY;
   for (int64_t i = 0; i < n; ++i) {
     const char *field, *rule = csph_eos_state_problem(mat, given, rho[i], x[i], &field);
     if (rule) {
       if (bad) *bad = i;
-      return csph_error(ctx, CSPH_ERR_INPUT, "field '%s' = %.17g %s", field, strcmp(field, "rho") ? x[i] : rho[i], rule);
+      const double value = strcmp(field, "rho") ? x[i] : rho[i];
+      return csph_error(ctx, CSPH_ERR_INPUT, "field '%s' = %.17g %s", field, value, rule);
     }
     if (quantity == CSPH_EVAL_ENERGY) {
       out[i] = csph_eos_e(mat, rho[i], x[i]); /* as csph_sim_init derives e */

@@ -13,21 +13,6 @@ int csph_config_default(csph_config *cfg, int dim) {
   return CSPH_OK;
 }
 
-int csph_config_set(csph_ctx *ctx, csph_config *cfg, const char *name, double value) {
-  if (!cfg) return csph_error(ctx, CSPH_ERR_ARG, "csph_config_set: NULL config");
-  return csph_param_set(ctx, &csph_config_params, cfg, name, value);
-}
-
-int csph_config_set_choice(csph_ctx *ctx, csph_config *cfg, const char *name, const char *choice) {
-  if (!cfg) return csph_error(ctx, CSPH_ERR_ARG, "csph_config_set_choice: NULL config");
-  return csph_param_set_choice(ctx, &csph_config_params, cfg, name, choice);
-}
-
-int csph_config_get(csph_ctx *ctx, const csph_config *cfg, const char *name, double *value) {
-  if (!cfg) return csph_error(ctx, CSPH_ERR_ARG, "csph_config_get: NULL config");
-  return csph_param_get(ctx, &csph_config_params, cfg, name, value);
-}
-
 /* Walls and periodic axes: only on the axes of the geometry, periodic at both ends, inside a box. */
 static int check_axes(csph_ctx *ctx, const csph_config *c) {
   for (int k = 0; k < 3; ++k) {
@@ -52,10 +37,12 @@ int csph_config_check(csph_ctx *ctx, const csph_config *cfg, int *param) {
   if (param) *param = -1;
   if (!cfg) return csph_error(ctx, CSPH_ERR_ARG, "csph_config_check: NULL config");
   if (cfg->geometry == CSPH_GEOM_RZ)
-    return csph_error(ctx, CSPH_ERR_UNSUPPORTED, "geometry %d (axisymmetric r-z) is not implemented yet", cfg->geometry);
+    return csph_error(ctx, CSPH_ERR_UNSUPPORTED, "geometry %d (axisymmetric r-z) is not implemented yet",
+                      cfg->geometry);
   if (cfg->geometry < CSPH_GEOM_1D || cfg->geometry > CSPH_GEOM_3D)
     return csph_error(ctx, CSPH_ERR_UNSUPPORTED,
-                      "geometry %d: only 1 (1D), 2 (2D plane), 3 (3D) and 4 (axisymmetric r-z, not implemented yet) exist",
+                      "geometry %d: only 1 (1D), 2 (2D plane), 3 (3D) and 4 (axisymmetric r-z, not implemented "
+                      "yet) exist",
                       cfg->geometry);
   CSPH_CALL(csph_param_check(ctx, &csph_config_params, cfg, -1, param));
   return check_axes(ctx, cfg);

@@ -16,7 +16,8 @@
 #define CSPH_EOS_CONDENSED (CSPH_EOS_BIT(CSPH_EOS_MIE_GRUNEISEN) | CSPH_EOS_BIT(CSPH_EOS_LINEAR))
 
 /* first pass: the choice names of each choice member */
-#define CSPH_CHOICE(member, ncomp, dflt, eos, doc, ...) static const char *const choices_##member[] = {__VA_ARGS__, NULL};
+#define CSPH_CHOICE(member, ncomp, dflt, eos, doc, ...) \
+  static const char *const choices_##member[] = {__VA_ARGS__, NULL};
 #define CSPH_REAL(member, ncomp, lo, hi, flags, dflt, eos, doc)
 #include "options.def"
 #include "materials.def"
@@ -42,17 +43,18 @@ static const csph_param material_rows[] = {
 #undef CSPH_CHOICE
 #undef CSPH_REAL
 
-const csph_table csph_config_params = {"setting", config_rows, (int)(sizeof(config_rows) / sizeof(config_rows[0]))};
-const csph_table csph_material_params = {"material parameter", material_rows,
-                                               (int)(sizeof(material_rows) / sizeof(material_rows[0]))};
+const csph_table csph_config_params = {"config", "setting", config_rows,
+                                      (int)(sizeof(config_rows) / sizeof(config_rows[0]))};
+const csph_table csph_material_params = {"material", "material parameter", material_rows,
+                                        (int)(sizeof(material_rows) / sizeof(material_rows[0]))};
 
 /* ---------------------------------------------------------------- members */
-double csph_param_load(const csph_param *p, const void *obj, int comp) {
+static double load(const csph_param *p, const void *obj, int comp) {
   const char *at = (const char *)obj + p->offset;
   return p->kind == CSPH_PARAM_CHOICE ? ((const int *)at)[comp] : ((const double *)at)[comp];
 }
 
-void csph_param_store(const csph_param *p, void *obj, int comp, double value) {
+static void store(const csph_param *p, void *obj, int comp, double value) {
   char *at = (char *)obj + p->offset;
   if (p->kind == CSPH_PARAM_CHOICE) ((int *)at)[comp] = (int)value;
   else ((double *)at)[comp] = value;
@@ -61,7 +63,7 @@ void csph_param_store(const csph_param *p, void *obj, int comp, double value) {
 void csph_param_defaults(const csph_table *t, void *obj, int dim) {
   const int column = dim >= 1 && dim <= 3 ? dim - 1 : 1; /* the axisymmetric geometry has two coordinates */
   for (int r = 0; r < t->n; ++r)
-    for (int k = 0; k < t->rows[r].ncomp; ++k) csph_param_store(&t->rows[r], obj, k, t->rows[r].dflt[column]);
+    for (int k = 0; k < t->rows[r].ncomp; ++k) store(&t->rows[r], obj, k, t->rows[r].dflt[column]);
 }
 
 /* "gravity[1]" for a per-axis member, else the name */
@@ -70,7 +72,7 @@ static void comp_name(const csph_param *p, int comp, char *buf, size_t size) {
   else snprintf(buf, size, "%s", p->name);
 }
 
-int csph_param_find(csph_ctx *ctx, const csph_table *t, const char *name, int *row, int *comp) {
+static int find(csph_ctx *ctx, const csph_table *t, const char *name, int *row, int *comp) {
   if (!name) return csph_error(ctx, CSPH_ERR_ARG, "NULL %s name", t->what);
   const char *bracket = strchr(name, '[');
   const size_t len = bracket ? (size_t)(bracket - name) : strlen(name);
@@ -98,13 +100,14 @@ int csph_param_find(csph_ctx *ctx, const csph_table *t, const char *name, int *r
   return CSPH_OK;
 }
 
-int csph_param_set(csph_ctx *ctx, const csph_table *t, void *obj, const char *name, double value) {
+static int set(csph_ctx *ctx, const csph_table *t, void *obj, const char *name, double value) {
   int r, k;
-  CSPH_CALL(csph_param_find(ctx, t, name, &r, &k));
+  if (!obj) return csph_error(ctx, CSPH_ERR_ARG, "NULL %s", t->type);
+  CSPH_CALL(find(ctx, t, name, &r, &k));
   const csph_param *p = &t->rows[r];
   if (p->kind == CSPH_PARAM_CHOICE && !(value == floor(value) && fabs(value) <= 1e9))
     return csph_error(ctx, CSPH_ERR_ARG, "%s = %g: a choice is a whole number (or set it by name)", name, value);
-  csph_param_store(p, obj, k, value);
+  store(p, obj, k, value);
   return CSPH_OK;
 }
 
@@ -116,22 +119,24 @@ static void rule_text(const csph_param *p, char *buf, size_t size) {
     return;
   }
   const int lo_open = p->flags & CSPH_PARAM_LO_OPEN, hi_open = p->flags & CSPH_PARAM_HI_OPEN;
-  if (isinf(p->lo) && isinf(p->hi)) /* the rows have no other combinations of open ends here */
-    snprintf(buf, size, "%s", lo_open ? "must be finite" : hi_open ? "must be a number below +inf" : "must be a number");
+  if (isinf(p->lo) && isinf(p->hi)) /* (-inf, inf), [-inf, inf) or [-inf, inf]: the rows have no other */
+    snprintf(buf, size, "must be %s", lo_open ? "finite" : hi_open ? "a number below +inf" : "a number");
   else if (isinf(p->hi))
     snprintf(buf, size, "must be %s%s %g", hi_open ? "finite and " : "", lo_open ? ">" : ">=", p->lo);
   else
     snprintf(buf, size, "must be in %c%g, %g%c", lo_open ? '(' : '[', p->lo, p->hi, hi_open ? ')' : ']');
 }
 
-int csph_param_set_choice(csph_ctx *ctx, const csph_table *t, void *obj, const char *name, const char *choice) {
+static int set_choice(csph_ctx *ctx, const csph_table *t, void *obj, const char *name, const char *choice) {
   int r, k;
-  CSPH_CALL(csph_param_find(ctx, t, name, &r, &k));
+  if (!obj) return csph_error(ctx, CSPH_ERR_ARG, "NULL %s", t->type);
+  CSPH_CALL(find(ctx, t, name, &r, &k));
   const csph_param *p = &t->rows[r];
-  if (p->kind != CSPH_PARAM_CHOICE) return csph_error(ctx, CSPH_ERR_ARG, "%s '%s' is a number, not a choice", t->what, name);
+  if (p->kind != CSPH_PARAM_CHOICE)
+    return csph_error(ctx, CSPH_ERR_ARG, "%s '%s' is a number, not a choice", t->what, name);
   for (int c = 0; choice && c < p->nchoices; ++c)
     if (!strcmp(p->choices[c], choice)) {
-      csph_param_store(p, obj, k, c);
+      store(p, obj, k, c);
       return CSPH_OK;
     }
   char rule[128];
@@ -139,13 +144,29 @@ int csph_param_set_choice(csph_ctx *ctx, const csph_table *t, void *obj, const c
   return csph_error(ctx, CSPH_ERR_ARG, "%s = '%s' %s", name, choice ? choice : "(null)", rule);
 }
 
-int csph_param_get(csph_ctx *ctx, const csph_table *t, const void *obj, const char *name, double *value) {
+static int get(csph_ctx *ctx, const csph_table *t, const void *obj, const char *name, double *value) {
   int r, k;
+  if (!obj) return csph_error(ctx, CSPH_ERR_ARG, "NULL %s", t->type);
   if (!value) return csph_error(ctx, CSPH_ERR_ARG, "NULL value for %s '%s'", t->what, name ? name : "(null)");
-  CSPH_CALL(csph_param_find(ctx, t, name, &r, &k));
-  *value = csph_param_load(&t->rows[r], obj, k);
+  CSPH_CALL(find(ctx, t, name, &r, &k));
+  *value = load(&t->rows[r], obj, k);
   return CSPH_OK;
 }
+
+/* csph_<type>_set, _set_choice and _get (csph.h) of the struct csph_<type> and its table */
+#define CSPH_PARAM_ACCESS(type, table)                                                                  \
+  int csph_##type##_set(csph_ctx *ctx, csph_##type *obj, const char *name, double value) {            \
+    return set(ctx, &table, obj, name, value);                                                         \
+  }                                                                                                    \
+  int csph_##type##_set_choice(csph_ctx *ctx, csph_##type *obj, const char *name, const char *choice) { \
+    return set_choice(ctx, &table, obj, name, choice);                                                 \
+  }                                                                                                    \
+  int csph_##type##_get(csph_ctx *ctx, const csph_##type *obj, const char *name, double *value) {     \
+    return get(ctx, &table, obj, name, value);                                                         \
+  }
+CSPH_PARAM_ACCESS(config, csph_config_params)
+CSPH_PARAM_ACCESS(material, csph_material_params)
+#undef CSPH_PARAM_ACCESS
 
 /* ---------------------------------------------------------------- checks */
 static int follows_rule(const csph_param *p, double v) {
@@ -161,7 +182,7 @@ int csph_param_check(csph_ctx *ctx, const csph_table *t, const void *obj, int eo
     const csph_param *p = &t->rows[r];
     if (eos >= 0 && !(p->eos_mask >> eos & 1u)) continue;
     for (int k = 0; k < p->ncomp; ++k) {
-      const double v = csph_param_load(p, obj, k);
+      const double v = load(p, obj, k);
       if (follows_rule(p, v)) continue;
       char name[64], rule[128];
       comp_name(p, k, name, sizeof(name));
@@ -177,7 +198,9 @@ int csph_param_check(csph_ctx *ctx, const csph_table *t, const void *obj, int eo
 
 /* ---------------------------------------------------------------- description (public) */
 static const csph_table *table_of(int table) {
-  return table == CSPH_PARAMS_CONFIG ? &csph_config_params : table == CSPH_PARAMS_MATERIAL ? &csph_material_params : NULL;
+  return table == CSPH_PARAMS_CONFIG     ? &csph_config_params
+         : table == CSPH_PARAMS_MATERIAL ? &csph_material_params
+                                         : NULL;
 }
 
 int csph_param_count(int table) {

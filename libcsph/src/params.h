@@ -1,6 +1,6 @@
 /* params.h - named members of a settings struct (csph_config, csph_material): the rows of a table
- * give each member's name, kind, rule and default, and drive setting, getting, checking and
- * describing members by name (params.c). */
+ * give each member's name, kind, rule and default, and drive the defaults, the checks, and the
+ * public functions that set, get and describe members by name (params.c). */
 #ifndef CSPH_PARAMS_H
 #define CSPH_PARAMS_H
 
@@ -30,26 +30,17 @@ typedef struct csph_param {
 } csph_param;
 
 typedef struct csph_table {
+  const char *type; /* the struct, csph_<type>: "config", "material" */
   const char *what; /* "setting", "material parameter": the word the messages use */
   const csph_param *rows;
   int n;
 } csph_table;
 
-extern const csph_table csph_config_params;   /* options.c, from options.def */
-extern const csph_table csph_material_params; /* eos.c, from materials.def */
+extern const csph_table csph_config_params;   /* from options.def */
+extern const csph_table csph_material_params; /* from materials.def */
 
-/* The row and component that name ("k_h", "gravity[1]") addresses; CSPH_ERR_NOTFOUND for an
- * unknown name, CSPH_ERR_ARG for a missing, extra or out-of-range component. */
-int csph_param_find(csph_ctx *ctx, const csph_table *t, const char *name, int *row, int *comp);
-double csph_param_load(const csph_param *p, const void *obj, int comp);
-void csph_param_store(const csph_param *p, void *obj, int comp, double value);
 /* Every member of obj at its default for geometry dim. */
 void csph_param_defaults(const csph_table *t, void *obj, int dim);
-/* Set or get by name; set stores without checking the rule (the checks do), but a choice must be
- * one of the names (set_choice) or a whole number (set). */
-int csph_param_set(csph_ctx *ctx, const csph_table *t, void *obj, const char *name, double value);
-int csph_param_set_choice(csph_ctx *ctx, const csph_table *t, void *obj, const char *name, const char *choice);
-int csph_param_get(csph_ctx *ctx, const csph_table *t, const void *obj, const char *name, double *value);
 /* Check the members of obj whose eos_mask has bit eos (eos < 0: every member) against their rules;
  * CSPH_ERR_ARG naming the first that breaks its rule, its row to *row (if row is not NULL). */
 int csph_param_check(csph_ctx *ctx, const csph_table *t, const void *obj, int eos, int *row);

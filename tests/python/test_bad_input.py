@@ -359,10 +359,12 @@ def test_physics_guard_raises_physics_error():
 
 def test_library_argument_and_state_errors():
     ctx = _core.Context()
-    with pytest.raises(ValueError, match="k_h = 10 outside the usable range"):
+    with pytest.raises(ValueError, match=r"k_h = 10 must be in \[0\.8, 3\]"):
         _core.Simulation(ctx, 1, {"k_h": 10.0})
     with pytest.raises(ValueError, match="dimension must be 1, 2 or 3"):
         _core.Simulation(ctx, 0)
+    with pytest.raises(NotImplementedError, match="geometry 4 .axisymmetric r-z. is not implemented yet"):
+        _core.Simulation(ctx, 4)
     core = _core.Simulation(ctx, 1)
     with pytest.raises(cs.StateError, match="no particles"):
         core.init(True)
