@@ -25,9 +25,12 @@ def _table(int table):
 SETTINGS = _table(c.CSPH_PARAMS_CONFIG)
 #: The parameters of csph_material by name; "eos" is the choice of the equation of state.
 MATERIAL_PARAMS = _table(c.CSPH_PARAMS_MATERIAL)
-#: Names of the equations of state and of the boundary kinds, in the order of their values.
+#: Names of the equations of state, boundary kinds, limiters and interface kinds, in the order
+#: of their values.
 EOS_KINDS = MATERIAL_PARAMS["eos"]["choices"]
 BOUNDARIES = SETTINGS["bc_lo"]["choices"]
+LIMITERS = SETTINGS["limiter"]["choices"]
+INTERFACES = SETTINGS["interfaces"]["choices"]
 
 
 cdef int _set(Context ctx, void *obj, bint material, str name, value) except -1:
