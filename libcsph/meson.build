@@ -56,8 +56,12 @@ flux_sources = files('src/flux_1d.c', 'src/flux_2d.c', 'src/flux_3d.c')
 # from the one rule of src/terms.h (csph_terms_compiled) by a program built for the build machine.
 gen_variants = executable('csph_gen_variants', 'src/gen_variants.c', native : true, install : false)
 variants_h = custom_target('csph_variants.h', output : 'csph_variants.h', command : [gen_variants], capture : true)
+# Register allocation by priority colouring: gcc's default (Chow-Briggs) spills more in the
+# larger pair bodies (2-4 % more instructions in the 2D TKC-MUSCL gas and 3D elastic loops, all of it
+# stack moves; benchmarks/callgrind/run.sh, docs/performance.md).
 flux_flags = cc.get_supported_arguments('-O3', '-fno-associative-math',
-  '--param=max-completely-peeled-insns=2000', '--param=max-completely-peel-times=64')
+  '--param=max-completely-peeled-insns=2000', '--param=max-completely-peel-times=64',
+  '-fira-algorithm=priority')
 
 csph_c_args = hot_flags + ['-DCSPH_BUILD_FLAGS="' + ' '.join(hot_flags) + '"']
 if dispatch

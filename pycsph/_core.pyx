@@ -55,6 +55,22 @@ def build_info():
     return (<bytes>c.csph_build_info()).decode()
 
 
+def term_names(int terms):
+    """Space-separated names of the pair-loop terms of a mask ("" for none)."""
+    cdef char buf[256]
+    if c.csph_terms_name(terms, buf, sizeof(buf)) != c.CSPH_OK:
+        raise ValueError(f"term mask {terms} is out of range")
+    return (<bytes>buf).decode()
+
+
+def pair_variants(int geometry):
+    """Number of compiled pair-loop variants of this build for a geometry (1, 2, 3; 0 for one
+    without loops)."""
+    cdef int count = 0
+    c.csph_pair_variants(geometry, &count)
+    return count
+
+
 def status_name(int status):
     """Text of a library status code (``0`` is ``"ok"``)."""
     return (<bytes>c.csph_status_name(status)).decode()
@@ -203,6 +219,14 @@ cdef class Simulation:
         cdef uint64_t gen = 0
         _check(self.context, c.csph_sim_generation(self.ptr, &gen))
         return gen
+
+    def pair_loop(self):
+        """The pair loop this simulation runs: dict with terms (the names of its term mask, e.g.
+        "muscl vanleer tkc") and compiled (False: no compiled variant in this build, the slower
+        generic loop runs). Valid after :meth:`resize`."""
+        cdef int terms = 0, compiled = 0
+        _check(self.context, c.csph_sim_pair_loop(self.ptr, &terms, &compiled))
+        return dict(terms=term_names(terms), compiled=bool(compiled))
 
     cdef int _lookup(self, name) except -1:
         cdef int fid = -1

@@ -199,6 +199,11 @@ cdef extern from "csph.h" nogil:
     int csph_sim_field(csph_sim *sim, int field, void **data, int64_t *stride)
     int csph_sim_generation(const csph_sim *sim, uint64_t *gen)
 
+    # pair loops
+    int csph_sim_pair_loop(const csph_sim *sim, int *terms, int *compiled)
+    int csph_terms_name(int terms, char *buf, size_t len)
+    int csph_pair_variants(int geometry, int *count)
+
     enum csph_init_energy:
         CSPH_INIT_FROM_ENERGY
         CSPH_INIT_FROM_PRESSURE

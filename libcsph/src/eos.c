@@ -101,16 +101,3 @@ CSPH_NOINLINE int csph_eos_store(const csph_material *m, double rho, double e, i
   }
   return isfinite(pi) && isfinite(ci) && isfinite(e);
 }
-
-int64_t csph_eos_update(csph_sim *sim) {
-  const int64_t n = sim->n;
-  const double *rho = CSPH_R(sim, RHO), *e = CSPH_R(sim, E_INT);
-  double *p = CSPH_R(sim, P), *cs = CSPH_R(sim, CS), *cl = CSPH_R(sim, CL), *ct = CSPH_R(sim, CT);
-  const int32_t *mat = CSPH_I32(sim, MAT);
-  const csph_material *mats = sim->mats;
-  int64_t bad = n;
-#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n)) reduction(min : bad)
-  for (int64_t i = 0; i < n; ++i)
-    if (!csph_eos_store(&mats[mat[i]], rho[i], e[i], i, p, cs, cl, ct)) bad = i < bad ? i : bad;
-  return bad < n ? bad : -1;
-}

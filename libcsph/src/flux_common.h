@@ -66,7 +66,7 @@
  * only SoA arrays). Fields a scheme does not use are NULL. */
 typedef struct csph_flux_view {
   int64_t st;
-  const double *x, *v, *m, *rho, *p, *e, *cs, *cl, *ct, *h, *kgc, *gv, *gp, *gS, *S, *Rart;
+  const double *x, *v, *m, *rho, *p, *e, *cs, *cl, *vol, *Z, *Zt, *h, *kgc, *gv, *gp, *gS, *S, *Rart;
   double inv_w_dp;   /* 1 / w(dp/h), dp = h/k_h the particle spacing: scale of the artificial stress's f_ab */
   double conduction; /* alpha_u of the heat conduction term */
   const int64_t *id, *start;

@@ -16,7 +16,9 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
   fv->conduction = sim->cfg.conduction;
   fv->cs = CSPH_R(sim, CS);
   fv->cl = CSPH_R(sim, CL);
-  fv->ct = CSPH_R(sim, CT);
+  fv->vol = CSPH_R(sim, VOL);
+  fv->Z = CSPH_R(sim, Z);
+  fv->Zt = CSPH_R(sim, ZT);
   fv->h = CSPH_R(sim, H);
   fv->kgc = fv->kgc_out = CSPH_R(sim, KGC);
   fv->gv = fv->gv_out = CSPH_R(sim, GRAD_V);

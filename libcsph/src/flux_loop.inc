@@ -42,7 +42,7 @@ typedef struct {
 /* One pair (a, b) in a's frame: the normal n points from a to b. */
 typedef struct {
   double d[D], n[D], q, F, w;   /* d = x_b - x_a, q = r/h_ab, F = F_ab, w = 2 V_b F_ab */
-  double rho_b, Z_b, ua, ub;    /* ua, ub: particle velocities along n */
+  double Z_b, ua, ub;           /* ua, ub: particle velocities along n */
   double uar, ubr, par, pbr;    /* the normal velocities and pressures fed to the solver */
   double half, dva[D], dvb[D], du_a, du_b, dp_a, dp_b; /* MUSCL: 1/2 or 0, increments over d */
   int swap;                     /* b has the lower global id: it is the solver's left side (set
@@ -76,15 +76,16 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(load_particle_, D)(const csph_flu
   A->p = fv->p[a];
   A->e = (T & CSPH_T_CONDUCT) ? fv->e[a] : 0.0;
   A->c = CSPH_CAT(wave_speed_, D)(fv, T)[a];
-  A->Z = A->rho * A->c;
-  A->Zt = (T & CSPH_T_STRENGTH) ? A->rho * fv->ct[a] : 0.0;
+  A->Z = fv->Z[a];
+  A->Zt = (T & CSPH_T_STRENGTH) ? fv->Zt[a] : 0.0;
   A->h = fv->h[a];
   A->id = fv->id[a];
   A->mat = fv->mat[a];
 }
 
 /* Separation, kernel gradient magnitude F_ab = -dW/dr(r_ab, h_ab) with h_ab = (h_a + h_b)/2
- * (METHOD 2.2), the pair weight 2 V_b F_ab (METHOD 3.5) and the normal velocities. */
+ * (METHOD 2.2), the pair weight 2 V_b F_ab (METHOD 3.5) and the normal velocities; V_b and the
+ * impedances are per-particle fields (integrate.c, store_outputs). */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(pair_geometry_, D)(const csph_flux_view *fv, const PART *A, int32_t b,
                                                                 const int T, PAIR *P) {
   const int64_t st = fv->st;
@@ -107,9 +108,8 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(pair_geometry_, D)(const csph_flu
     P->ua += A->v[k] * P->n[k];
     P->ub += fv->v[k * st + b] * P->n[k];
   }
-  P->rho_b = fv->rho[b];
-  P->Z_b = P->rho_b * CSPH_CAT(wave_speed_, D)(fv, T)[b];
-  P->w = 2.0 * fv->m[b] / P->rho_b * P->F;
+  P->Z_b = fv->Z[b];
+  P->w = 2.0 * fv->vol[b] * P->F;
 }
 
 /* The normal velocities and pressures fed to the solver: the particle values or, with MUSCL,
@@ -263,7 +263,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
   const double us = (s ? -1.0 : 1.0) * csph_contact_velocity(ZL, ZR, uL, uR, tRn - tLn, inv_z);
   *tsn = csph_contact_traction(ZL, ZR, tLn, tRn, ZL * ZR * jump, inv_z);
   /* tangential part: shear impedances, or the fluid rule when both sides are fluids */
-  const double Zt_b = P->rho_b * fv->ct[b];
+  const double Zt_b = fv->Zt[b];
   const double ZtL = csph_left(s, A->Zt, Zt_b), ZtR = csph_right(s, A->Zt, Zt_b);
   const int solid = ZtL + ZtR > 0.0;
   const double wL = solid ? ZtL : ZL, wR = solid ? ZtR : ZR, jf = solid ? 1.0 : 0.0;
@@ -341,11 +341,12 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
       }
       for (int k = 0; k < D; ++k) acc_v[k][l] += w * A.inv_rho * Tstar[k]; /* abstract (7) */
       if (T & CSPH_T_CONDUCT)
-        acc_E[l] += csph_conduction_rate(fv->conduction, fv->mat[b] == A.mat ? 1.0 : 0.0, fv->m[b], A.rho, P.rho_b,
+        acc_E[l] += csph_conduction_rate(fv->conduction, fv->mat[b] == A.mat ? 1.0 : 0.0, fv->m[b], A.rho, fv->rho[b],
                                          A.p, fv->p[b], A.e, fv->e[b], P.F);
-      /* signal speed for the time step (METHOD 10.3), only pairs inside the support */
-      const double approach = P.ua - P.ub > 0.0 ? P.ua - P.ub : 0.0;
-      const double vs = P.q < CSPH_KAPPA ? 0.5 * (A.c + cw[b]) + approach : 0.0;
+      /* signal speed for the time step (METHOD 10.3), only pairs inside the support; c_b is loaded
+       * outside the condition (a conditional load would keep the lane loop from vectorising) */
+      const double approach = P.ua - P.ub > 0.0 ? P.ua - P.ub : 0.0, c_b = cw[b];
+      const double vs = P.q < CSPH_KAPPA ? 0.5 * (A.c + c_b) + approach : 0.0;
       vmax[l] = vs > vmax[l] ? vs : vmax[l];
     }
   if (T & CSPH_T_STRENGTH)

@@ -12,7 +12,7 @@
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph_flux_view *fv, const int64_t a,
                                                                     const int T) {
   const int64_t st = fv->st;
-  const double *x = fv->x, *v = fv->v, *m = fv->m, *rho = fv->rho, *p = fv->p, *h = fv->h;
+  const double *x = fv->x, *v = fv->v, *vol = fv->vol, *p = fv->p, *h = fv->h;
   double *kgc = fv->kgc_out, *gv = fv->gv_out, *gp = fv->gp_out, *gS = fv->gS_out;
   const double *S = fv->S;
   const int64_t *start = fv->start;
@@ -45,7 +45,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
       for (int k = 1; k < D; ++k) inv_hd1 *= inv_h;
       const double F = -sigma * inv_hd1 * csph_kernel_dw(wendland, D, q);
       const double inv_r = r2 > 0.0 ? 1.0 / r : 0.0;
-      const double VF = m[b] / rho[b] * F * inv_r; /* V_b F_ab / r_ab: multiplies d = r n */
+      const double VF = vol[b] * F * inv_r; /* V_b F_ab / r_ab: multiplies d = r n */
       count += q < CSPH_KAPPA && b != a;
       if (T & CSPH_T_TKC)
         for (int i = 0; i < D; ++i)

@@ -192,9 +192,10 @@ const char *csph_eos_state_problem(const csph_material *m, int energy_from, doub
  * finite (the floors would hide a NaN). */
 int csph_eos_store(const csph_material *m, double rho, double e, int64_t i, double *p, double *cs, double *cl,
                    double *ct);
-/* The EOS outputs (p, c_s, C^l, C^t) of particles [0, n) from rho and e, at init and resume (every
- * step derives them with the state); returns the first particle where they are not finite, or -1 */
-int64_t csph_eos_update(csph_sim *sim);
+/* The per-particle outputs of the state that the pair loops read, for particles [0, n): the EOS
+ * outputs, the volume m/rho and the impedances (integrate.c); at init and resume (every step derives
+ * them with the state). Returns the first particle where they are not finite, or -1. */
+int64_t csph_state_outputs(csph_sim *sim);
 
 /* ---- the parallel boundary: reductions and the halo (comm.h, comm_serial.c) */
 #include "comm.h"

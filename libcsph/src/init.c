@@ -93,7 +93,7 @@ static int finish_setup(csph_sim *sim, int sort) {
   sim->initialized = 1;
   int rc = sort ? csph_neighbors_build(sim, 1) : csph_neighbors_rebuild_lists(sim);
   if (rc == CSPH_OK) rc = csph_neighbors_check_overlap(sim);
-  if (rc == CSPH_OK && csph_eos_update(sim) >= 0)
+  if (rc == CSPH_OK && csph_state_outputs(sim) >= 0)
     rc = csph_error(sim->ctx, CSPH_ERR_INPUT, "the EOS gives a non-finite pressure or sound speed");
   if (rc != CSPH_OK) sim->initialized = 0;
   return rc;

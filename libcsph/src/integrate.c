@@ -6,10 +6,47 @@
 #include "eos.h"
 #include "impl.h"
 
+/* Where the outputs of a state go (csph_state_outputs, derive_state): the EOS outputs (the shear
+ * wave speed and impedance only with strength), the volume and the impedances. */
+typedef struct {
+  double *p, *cs, *cl, *ct, *vol, *z, *zt;
+} state_outputs;
+
+static state_outputs outputs_of(csph_sim *sim) {
+  state_outputs o = {CSPH_R(sim, P), CSPH_R(sim, CS), CSPH_R(sim, CL), CSPH_R(sim, CT),
+                     CSPH_R(sim, VOL), CSPH_R(sim, Z), CSPH_R(sim, ZT)};
+  return o;
+}
+
+/* Particle i's outputs from its mass, density and internal energy: p, c_s, C^l and C^t (METHOD
+ * 1.6, csph_eos_store), the volume m/rho that weights its pairs (METHOD 3.5) and the impedances
+ * rho C of the contact solver (METHOD 3.3): per particle, so that no pair computes them. Returns
+ * 0 where the EOS outputs are not finite. */
+static inline int store_outputs(const csph_material *mt, const state_outputs *o, int64_t i, double m, double rho,
+                                double e) {
+  const int ok = csph_eos_store(mt, rho, e, i, o->p, o->cs, o->cl, o->ct);
+  o->vol[i] = m / rho;
+  o->z[i] = rho * (o->cl ? o->cl[i] : o->cs[i]);
+  if (o->zt) o->zt[i] = rho * o->ct[i];
+  return ok;
+}
+
+int64_t csph_state_outputs(csph_sim *sim) {
+  const int64_t n = sim->n;
+  const double *m = CSPH_R(sim, M), *rho = CSPH_R(sim, RHO), *e = CSPH_R(sim, E_INT);
+  const int32_t *mat = CSPH_I32(sim, MAT);
+  const state_outputs o = outputs_of(sim);
+  int64_t bad = n;
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n)) reduction(min : bad)
+  for (int64_t i = 0; i < n; ++i)
+    if (!store_outputs(&sim->mats[mat[i]], &o, i, m[i], rho[i], e[i])) bad = i < bad ? i : bad;
+  return bad < n ? bad : -1;
+}
+
 /* The state derived from the evolved one: rho = rho0 exp(-eps) (METHOD 1.1), e = E - v^2/2,
- * h = k_h (m/rho)^(1/d) (METHOD 2.3) and the EOS outputs (METHOD 11), in one pass that also checks
- * them: returns the first particle whose density is not positive and finite or whose EOS outputs
- * are not finite, or n. */
+ * h = k_h (m/rho)^(1/d) (METHOD 2.3) and the outputs of the state (store_outputs), in one pass
+ * that also checks them: returns the first particle whose density is not positive and finite or
+ * whose EOS outputs are not finite, or n. */
 static int64_t derive_state(csph_sim *sim) {
   const int64_t n = sim->n, st = sim->stride;
   const int dim = sim->dim, evolve_h = sim->cfg.h_mode == CSPH_H_EVOLVE;
@@ -17,8 +54,8 @@ static int64_t derive_state(csph_sim *sim) {
   const double *v = CSPH_R(sim, V), *m = CSPH_R(sim, M), *rho0 = CSPH_R(sim, RHO0);
   const double *eps = CSPH_R(sim, EPS), *E = CSPH_R(sim, E_TOT);
   double *rho = CSPH_R(sim, RHO), *e = CSPH_R(sim, E_INT), *h = CSPH_R(sim, H);
-  double *p = CSPH_R(sim, P), *cs = CSPH_R(sim, CS), *cl = CSPH_R(sim, CL), *ct = CSPH_R(sim, CT);
   const int32_t *mat = CSPH_I32(sim, MAT);
+  const state_outputs o = outputs_of(sim);
   int64_t bad = n;
 #pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n)) reduction(min : bad)
   for (int64_t i = 0; i < n; ++i) {
@@ -26,8 +63,8 @@ static int64_t derive_state(csph_sim *sim) {
     double v2 = 0.0;
     for (int k = 0; k < dim; ++k) v2 += v[k * st + i] * v[k * st + i];
     e[i] = E[i] - 0.5 * v2;
-    if (evolve_h) h[i] = csph_smoothing_length(k_h, m[i] / rho[i], dim);
-    int ok = csph_eos_store(&sim->mats[mat[i]], rho[i], e[i], i, p, cs, cl, ct);
+    const int ok = store_outputs(&sim->mats[mat[i]], &o, i, m[i], rho[i], e[i]);
+    if (evolve_h) h[i] = csph_smoothing_length(k_h, o.vol[i], dim);
     if (!ok || !(rho[i] > 0.0) || !isfinite(rho[i])) bad = i < bad ? i : bad;
   }
   return bad;

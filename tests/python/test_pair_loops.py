@@ -1,0 +1,48 @@
+"""Which pair loop a simulation runs is reported: a compiled variant for its term mask, or the
+generic loop (slower) for a mask without one, said in the run log and by `pycsph info`; the
+generic loop runs such a scene correctly (docs/architecture.md, "Compiled variants")."""
+
+import subprocess
+import sys
+
+import numpy as np
+
+import pycsph as cs
+from pycsph import _core
+
+
+def periodic_box(scheme, side=12):
+    scene = cs.Scene(dim=2, scheme=scheme)
+    rng = np.random.default_rng(3)
+    cells = np.stack(np.meshgrid(np.arange(side), np.arange(side), indexing="ij"), axis=-1).reshape(-1, 2)
+    x = (cells + 0.5 + 0.3 * (rng.random(cells.shape) - 0.5)) / side
+    rho = 0.9 + 0.2 * rng.random(len(x))
+    scene.add_particles(cs.IdealGas(), x=x, m=rho / side**2, rho=rho, p=0.5 + rng.random(len(x)),
+                        v=0.3 * (rng.random(x.shape) - 0.5))
+    for axis in range(2):
+        scene.set_boundary(axis, "periodic", "periodic", bounds=(0.0, 1.0))
+    return scene
+
+
+def test_the_default_scheme_runs_a_compiled_variant():
+    sim = cs.Simulation(periodic_box(cs.Scheme()), threads=1, progress=False)
+    assert sim.core.pair_loop() == {"terms": "muscl vanleer tkc", "compiled": True}
+
+
+def test_a_mask_without_a_variant_runs_the_generic_loop_and_the_log_says_so(tmp_path):
+    scheme = cs.Scheme(kernel="wendland", conduction=0.5)
+    sim = cs.Simulation(periodic_box(scheme), threads=1, progress=False, log=tmp_path / "run.log")
+    assert sim.core.pair_loop() == {"terms": "muscl vanleer tkc wendland conduct", "compiled": False}
+    end = sim.run(1e30, max_steps=20)
+    assert end["step"] == 20
+    drift = sim.drift(end)
+    assert abs(drift["energy"]) < 1e-12 and abs(drift["momentum"]) < 1e-12  # as every variant (test_conservation)
+    log = (tmp_path / "run.log").read_text()
+    assert "pair loop: GENERIC (no compiled variant: slower) for terms [muscl vanleer tkc wendland conduct]" in log
+
+
+def test_info_lists_the_compiled_variants():
+    done = subprocess.run([sys.executable, "-m", "pycsph.cli", "info"], capture_output=True, text=True, check=True)
+    counts = {g: _core.pair_variants(g) for g in (1, 2, 3)}
+    assert all(n > 0 for n in counts.values()) and _core.pair_variants(4) == 0  # r-z: reserved, no loops yet
+    assert (f"compiled pair-loop variants: 1D {counts[1]}, 2D {counts[2]}, 3D {counts[3]}") in done.stdout
