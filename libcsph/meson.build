@@ -56,12 +56,13 @@ flux_sources = files('src/flux_1d.c', 'src/flux_2d.c', 'src/flux_3d.c')
 # from the one rule of src/terms.h (csph_terms_compiled) by a program built for the build machine.
 gen_variants = executable('csph_gen_variants', 'src/gen_variants.c', native : true, install : false)
 variants_h = custom_target('csph_variants.h', output : 'csph_variants.h', command : [gen_variants], capture : true)
-# Register allocation by priority colouring: gcc's default (Chow-Briggs) spills more in the
-# larger pair bodies (2-4 % more instructions in the 2D TKC-MUSCL gas and 3D elastic loops, all of it
-# stack moves; benchmarks/callgrind/run.sh, docs/performance.md).
 flux_flags = cc.get_supported_arguments('-O3', '-fno-associative-math',
-  '--param=max-completely-peeled-insns=2000', '--param=max-completely-peel-times=64',
-  '-fira-algorithm=priority')
+  '--param=max-completely-peeled-insns=2000', '--param=max-completely-peel-times=64')
+# In 2D and 3D, register allocation by priority colouring: gcc's default (Chow-Briggs) spills more
+# in the larger pair bodies there (2-4 % more instructions in the 2D TKC-MUSCL gas and 3D elastic
+# loops, all of it stack moves), and less in the small 1D ones (benchmarks/callgrind/run.sh,
+# docs/performance.md).
+flux_multi_d_flags = cc.get_supported_arguments('-fira-algorithm=priority')
 
 csph_c_args = hot_flags + ['-DCSPH_BUILD_FLAGS="' + ' '.join(hot_flags) + '"']
 if dispatch
@@ -70,8 +71,12 @@ if dispatch
 endif
 csph_deps = [m_dep, omp_dep]
 
-flux_lib = static_library('csph_flux', flux_sources, config_h, variants_h,
+flux_lib_1d = static_library('csph_flux_1d', flux_sources[0], config_h, variants_h,
   include_directories : csph_inc, c_args : csph_c_args + flux_flags, dependencies : csph_deps,
+  gnu_symbol_visibility : 'hidden', pic : true, install : false)
+flux_lib = static_library('csph_flux', flux_sources[1], flux_sources[2], config_h, variants_h,
+  link_whole : flux_lib_1d,
+  include_directories : csph_inc, c_args : csph_c_args + flux_flags + flux_multi_d_flags, dependencies : csph_deps,
   gnu_symbol_visibility : 'hidden', pic : true, install : false)
 
 # Static library: linked into the Python extension and the C tests.

@@ -68,7 +68,7 @@ typedef struct csph_flux_view {
   int64_t st;
   const double *x, *v, *m, *rho, *p, *e, *cs, *cl, *vol, *Z, *Zt, *h, *kgc, *gv, *gp, *gS, *S, *Rart;
   double inv_w_dp;   /* 1 / w(dp/h), dp = h/k_h the particle spacing: scale of the artificial stress's f_ab */
-  double conduction; /* alpha_u of the heat conduction term */
+  const csph_config *cfg; /* the settings: the coefficients of the optional terms */
   const int64_t *id, *start;
   const int32_t *mat, *list;
   double *deps, *dv, *dE, *vsig, *vgrad, *kgc_out, *gv_out, *gp_out, *gS_out;

@@ -13,7 +13,7 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
   fv->rho = CSPH_R(sim, RHO);
   fv->p = CSPH_R(sim, P);
   fv->e = CSPH_R(sim, E_INT);
-  fv->conduction = sim->cfg.conduction;
+  fv->cfg = &sim->cfg;
   fv->cs = CSPH_R(sim, CS);
   fv->cl = CSPH_R(sim, CL);
   fv->vol = CSPH_R(sim, VOL);
@@ -95,7 +95,7 @@ int csph_terms_name(int terms, char *buf, size_t len) {
   if (!buf || len == 0 || terms < 0 || terms > CSPH_T_ALL) return CSPH_ERR_ARG;
   buf[0] = '\0';
   size_t used = 0;
-#define CSPH_TERM(name, bit, requires, excludes, label)                               \
+#define CSPH_TERM(name, bit, requires, excludes, on, label)                               \
   if (terms & CSPH_T_##name) {                                                       \
     const char *word = #name;                                                        \
     const size_t need = strlen(word) + (used ? 1 : 0);                               \

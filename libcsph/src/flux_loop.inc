@@ -341,7 +341,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
       }
       for (int k = 0; k < D; ++k) acc_v[k][l] += w * A.inv_rho * Tstar[k]; /* abstract (7) */
       if (T & CSPH_T_CONDUCT)
-        acc_E[l] += csph_conduction_rate(fv->conduction, fv->mat[b] == A.mat ? 1.0 : 0.0, fv->m[b], A.rho, fv->rho[b],
+        acc_E[l] += csph_conduction_rate(fv->cfg->conduction, fv->mat[b] == A.mat ? 1.0 : 0.0, fv->m[b], A.rho, fv->rho[b],
                                          A.p, fv->p[b], A.e, fv->e[b], P.F);
       /* signal speed for the time step (METHOD 10.3), only pairs inside the support; c_b is loaded
        * outside the condition (a conditional load would keep the lane loop from vectorising) */

@@ -5,12 +5,12 @@
 #define CSPH_TERMS_H
 
 enum { /* masks */
-#define CSPH_TERM(name, bit, requires, excludes, label) CSPH_T_##name = 1 << (bit),
+#define CSPH_TERM(name, bit, requires, excludes, on, label) CSPH_T_##name = 1 << (bit),
 #include "terms.def"
 #undef CSPH_TERM
 };
 enum { /* the number of terms (their bits are 0 .. count - 1) and the mask of them all */
-#define CSPH_TERM(name, bit, requires, excludes, label) +1
+#define CSPH_TERM(name, bit, requires, excludes, on, label) +1
   CSPH_TERM_COUNT = 0
 #include "terms.def"
 #undef CSPH_TERM
@@ -19,21 +19,21 @@ enum { /* the number of terms (their bits are 0 .. count - 1) and the mask of th
 
 /* What one term bit requires and excludes, and its label ("" for another value). */
 static inline int csph_term_requires(int bit) {
-#define CSPH_TERM(name, b, requires, excludes, label) \
+#define CSPH_TERM(name, b, requires, excludes, on, label) \
   if (bit == CSPH_T_##name) return requires;
 #include "terms.def"
 #undef CSPH_TERM
   return 0;
 }
 static inline int csph_term_excludes(int bit) {
-#define CSPH_TERM(name, b, requires, excludes, label) \
+#define CSPH_TERM(name, b, requires, excludes, on, label) \
   if (bit == CSPH_T_##name) return excludes;
 #include "terms.def"
 #undef CSPH_TERM
   return 0;
 }
 static inline const char *csph_term_label(int bit) {
-#define CSPH_TERM(name, b, requires, excludes, label) \
+#define CSPH_TERM(name, b, requires, excludes, on, label) \
   if (bit == CSPH_T_##name) return label;
 #include "terms.def"
 #undef CSPH_TERM
