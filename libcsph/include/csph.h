@@ -71,33 +71,72 @@ enum csph_hmode { CSPH_H_EVOLVE = 0, CSPH_H_CONSTANT = 1 };
  * is tensile exchanges nothing, as across a free surface (docs/theory/contact.md). */
 enum csph_interfaces { CSPH_INTERFACE_BONDED = 0, CSPH_INTERFACE_OPEN = 1 };
 
-/** Scheme and scene settings. Initialise with csph_config_default, then change fields. */
+/*
+ * The scheme and scene settings, one row a member of csph_config in the struct's order:
+ *   CHOICE(member, ncomp, default, eos, doc, names of the values 0, 1, ... in order)
+ *   REAL(member, ncomp, lo, hi, flags, default, eos, doc)
+ * ncomp 3: one value per axis; default CSPH_ALL(v) or CSPH_BY_DIM(1D, 2D, 3D); flags
+ * CSPH_PARAM_LO_OPEN and _HI_OPEN (that end is outside the range) and _AUTO (0 is accepted: the
+ * library derives the value, the doc says how); eos is for material tables (0 here). The struct
+ * below, csph_config_default, the checks and the access by name (csph_config_set,
+ * csph_param_describe) all come from this table: a new setting is a new row (docs/architecture.md).
+ */
+#define CSPH_CONFIG_SETTINGS(CHOICE, REAL) \
+  CHOICE(kernel, 1, CSPH_ALL(CSPH_KERNEL_CUBIC), 0, "smoothing kernel, support 2h (METHOD 2.1)", "cubic", "wendland") \
+  CHOICE(integrator, 1, CSPH_ALL(CSPH_INT_RK2), 0, "time integrator: symplectic Euler or SSP-RK2 (METHOD 10.2)", \
+              "euler", "rk2") \
+  CHOICE(reconstruction, 1, CSPH_ALL(CSPH_RECON_NONE), 0, \
+              "states at the contact point: first-order CSPH or limited linear reconstruction (METHOD 4)", "none", \
+              "muscl") \
+  CHOICE(limiter, 1, CSPH_ALL(CSPH_LIM_VANLEER), 0, \
+              "slope limiter of MUSCL; vanleer-shock: minmod for the normal velocity of approaching pairs, fluid " \
+              "scenes only (docs/theory/sod-oscillation.md)", \
+              "minmod", "vanleer", "vanleer-shock") \
+  CHOICE(correction, 1, CSPH_ALL(CSPH_CORR_NONE), 0, "total kernel-gradient correction (METHOD 5)", "none", "tkc") \
+  CHOICE(h_mode, 1, CSPH_ALL(CSPH_H_EVOLVE), 0, \
+              "smoothing length: h = k_h (m/rho)^(1/d) each step, or fixed at its initial value", "evolve", "constant") \
+  CHOICE(interfaces, 1, CSPH_ALL(CSPH_INTERFACE_OPEN), 0, \
+              "pairs of two materials in a scene with strength: bonded carries tension, open lets the interface " \
+              "open (docs/theory/contact.md)", \
+              "bonded", "open") \
+  REAL(k_h, 1, 0.8, 3.0, CSPH_PARAM_AUTO, CSPH_ALL(0.0), 0, \
+            "smoothing length factor, h = k_h (m/rho)^(1/d) (METHOD 2.3); 0: 1.45 (1D), 1.55 (2D), 1.3 (3D), where the " \
+            "lattice first-moment sum is closest to 1 (docs/theory/smoothing-length.md)") \
+  REAL(cfl, 1, 0.0, 1.0, CSPH_PARAM_LO_OPEN | CSPH_PARAM_AUTO, CSPH_ALL(0.0), 0, \
+            "Courant number (METHOD 10.3); 0: the integrator's, 0.3 (Euler) or 0.5 (RK2)") \
+  REAL(dt_growth, 1, 1.0, INFINITY, CSPH_PARAM_HI_OPEN, CSPH_ALL(1.1), 0, \
+            "largest ratio dt^{n+1} / dt^n of consecutive time steps") \
+  REAL(dt_min, 1, 0.0, INFINITY, CSPH_PARAM_HI_OPEN, CSPH_ALL(0.0), 0, \
+            "run-time guard (s): the run stops with CSPH_ERR_PHYSICS when dt falls below it; 0: off") \
+  /* 1D lists are short (about 6 entries at k_h 1.45, one block of CSPH_LANES): a wide skin adds no work \
+   * to the pair loops there and saves rebuilds (docs/performance.md) */ \
+  REAL(skin, 1, 0.0, 2.0, CSPH_PARAM_LO_OPEN, CSPH_BY_DIM(1.0, 0.25, 0.25), 0, \
+            "neighbour-list skin in units of the pair's h_ab: lists hold the pairs closer than (2 + skin) h_ab") \
+  REAL(artificial_stress, 1, 0.0, 5.0, 0, CSPH_ALL(0.0), 0, \
+            "Monaghan's artificial stress factor eps in scenes with strength (docs/theory/artificial-stress.md); 0: off") \
+  REAL(conduction, 1, 0.0, 2.0, 0, CSPH_ALL(0.0), 0, \
+            "artificial heat conduction alpha_u between particles of one material (Price 2008), fluid scenes only; " \
+            "0: off") \
+  CHOICE(bc_lo, 3, CSPH_ALL(CSPH_BC_FREE), 0, "boundary at the lower end of each axis", "free", "wall", \
+              "periodic") \
+  CHOICE(bc_hi, 3, CSPH_ALL(CSPH_BC_FREE), 0, "boundary at the upper end of each axis", "free", "wall", \
+              "periodic") \
+  REAL(box_lo, 3, -INFINITY, INFINITY, 0, CSPH_ALL(0.0), 0, \
+            "lower bound of the domain on each axis (m), used by walls and periodic axes") \
+  REAL(box_hi, 3, -INFINITY, INFINITY, 0, CSPH_ALL(0.0), 0, \
+            "upper bound of the domain on each axis (m), used by walls and periodic axes") \
+  REAL(gravity, 3, -INFINITY, INFINITY, CSPH_PARAM_LO_OPEN | CSPH_PARAM_HI_OPEN, CSPH_ALL(0.0), 0, \
+            "body acceleration g (m/s^2, METHOD 1.1)")
+
+#define CSPH_CONFIG_MEMBER_CHOICE(member, ncomp, ...) int member CSPH_CONFIG_AXES_##ncomp;
+#define CSPH_CONFIG_MEMBER_REAL(member, ncomp, ...) double member CSPH_CONFIG_AXES_##ncomp;
+#define CSPH_CONFIG_AXES_1
+#define CSPH_CONFIG_AXES_3 [3]
+/** Scheme and scene settings (the rows of CSPH_CONFIG_SETTINGS). Initialise with
+ * csph_config_default, then change fields. */
 typedef struct csph_config {
-  int geometry;        /* csph_geometry (dimension 1, 2, 3) */
-  int kernel;          /* csph_kernel, default cubic B-spline (METHOD 2.1) */
-  int integrator;      /* csph_integrator, default SSP-RK2 (METHOD 10.2) */
-  int reconstruction;  /* csph_reconstruction, default none (first-order CSPH) */
-  int limiter;         /* csph_limiter for MUSCL, default van Leer */
-  int correction;      /* csph_correction, default none */
-  int h_mode;          /* csph_hmode: h = k_h (m/rho)^(1/d) each step, or fixed */
-  int interfaces;      /* csph_interfaces between materials with strength, default open */
-  double k_h;          /* smoothing length factor h = k_h (m/rho)^(1/d) (METHOD 2.3); 0 = per-dimension
-                          default 1.45 (1D), 1.55 (2D), 1.3 (3D): where the lattice first-moment sum
-                          is closest to 1 (docs/theory/smoothing-length.md) */
-  double cfl;          /* Courant number C_CFL (METHOD 10.3); 0 = integrator default (0.3 Euler, 0.5 RK2) */
-  double dt_growth;    /* max ratio dt^{n+1}/dt^n, default 1.1 */
-  double dt_min;       /* run-time guard: the run stops with CSPH_ERR_PHYSICS if dt < dt_min (default 0 = off) */
-  double skin;         /* neighbour-list skin in units of the pair's h_ab, in (0, 2]; default 1.0 in 1D,
-                          0.25 in 2D and 3D */
-  double artificial_stress; /* Monaghan's artificial stress factor eps in [0, 5] for scenes with strength
-                               (Gray, Monaghan & Swift 2001; docs/theory/artificial-stress.md); 0 = off (default) */
-  double conduction;   /* artificial heat conduction coefficient alpha_u in [0, 2] between particles of one
-                          material (Price 2008), fluid scenes only; 0 = off (default) */
-  int bc_lo[3];        /* csph_boundary at the lower end of each axis, default free */
-  int bc_hi[3];        /* csph_boundary at the upper end of each axis, default free */
-  double box_lo[3];    /* domain bounds, used by walls and periodic axes */
-  double box_hi[3];
-  double gravity[3];   /* body acceleration g (METHOD 1.1) */
+  int geometry; /* csph_geometry: 1, 2 or 3 (dimension), CSPH_GEOM_RZ (reserved) */
+  CSPH_CONFIG_SETTINGS(CSPH_CONFIG_MEMBER_CHOICE, CSPH_CONFIG_MEMBER_REAL)
 } csph_config;
 
 /** Fill *cfg with the documented defaults of a geometry (1, 2, 3, or CSPH_GEOM_RZ with those of 2). */
@@ -170,7 +209,7 @@ CSPH_API int csph_material_sound_speed(const csph_material *mat, double rho, dou
 /* ---------------------------------------------------------------- settings and parameters by name */
 /*
  * The members of csph_config (but geometry) and of csph_material are rows of two tables in the
- * library (libcsph/src/options.def, materials.def): name, kind, rule, default and a one-line doc.
+ * library (CSPH_CONFIG_SETTINGS above, libcsph/src/materials.def): name, kind, rule, default and a one-line doc.
  * The tables make the defaults and the checks above, and let a binding set, get and list the
  * members by name without a copy of them. A per-axis setting is named per component, "gravity[1]".
  * Setting stores without checking the rule (csph_config_check and csph_material_check do), but a

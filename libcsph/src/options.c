@@ -1,5 +1,5 @@
 /* options.c - the scheme and scene settings (csph_config): defaults, access by name and the check,
- * all driven by the table of options.def except the geometry and the relations between axes. */
+ * all driven by the table CSPH_CONFIG_SETTINGS (csph.h) except the geometry and the relations between axes. */
 #include <math.h>
 #include <string.h>
 

@@ -1,4 +1,4 @@
-/* params.c - the tables of settings (options.def) and material parameters (materials.def), and
+/* params.c - the tables of settings (CSPH_CONFIG_SETTINGS, csph.h) and material parameters (materials.def), and
  * setting, getting, checking and describing their members by name. */
 #include <math.h>
 #include <stdio.h>
@@ -8,7 +8,7 @@
 #include "params.h"
 
 /* ---------------------------------------------------------------- the tables */
-#define CSPH_ALL(v) {v, v, v}
+#define CSPH_ALL(v) {v, v, v} /* the defaults of the rows (csph.h, materials.def) */
 #define CSPH_BY_DIM(d1, d2, d3) {d1, d2, d3}
 #define CSPH_EOS_BIT(e) (1u << (e))
 #define CSPH_EOS_ANY (~0u)
@@ -19,7 +19,7 @@
 #define CSPH_CHOICE(member, ncomp, dflt, eos, doc, ...) \
   static const char *const choices_##member[] = {__VA_ARGS__, NULL};
 #define CSPH_REAL(member, ncomp, lo, hi, flags, dflt, eos, doc)
-#include "options.def"
+CSPH_CONFIG_SETTINGS(CSPH_CHOICE, CSPH_REAL)
 #include "materials.def"
 #undef CSPH_CHOICE
 #undef CSPH_REAL
@@ -31,9 +31,7 @@
 #define CSPH_REAL(member, ncomp, lo, hi, flags, dflt, eos, doc) \
   {#member, doc, CSPH_PARAM_REAL, ncomp, offsetof(CSPH_PARAM_STRUCT, member), NULL, 0, lo, hi, flags, dflt, eos},
 #define CSPH_PARAM_STRUCT csph_config
-static const csph_param config_rows[] = {
-#include "options.def"
-};
+static const csph_param config_rows[] = {CSPH_CONFIG_SETTINGS(CSPH_CHOICE, CSPH_REAL)};
 #undef CSPH_PARAM_STRUCT
 #define CSPH_PARAM_STRUCT csph_material
 static const csph_param material_rows[] = {

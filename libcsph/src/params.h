@@ -8,7 +8,7 @@
 
 #include "impl.h"
 
-/* flags of a real member's rule */
+/* flags of a real member's rule (the flags column of CSPH_CONFIG_SETTINGS and materials.def) */
 enum {
   CSPH_PARAM_LO_OPEN = 1, /* lo itself is outside the range */
   CSPH_PARAM_HI_OPEN = 2, /* hi itself is outside the range */
@@ -36,7 +36,7 @@ typedef struct csph_table {
   int n;
 } csph_table;
 
-extern const csph_table csph_config_params;   /* from options.def */
+extern const csph_table csph_config_params;   /* from CSPH_CONFIG_SETTINGS (csph.h) */
 extern const csph_table csph_material_params; /* from materials.def */
 
 /* Every member of obj at its default for geometry dim. */

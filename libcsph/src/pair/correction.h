@@ -12,7 +12,7 @@ static inline void csph_correction_blend(int d, const double *L, long long count
   double beta = (csph_sym_eigmin(d, L) - 0.1) / 0.15;
   beta = beta < 0.0 ? 0.0 : (beta > 1.0 ? 1.0 : beta);
   if (count < d + 1) beta = 0.0;
-  double inv[9];
+  double inv[9] = {0};
   if (beta > 0.0) csph_sym_inverse(d, L, inv);
   for (int i = 0; i < d; ++i)
     for (int k = 0; k < d; ++k) C[i * d + k] = (i == k ? 1.0 - beta : 0.0) + (beta > 0.0 ? beta * inv[i * d + k] : 0.0);
