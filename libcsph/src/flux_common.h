@@ -62,16 +62,29 @@
 #define CSPH_ALWAYS_INLINE
 #endif
 
+/* The fields the pair loops read and those they write: (member of the flux view, field id of
+ * fields.def), in the order of the struct. */
+#define CSPH_FLUX_INPUTS(F)                                                                        \
+  F(x, X) F(v, V) F(m, M) F(rho, RHO) F(p, P) F(e, E_INT) F(cs, CS) F(cl, CL) F(vol, VOL) F(Z, Z) \
+  F(Zt, ZT) F(h, H) F(kgc, KGC) F(gv, GRAD_V) F(gp, GRAD_P) F(gS, GRAD_S) F(S, S) F(Rart, R_ART)
+#define CSPH_FLUX_OUTPUTS(F)                                                                          \
+  F(deps, DEPS) F(dv, DV) F(dE, DE) F(vsig, VSIG) F(vgrad, VGRAD) F(kgc_out, KGC) F(gv_out, GRAD_V) \
+  F(gp_out, GRAD_P) F(gS_out, GRAD_S)
+
 /* Raw pointers of everything the pair loops read and write (DESIGN section 4: kernels see
  * only SoA arrays). Fields a scheme does not use are NULL. */
 typedef struct csph_flux_view {
   int64_t st;
-  const double *x, *v, *m, *rho, *p, *e, *cs, *cl, *vol, *Z, *Zt, *h, *kgc, *gv, *gp, *gS, *S, *Rart;
+#define CSPH_VIEW_INPUT(member, id) const double *member;
+  CSPH_FLUX_INPUTS(CSPH_VIEW_INPUT)
+#undef CSPH_VIEW_INPUT
   double inv_w_dp;   /* 1 / w(dp/h), dp = h/k_h the particle spacing: scale of the artificial stress's f_ab */
   const csph_config *cfg; /* the settings: the coefficients of the optional terms */
   const int64_t *id, *start;
   const int32_t *mat, *list;
-  double *deps, *dv, *dE, *vsig, *vgrad, *kgc_out, *gv_out, *gp_out, *gS_out;
+#define CSPH_VIEW_OUTPUT(member, id) double *member;
+  CSPH_FLUX_OUTPUTS(CSPH_VIEW_OUTPUT)
+#undef CSPH_VIEW_OUTPUT
 } csph_flux_view;
 void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv);
 

@@ -7,35 +7,16 @@
 
 void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
   fv->st = sim->stride;
-  fv->x = CSPH_R(sim, X);
-  fv->v = CSPH_R(sim, V);
-  fv->m = CSPH_R(sim, M);
-  fv->rho = CSPH_R(sim, RHO);
-  fv->p = CSPH_R(sim, P);
-  fv->e = CSPH_R(sim, E_INT);
+#define CSPH_VIEW_FIELD(member, id) fv->member = CSPH_R(sim, id);
+  CSPH_FLUX_INPUTS(CSPH_VIEW_FIELD)
+  CSPH_FLUX_OUTPUTS(CSPH_VIEW_FIELD)
+#undef CSPH_VIEW_FIELD
   fv->cfg = &sim->cfg;
-  fv->cs = CSPH_R(sim, CS);
-  fv->cl = CSPH_R(sim, CL);
-  fv->vol = CSPH_R(sim, VOL);
-  fv->Z = CSPH_R(sim, Z);
-  fv->Zt = CSPH_R(sim, ZT);
-  fv->h = CSPH_R(sim, H);
-  fv->kgc = fv->kgc_out = CSPH_R(sim, KGC);
-  fv->gv = fv->gv_out = CSPH_R(sim, GRAD_V);
-  fv->gp = fv->gp_out = CSPH_R(sim, GRAD_P);
-  fv->gS = fv->gS_out = CSPH_R(sim, GRAD_S);
-  fv->S = CSPH_R(sim, S);
-  fv->Rart = CSPH_R(sim, R_ART);
   fv->inv_w_dp = 1.0 / csph_kernel_w(sim->cfg.kernel == CSPH_KERNEL_WENDLAND_C2, sim->dim, 1.0 / sim->cfg.k_h);
   fv->id = CSPH_I64(sim, ID);
   fv->mat = CSPH_I32(sim, MAT);
   fv->start = sim->nb_start;
   fv->list = sim->nb_list;
-  fv->deps = CSPH_R(sim, DEPS);
-  fv->dv = CSPH_R(sim, DV);
-  fv->dE = CSPH_R(sim, DE);
-  fv->vsig = CSPH_R(sim, VSIG);
-  fv->vgrad = CSPH_R(sim, VGRAD);
 }
 
 /* The loops of each geometry, by its csph_geometry value; slot 4 is reserved for the

@@ -97,13 +97,9 @@ struct csph_sim {
   int64_t scratch_cap;
 
   /* clock */
-  double t;
-  int64_t step;
-  double dt_prev; /* last step before shortening to an end time (growth limit reference) */
-  double dt_last; /* last step actually taken */
-  int64_t rebuilds;
-  int dt_limit;
-  int64_t dt_pid;
+  /* t, step, dt_prev (the last step before shortening to an end time: the growth limit's
+   * reference), rebuilds, and the last step actually taken: dt_last, what limited it, the particle */
+  csph_clock clock;
 };
 
 /* ---- errors (ctx.c) */

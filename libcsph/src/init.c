@@ -131,10 +131,8 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
   }
   CSPH_CALL(resolve_sound_floors(sim));
   CSPH_CALL(finish_setup(sim, 1));
-  sim->t = 0.0;
-  sim->step = 0;
-  sim->dt_prev = 0.0;
-  sim->rebuilds = 1;
+  const csph_clock start = {0.0, 0, 0.0, 1, 0.0, CSPH_DT_CFL, -1}; /* t, step, dt_prev, rebuilds (the first build), no step yet */
+  sim->clock = start;
   return CSPH_OK;
 }
 
@@ -163,12 +161,6 @@ int csph_sim_resume(csph_sim *sim, const csph_clock *clock) {
     if (!(hr[i] > 0.0) || !isfinite(hr[i])) return bad_real(sim, i, "h_ref", -1, hr[i], "must be positive and finite");
   }
   CSPH_CALL(finish_setup(sim, 0));
-  sim->t = clock->t;
-  sim->step = clock->step;
-  sim->dt_prev = clock->dt_prev;
-  sim->rebuilds = clock->rebuilds;
-  sim->dt_last = clock->dt_last;
-  sim->dt_limit = clock->dt_limit;
-  sim->dt_pid = clock->dt_particle;
+  sim->clock = *clock;
   return CSPH_OK;
 }

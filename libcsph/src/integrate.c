@@ -186,48 +186,48 @@ static double choose_dt(csph_sim *sim, double t_end, double dt_max) {
   const double cfl_min = lim[0].value, acc_min = lim[1].value;
   const int64_t cfl_i = lim[0].where, acc_i = lim[1].where;
   double dt = sim->cfg.cfl * cfl_min;
-  sim->dt_limit = CSPH_DT_CFL;
-  sim->dt_pid = cfl_i;
+  sim->clock.dt_limit = CSPH_DT_CFL;
+  sim->clock.dt_particle = cfl_i;
   double dta = 0.25 * sqrt(acc_min);
   if (dta < dt) {
     dt = dta;
-    sim->dt_limit = CSPH_DT_ACCEL;
-    sim->dt_pid = acc_i;
+    sim->clock.dt_limit = CSPH_DT_ACCEL;
+    sim->clock.dt_particle = acc_i;
   }
-  if (sim->dt_prev > 0.0 && sim->cfg.dt_growth * sim->dt_prev < dt) {
-    dt = sim->cfg.dt_growth * sim->dt_prev;
-    sim->dt_limit = CSPH_DT_GROWTH;
-    sim->dt_pid = -1;
+  if (sim->clock.dt_prev > 0.0 && sim->cfg.dt_growth * sim->clock.dt_prev < dt) {
+    dt = sim->cfg.dt_growth * sim->clock.dt_prev;
+    sim->clock.dt_limit = CSPH_DT_GROWTH;
+    sim->clock.dt_particle = -1;
   }
   if (dt_max > 0.0 && dt_max < dt) {
     dt = dt_max;
-    sim->dt_limit = CSPH_DT_USER;
-    sim->dt_pid = -1;
+    sim->clock.dt_limit = CSPH_DT_USER;
+    sim->clock.dt_particle = -1;
   }
-  sim->dt_prev = dt; /* growth refers to the unshortened step: output times do not slow the run */
-  double rem = t_end - sim->t;
+  sim->clock.dt_prev = dt; /* growth refers to the unshortened step: output times do not slow the run */
+  double rem = t_end - sim->clock.t;
   if (rem <= dt) {
     dt = rem;
-    sim->dt_limit = CSPH_DT_END;
+    sim->clock.dt_limit = CSPH_DT_END;
   } else if (rem < 2.0 * dt) {
     dt = 0.5 * rem; /* two equal steps instead of one full and one sliver */
-    sim->dt_limit = CSPH_DT_END;
+    sim->clock.dt_limit = CSPH_DT_END;
   }
   return dt;
 }
 
 static int one_step(csph_sim *sim, double t_end, double dt_max) {
-  CSPH_CALL(csph_neighbors_refresh(sim, 1, sim->dt_prev * sim->cfg.dt_growth));
+  CSPH_CALL(csph_neighbors_refresh(sim, 1, sim->clock.dt_prev * sim->cfg.dt_growth));
   CSPH_CALL(csph_rhs(sim));
-  double saved_dt_prev = sim->dt_prev;
+  double saved_dt_prev = sim->clock.dt_prev;
   double dt = choose_dt(sim, t_end, dt_max);
   if (!(dt > 0.0) || dt < sim->cfg.dt_min) {
-    sim->dt_prev = saved_dt_prev;
-    int64_t i = sim->dt_pid;
+    sim->clock.dt_prev = saved_dt_prev;
+    int64_t i = sim->clock.dt_particle;
     return csph_error(sim->ctx, CSPH_ERR_PHYSICS,
                       "step %lld, t = %.9g: time step %.3g is below the floor dt_min = %.3g (limited by %s, particle %lld)",
-                      (long long)sim->step, sim->t, dt, sim->cfg.dt_min,
-                      sim->dt_limit == CSPH_DT_CFL ? "the CFL condition" : "the acceleration condition", (long long)i);
+                      (long long)sim->clock.step, sim->clock.t, dt, sim->cfg.dt_min,
+                      sim->clock.dt_limit == CSPH_DT_CFL ? "the CFL condition" : "the acceleration condition", (long long)i);
   }
   const int strength = (sim->terms & CSPH_T_STRENGTH) != 0;
   if (sim->cfg.integrator == CSPH_INT_RK2) {
@@ -241,7 +241,7 @@ static int one_step(csph_sim *sim, double t_end, double dt_max) {
     if (rc != CSPH_OK) {
       copy_state(sim, 0); /* back to the last good step */
       derive_state(sim);
-      sim->dt_prev = saved_dt_prev;
+      sim->clock.dt_prev = saved_dt_prev;
       return rc;
     }
     rk2_average(sim, dt);
@@ -251,9 +251,9 @@ static int one_step(csph_sim *sim, double t_end, double dt_max) {
   if (strength) csph_strength_return(sim, 1);
   csph_boundary_reflect(sim);
   CSPH_CALL(update_state(sim, "state update"));
-  sim->t = sim->dt_limit == CSPH_DT_END && dt == t_end - sim->t ? t_end : sim->t + dt;
-  sim->dt_last = dt;
-  sim->step++;
+  sim->clock.t = sim->clock.dt_limit == CSPH_DT_END && dt == t_end - sim->clock.t ? t_end : sim->clock.t + dt;
+  sim->clock.dt_last = dt;
+  sim->clock.step++;
   return CSPH_OK;
 }
 
@@ -263,7 +263,7 @@ int csph_sim_advance(csph_sim *sim, double t_end, int64_t max_steps, double dt_m
   if (!sim->initialized) return csph_error(sim->ctx, CSPH_ERR_STATE, "call csph_sim_init (or resume) before advancing");
   if (!isfinite(t_end)) return csph_error(sim->ctx, CSPH_ERR_ARG, "t_end = %g is not finite", t_end);
   if (!(dt_max >= 0.0)) return csph_error(sim->ctx, CSPH_ERR_ARG, "dt_max = %g must be >= 0", dt_max);
-  for (int64_t taken = 0; sim->t < t_end && (max_steps <= 0 || taken < max_steps); ++taken)
+  for (int64_t taken = 0; sim->clock.t < t_end && (max_steps <= 0 || taken < max_steps); ++taken)
     CSPH_CALL(one_step(sim, t_end, dt_max));
   return CSPH_OK;
 }
@@ -276,12 +276,12 @@ int csph_sim_stats(csph_sim *sim, csph_stats *s) {
   CSPH_CHECK_HANDLE(sim);
   if (!s) return csph_error(sim->ctx, CSPH_ERR_ARG, "csph_sim_stats: NULL stats");
   memset(s, 0, sizeof(*s));
-  s->t = sim->t;
-  s->step = sim->step;
-  s->dt = sim->dt_last;
-  s->dt_limit = sim->dt_limit;
-  s->dt_particle = sim->dt_pid;
-  s->rebuilds = sim->rebuilds;
+  s->t = sim->clock.t;
+  s->step = sim->clock.step;
+  s->dt = sim->clock.dt_last;
+  s->dt_limit = sim->clock.dt_limit;
+  s->dt_particle = sim->clock.dt_particle;
+  s->rebuilds = sim->clock.rebuilds;
   s->ghosts = sim->ng;
   if (!sim->initialized) return CSPH_OK;
   int64_t counts[2] = {sim->lists_stale ? 0 : sim->nb_start[sim->n], sim->ng}; /* no lists since an add or remove */

@@ -205,7 +205,7 @@ int csph_neighbors_rebuild_lists(csph_sim *sim) {
                       "neighbour lists"));
   memset(sim->nb_list + sim->nb_start[n], 0, CSPH_LANES * sizeof(int32_t));
   scan_cells(sim, &s, mcap, 1);
-  sim->rebuilds++;
+  sim->clock.rebuilds++;
   sim->lists_stale = 0;
   return CSPH_OK;
 }

@@ -20,7 +20,7 @@ int csph_sim_create(csph_ctx *ctx, const csph_config *cfg, csph_sim **out) {
   sim->dim = cfg->geometry;
   sim->terms = terms;
   sim->need = csph_fields_need(sim);
-  sim->dt_pid = -1;
+  sim->clock.dt_particle = -1;
   *out = sim;
   return CSPH_OK;
 }
@@ -132,12 +132,6 @@ int csph_sim_generation(const csph_sim *sim, uint64_t *gen) {
 int csph_sim_get_clock(const csph_sim *sim, csph_clock *clock) {
   CSPH_CHECK_HANDLE(sim);
   if (!clock) return csph_error(sim->ctx, CSPH_ERR_ARG, "NULL clock");
-  clock->t = sim->t;
-  clock->step = sim->step;
-  clock->dt_prev = sim->dt_prev;
-  clock->rebuilds = sim->rebuilds;
-  clock->dt_last = sim->dt_last;
-  clock->dt_limit = sim->dt_limit;
-  clock->dt_particle = sim->dt_pid;
+  *clock = sim->clock;
   return CSPH_OK;
 }

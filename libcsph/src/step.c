@@ -12,7 +12,7 @@ int csph_guard_error(csph_sim *sim, int64_t i, const char *what, const char *whe
   for (int k = 0; k < sim->dim; ++k) pos[k] = x[k * st + i];
   return csph_error(sim->ctx, CSPH_ERR_PHYSICS,
                     "step %lld, t = %.9g: particle %lld at (%.9g, %.9g, %.9g) has a non-finite %s (%s)",
-                    (long long)sim->step, sim->t, (long long)CSPH_I64(sim, ID)[i], pos[0], pos[1], pos[2], what, where);
+                    (long long)sim->clock.step, sim->clock.t, (long long)CSPH_I64(sim, ID)[i], pos[0], pos[1], pos[2], what, where);
 }
 
 int csph_guard_field(csph_sim *sim, int64_t i, int field, int comp, const char *where) {
