@@ -1,5 +1,6 @@
 /* init.c - input validation, initial derived state, and resuming from a checkpoint. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "eos.h"
@@ -13,6 +14,15 @@ static int bad_real(csph_sim *sim, int64_t i, const char *field, int comp, doubl
   return csph_error(sim->ctx, CSPH_ERR_INPUT, "particle %lld: field '%s' = %.17g %s", pid, field, value, rule);
 }
 
+/* 1 if any particle of any rank has a smoothing length given (then every one must have). */
+static int h_given(const csph_sim *sim) {
+  const double *h = CSPH_R(sim, H);
+  int64_t given = 0;
+  for (int64_t i = 0; i < sim->n; ++i) given |= h[i] != 0.0;
+  csph_comm_reduce_i64(sim, &given, 1, CSPH_COMM_MAX);
+  return given != 0;
+}
+
 /* Checks of the input fields; energy_from tells whether 'e' or 'p' carries the energy. */
 static int validate_inputs(csph_sim *sim, int energy_from, int resuming) {
   const int64_t n = sim->n, st = sim->stride;
@@ -21,8 +31,7 @@ static int validate_inputs(csph_sim *sim, int energy_from, int resuming) {
   const double *x = CSPH_R(sim, X), *v = CSPH_R(sim, V), *m = CSPH_R(sim, M), *rho = CSPH_R(sim, RHO);
   const double *e = CSPH_R(sim, E_INT), *p = CSPH_R(sim, P), *h = CSPH_R(sim, H);
   const int32_t *mat = CSPH_I32(sim, MAT);
-  int h_given = 0;
-  for (int64_t i = 0; i < n; ++i) h_given |= h[i] != 0.0;
+  const int with_h = h_given(sim);
   for (int64_t i = 0; i < n; ++i) {
     for (int k = 0; k < dim; ++k) {
       double xk = x[k * st + i];
@@ -43,7 +52,7 @@ static int validate_inputs(csph_sim *sim, int energy_from, int resuming) {
       return csph_error(sim->ctx, CSPH_ERR_INPUT, "particle %lld: field 'mat' = %d is not a registered material (%d exist)",
                         (long long)(sim->initialized ? id[i] : i), mat[i], sim->nmat);
     }
-    if (h_given && (!(h[i] > 0.0) || !isfinite(h[i])))
+    if (with_h && (!(h[i] > 0.0) || !isfinite(h[i])))
       return bad_real(sim, i, "h", -1, h[i], "must be positive and finite (or leave every h at 0 to derive it)");
     const double given = energy_from == CSPH_INIT_FROM_PRESSURE ? p[i] : e[i];
     const char *field, *rule = csph_eos_state_problem(&sim->mats[mat[i]], energy_from, rho[i], given, &field);
@@ -57,6 +66,7 @@ static int check_periodic_extent(csph_sim *sim) {
   const double *h = CSPH_R(sim, H);
   double hmax = 0.0;
   for (int64_t i = 0; i < sim->n; ++i) hmax = h[i] > hmax ? h[i] : hmax;
+  csph_comm_reduce(sim, &hmax, 1, CSPH_COMM_MAX);
   double reach = (CSPH_KAPPA + sim->cfg.skin) * hmax;
   for (int k = 0; k < sim->dim; ++k)
     if (sim->cfg.bc_lo[k] == CSPH_BC_PERIODIC && sim->cfg.box_hi[k] - sim->cfg.box_lo[k] < 2.0 * reach)
@@ -66,26 +76,27 @@ static int check_periodic_extent(csph_sim *sim) {
   return CSPH_OK;
 }
 
-/* cs_floor = 0 means automatic: 1e-3 of the material's largest initial sound speed. */
+/* cs_floor = 0 means automatic: 1e-3 of the material's largest initial sound speed (over all ranks). */
 static int resolve_sound_floors(csph_sim *sim) {
   const double *rho = CSPH_R(sim, RHO), *p = CSPH_R(sim, P);
   const int32_t *mat = CSPH_I32(sim, MAT);
-  for (int k = 0; k < sim->nmat; ++k) {
+  double *cmax = calloc((size_t)sim->nmat, sizeof(double)); /* -1: the material has no particle */
+  if (!cmax) return csph_error(sim->ctx, CSPH_ERR_NOMEM, "out of memory for the sound-speed floors");
+  for (int k = 0; k < sim->nmat; ++k) cmax[k] = -1.0;
+  for (int64_t i = 0; i < sim->n; ++i) cmax[mat[i]] = fmax(cmax[mat[i]], csph_eos_cs(&sim->mats[mat[i]], rho[i], p[i]));
+  csph_comm_reduce(sim, cmax, sim->nmat, CSPH_COMM_MAX);
+  int rc = CSPH_OK;
+  for (int k = 0; k < sim->nmat && rc == CSPH_OK; ++k) {
     csph_material *mt = &sim->mats[k];
-    if (mt->cs_floor > 0.0) continue;
-    double cmax = 0.0;
-    int used = 0;
-    for (int64_t i = 0; i < sim->n; ++i)
-      if (mat[i] == k) {
-        used = 1;
-        cmax = fmax(cmax, csph_eos_cs(mt, rho[i], p[i]));
-      }
-    if (used && !(cmax > 0.0))
-      return csph_error(sim->ctx, CSPH_ERR_INPUT,
-                        "material %d: the sound speed is zero in every particle; set cs_floor > 0", k);
-    mt->cs_floor = 1e-3 * cmax;
+    if (mt->cs_floor > 0.0 || cmax[k] < 0.0) continue;
+    if (!(cmax[k] > 0.0))
+      rc = csph_error(sim->ctx, CSPH_ERR_INPUT, "material %d: the sound speed is zero in every particle; set cs_floor > 0",
+                      k);
+    else
+      mt->cs_floor = 1e-3 * cmax[k];
   }
-  return CSPH_OK;
+  free(cmax);
+  return rc;
 }
 
 static int finish_setup(csph_sim *sim, int sort) {
@@ -115,8 +126,7 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
   double *rho0 = CSPH_R(sim, RHO0), *eps = CSPH_R(sim, EPS), *E = CSPH_R(sim, E_TOT);
   int64_t *id = CSPH_I64(sim, ID);
   const int32_t *mat = CSPH_I32(sim, MAT);
-  int h_given = 0;
-  for (int64_t i = 0; i < n; ++i) h_given |= h[i] != 0.0;
+  const int with_h = h_given(sim);
   for (int64_t i = 0; i < n; ++i) {
     const csph_material *mt = &sim->mats[mat[i]];
     id[i] = i;
@@ -127,7 +137,7 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
     double v2 = 0.0;
     for (int k = 0; k < dim; ++k) v2 += v[k * st + i] * v[k * st + i];
     E[i] = e[i] + 0.5 * v2;
-    if (!h_given) h[i] = csph_smoothing_length(sim->cfg.k_h, m[i] / rho[i], dim); /* METHOD 2.3 */
+    if (!with_h) h[i] = csph_smoothing_length(sim->cfg.k_h, m[i] / rho[i], dim); /* METHOD 2.3 */
   }
   CSPH_CALL(resolve_sound_floors(sim));
   CSPH_CALL(finish_setup(sim, 1));
