@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "boundaries.h"
+#include "comm.h"
 #include "impl.h"
 
 static double ghost_coord(const csph_config *cfg, int k, int op, double x) {

@@ -1,6 +1,7 @@
 /* comm_serial.c - comm.h for one rank: a rank's values are the global ones, and the halo holds
  * only the ghosts of the domain boundaries (boundaries.c). */
 #include "boundaries.h"
+#include "comm.h"
 #include "impl.h"
 
 void csph_comm_reduce(const csph_sim *sim, double *values, int count, int op) {

@@ -3,6 +3,7 @@
 #define CSPH_EOS_H
 
 #include <math.h>
+#include <stdint.h>
 
 #include "csph.h"
 
@@ -80,5 +81,21 @@ static inline double csph_eos_e(const csph_material *m, double rho, double p) {
 static inline double csph_eos_p_lowest(const csph_material *m) {
   return (m->eos == CSPH_EOS_IDEAL || m->eos == CSPH_EOS_STIFFENED) ? -m->p_inf : -INFINITY;
 }
+
+/* ---- compiled functions of eos.c */
+/* What is wrong with (rho, x) as the initial state of a particle of material m, x being its e or p
+ * (energy_from, csph_init_energy): NULL if nothing, else the rule it breaks ("is not finite"), the
+ * field at fault ("rho", "e", "p") in *field. */
+const char *csph_eos_state_problem(const csph_material *m, int energy_from, double rho, double x, const char **field);
+#if defined(__GNUC__)
+#define CSPH_NOINLINE __attribute__((noinline))
+#else
+#define CSPH_NOINLINE
+#endif
+/* The EOS outputs of particle i from its rho and e: p, c_s and, where the arrays exist (strength),
+ * C^l = sqrt(c_b^2 + 4G/(3 rho)) and C^t = sqrt(G/rho) (METHOD 1.6); 0 when p, c_s or e is not
+ * finite (the floors would hide a NaN). */
+int csph_eos_store(const csph_material *m, double rho, double e, int64_t i, double *p, double *cs, double *cl,
+                   double *ct);
 
 #endif /* CSPH_EOS_H */

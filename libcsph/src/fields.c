@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "comm.h"
 #include "impl.h"
 
 /* The shape column: the public shape, and whether the field is a position (a point). */

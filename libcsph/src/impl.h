@@ -8,6 +8,7 @@
 #include <stdint.h>
 
 #include "csph.h"
+#include "errors.h"
 
 /* The rate column of fields.def: NONE, or RATE(F) for a field evolved by dq/dt = F. An evolved
  * field has an RK2 stage copy, generated after the listed fields with CSPH_IF_EVOLVED. */
@@ -102,27 +103,11 @@ struct csph_sim {
   csph_clock clock;
 };
 
-/* ---- errors (ctx.c) */
-int csph_error(csph_ctx *ctx, int code, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 3, 4)))
-#endif
-    ;
-void csph_clear_error(csph_ctx *ctx);
+/* ---- threads (ctx.c) */
 int csph_threads(const csph_ctx *ctx);
 int csph_thread_id(void); /* 0 .. threads-1 inside a parallel region */
 int csph_thread_count(void); /* threads of the enclosing parallel region (1 outside) */
 int csph_team(const csph_ctx *ctx, int64_t work); /* threads for a loop over work items */
-
-#define CSPH_CHECK_HANDLE(h)                                                   \
-  do {                                                                         \
-    if (!(h)) return CSPH_ERR_ARG;                                             \
-  } while (0)
-#define CSPH_CALL(expr)                                                        \
-  do {                                                                         \
-    int csph_rc_ = (expr);                                                     \
-    if (csph_rc_ != CSPH_OK) return csph_rc_;                                  \
-  } while (0)
 
 /* ---- fields (fields.c) */
 /* The features of the simulation's scheme (CSPH_NEED_*), from its terms and integrator. */
@@ -173,28 +158,11 @@ static inline double csph_smoothing_length(double k_h, double volume, int dim) {
 int csph_grow(csph_ctx *ctx, void **p, int64_t *cap, int64_t need, size_t elem, const char *what);
 void csph_copy_parallel(const csph_ctx *ctx, void *dst, const void *src, size_t bytes);
 
-/* ---- equation of state (eos.c) */
-/* What is wrong with (rho, x) as the initial state of a particle of material m, x being its e or p
- * (energy_from, csph_init_energy): NULL if nothing, else the rule it breaks ("is not finite"), the
- * field at fault ("rho", "e", "p") in *field. */
-const char *csph_eos_state_problem(const csph_material *m, int energy_from, double rho, double x, const char **field);
-#if defined(__GNUC__)
-#define CSPH_NOINLINE __attribute__((noinline))
-#else
-#define CSPH_NOINLINE
-#endif
-/* The EOS outputs of particle i from its rho and e: p, c_s and, where the arrays exist (strength),
- * C^l = sqrt(c_b^2 + 4G/(3 rho)) and C^t = sqrt(G/rho) (METHOD 1.6); 0 when p, c_s or e is not
- * finite (the floors would hide a NaN). */
-int csph_eos_store(const csph_material *m, double rho, double e, int64_t i, double *p, double *cs, double *cl,
-                   double *ct);
+/* ---- the derived state (integrate.c) */
 /* The per-particle outputs of the state that the pair loops read, for particles [0, n): the EOS
  * outputs, the volume m/rho and the impedances (integrate.c); at init and resume (every step derives
  * them with the state). Returns the first particle where they are not finite, or -1. */
 int64_t csph_state_outputs(csph_sim *sim);
-
-/* ---- the parallel boundary: reductions and the halo (comm.h, comm_serial.c) */
-#include "comm.h"
 
 /* ---- walls (boundaries.c) */
 /* Reflect real particles that crossed a wall (position and normal velocity). */

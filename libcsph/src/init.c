@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "eos.h"
+#include "comm.h"
 #include "impl.h"
 
 static int bad_real(csph_sim *sim, int64_t i, const char *field, int comp, double value, const char *rule) {

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "eos.h"
+#include "comm.h"
 #include "impl.h"
 
 /* Where the outputs of a state go (csph_state_outputs, derive_state): the EOS outputs (the shear

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "grid.h"
+#include "comm.h"
 #include "impl.h"
 #include "lanes.h"
 

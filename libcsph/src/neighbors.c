@@ -2,6 +2,7 @@
 #include <math.h>
 
 #include "grid.h"
+#include "comm.h"
 #include "impl.h"
 
 /* Reorder the real particles along the cells (PERFORMANCE.md: unsorted particles are ~10x slower). */

@@ -6,7 +6,7 @@
 
 #include <stddef.h>
 
-#include "impl.h"
+#include "errors.h"
 
 /* flags of a real member's rule (the flags column of CSPH_CONFIG_SETTINGS and materials.def) */
 enum {

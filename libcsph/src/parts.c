@@ -4,6 +4,7 @@
  * ghosts) are rebuilt at the next step. */
 #include <string.h>
 
+#include "comm.h"
 #include "impl.h"
 
 int csph_parts_reset(csph_sim *sim, int64_t n) {

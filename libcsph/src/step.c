@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "comm.h"
 #include "impl.h"
 
 int csph_guard_error(csph_sim *sim, int64_t i, const char *what, const char *where) {
