@@ -64,7 +64,10 @@ flux_flags = cc.get_supported_arguments('-O3', '-fno-associative-math',
 # docs/performance.md).
 flux_multi_d_flags = cc.get_supported_arguments('-fira-algorithm=priority')
 
-csph_c_args = hot_flags + ['-DCSPH_BUILD_FLAGS="' + ' '.join(hot_flags) + '"']
+# The build's optimisation level and sanitizers are part of its arithmetic (a debug build does
+# not contract or vectorise as a release build does): csph_build_info reports them.
+csph_c_args = hot_flags + ['-DCSPH_BUILD_FLAGS="' + ' '.join(hot_flags) + '"',
+  '-DCSPH_BUILD_OPT="optimization=' + get_option('optimization') + ' sanitize=' + get_option('b_sanitize') + '"']
 if dispatch
   csph_c_args += ['-DCSPH_DISPATCH_X86_64_V3']
   flux_flags += ['-ffp-contract=off']

@@ -33,7 +33,8 @@ __all__ = [
 
 def build_info():
     """Build description of the compiled library: dict of version, openmp, mpi,
-    precision, flags (the compiler flags of the particle loops) and, in a build with
+    precision, optimization (meson's level: "3" in a release build), sanitize ("none" or the
+    sanitizers), flags (the compiler flags of the particle loops) and, in a build with
     run-time dispatch, dispatch (the extra instruction set of the pair loops,
     "x86-64-v3")."""
     text = _core.build_info()

@@ -49,7 +49,8 @@ CSPH_API const char *csph_ctx_last_error(const csph_ctx *ctx);
 CSPH_API int csph_ctx_set_threads(csph_ctx *ctx, int nthreads);
 /** Threads that loops will actually use. */
 CSPH_API int csph_ctx_get_threads(const csph_ctx *ctx, int *nthreads);
-/** Build description: version, OpenMP, MPI, precision, compiler flags. Static string. */
+/** Build description: version, OpenMP, MPI, precision, optimisation level, sanitizers,
+ *  dispatch, compiler flags. Static string. */
 CSPH_API const char *csph_build_info(void);
 /** Text for a status code. Static string. */
 CSPH_API const char *csph_status_name(int status);

@@ -86,6 +86,9 @@ int csph_ctx_get_threads(const csph_ctx *ctx, int *nthreads) {
 #ifndef CSPH_BUILD_FLAGS
 #define CSPH_BUILD_FLAGS ""
 #endif
+#ifndef CSPH_BUILD_OPT
+#define CSPH_BUILD_OPT "optimization=unknown sanitize=unknown"
+#endif
 #ifdef CSPH_HAVE_OPENMP
 #define CSPH_INFO_OMP "1"
 #else
@@ -105,7 +108,7 @@ int csph_ctx_get_threads(const csph_ctx *ctx, int *nthreads) {
 
 const char *csph_build_info(void) {
   return "version=" CSPH_VERSION_STRING " openmp=" CSPH_INFO_OMP " mpi=" CSPH_INFO_MPI
-         " precision=double" CSPH_INFO_DISPATCH " flags=" CSPH_BUILD_FLAGS;
+         " precision=double " CSPH_BUILD_OPT CSPH_INFO_DISPATCH " flags=" CSPH_BUILD_FLAGS;
 }
 
 const char *csph_status_name(int status) {

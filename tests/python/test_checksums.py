@@ -4,8 +4,9 @@ A change that alters no arithmetic must leave every field of every run bit for b
 that changes numbers on purpose re-records them (tests/checksums/record.py) in a commit of its
 own that says what changed. A mismatch reports the largest difference in units in the last
 place (ulp) of the field's largest value, after the first step and after the last, so a reordering of sums (a few ulp after
-one step) is told apart from a change of the scheme. Bits are compared only in builds that do
-not contract a*b+c into FMA differently from the recording build (not -march=native).
+one step) is told apart from a change of the scheme. Bits are compared only in a build whose
+arithmetic is the recording build's (the same optimisation level, sanitizers, dispatch and flags:
+a debug or -march=native build contracts and vectorises differently).
 """
 
 import hashlib
@@ -24,8 +25,18 @@ import runs  # noqa: E402
 
 REFERENCE = json.loads((HERE / "reference.json").read_text())
 
-pytestmark = pytest.mark.skipif("march=native" in _core.build_info(),
-                                reason="a -march=native build fuses products (FMA) differently")
+
+
+def arithmetic(info):
+    """The parts of a build description that decide the bits of a run: the optimisation level,
+    the sanitizers, the instruction-set dispatch and the floating-point flags (not the version)."""
+    return [item for item in info.split() if not item.startswith("version=")]
+
+
+pytestmark = pytest.mark.skipif(
+    arithmetic(_core.build_info()) != arithmetic(REFERENCE["build"]),
+    reason="bits are compared only in a build like the recording one (optimisation, sanitizers, "
+           f"dispatch, flags): recorded in {REFERENCE['build']!r}")
 
 
 def ulps(a, b):
