@@ -82,6 +82,13 @@ class Scheme:
         (e_b - e_a) F_ab with v_sig = sqrt(|p_a - p_b| / rho-bar): it removes the
         start-up entropy error at contact discontinuities and conserves total
         energy exactly. Fluid scenes only. Default 0 (off).
+    solver : {"acoustic", "two-shock"}
+        Contact solver of the pairs: the thesis' acoustic one, with the impedances
+        rho c of the two particles (default; METHOD 3.3), or "two-shock", with the
+        impedances of the shocks the pair drives into its sides (Dukowicz 1985;
+        rho (a w + sqrt(a^2 w^2 + c^2)), a = (gamma + 1)/4 for a gas, w the side's
+        compression), which keeps the contact pressure right where the gas ahead is
+        cold (docs/theory/strong-shocks.md). Fluid scenes only.
     """
 
     integrator: str = "rk2"
@@ -98,6 +105,7 @@ class Scheme:
     dt_min: float = 0.0
     artificial_stress: float = 0.0
     conduction: float = 0.0
+    solver: str = "acoustic"
 
     def __post_init__(self):
         self.validate()

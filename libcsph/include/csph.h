@@ -71,6 +71,10 @@ enum csph_hmode { CSPH_H_EVOLVE = 0, CSPH_H_CONSTANT = 1 };
  * across the interface; open (default) lets the interface open: a pair whose contact solution
  * is tensile exchanges nothing, as across a free surface (docs/theory/contact.md). */
 enum csph_interfaces { CSPH_INTERFACE_BONDED = 0, CSPH_INTERFACE_OPEN = 1 };
+/* The contact solver of the pairs: the thesis' acoustic one (impedances rho c, METHOD 3.3) or the
+ * two-shock one (the impedances of the shocks the pair drives into its sides, Dukowicz 1985),
+ * fluid scenes only (docs/theory/strong-shocks.md). */
+enum csph_solver { CSPH_SOLVER_ACOUSTIC = 0, CSPH_SOLVER_TWO_SHOCK = 1 };
 
 /*
  * The scheme and scene settings, one row a member of csph_config in the struct's order:
@@ -118,6 +122,10 @@ enum csph_interfaces { CSPH_INTERFACE_BONDED = 0, CSPH_INTERFACE_OPEN = 1 };
   REAL(conduction, 1, 0.0, 2.0, 0, CSPH_ALL(0.0), 0, \
             "artificial heat conduction alpha_u between particles of one material (Price 2008), fluid scenes only; " \
             "0: off") \
+  CHOICE(solver, 1, CSPH_ALL(CSPH_SOLVER_ACOUSTIC), 0, \
+              "contact solver: the acoustic one (impedance rho c, METHOD 3.3) or two-shock (Hugoniot impedances, " \
+              "fluid scenes only, docs/theory/strong-shocks.md)", \
+              "acoustic", "two-shock") \
   CHOICE(bc_lo, 3, CSPH_ALL(CSPH_BC_FREE), 0, "boundary at the lower end of each axis", "free", "wall", \
               "periodic") \
   CHOICE(bc_hi, 3, CSPH_ALL(CSPH_BC_FREE), 0, "boundary at the upper end of each axis", "free", "wall", \

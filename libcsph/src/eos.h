@@ -77,6 +77,19 @@ static inline double csph_eos_e(const csph_material *m, double rho, double p) {
   }
 }
 
+/* The Hugoniot coefficients of the two-shock impedance rho (alpha w + sqrt(beta^2 w^2 + c^2)) of a
+ * state compressed by the velocity jump w (pair/contact.h, csph_shock_impedance): the ideal and
+ * stiffened gas' exact shock speed (Toro 2009, sec. 4.2: alpha = beta = (gamma + 1)/4), the linear
+ * U_s-u_p Hugoniot of Mie-Grueneisen (METHOD 11.3: alpha = s, beta = 0), none for the linear EOS
+ * (alpha = beta = 0: the acoustic impedance). */
+static inline void csph_eos_shock_slopes(const csph_material *m, double *alpha, double *beta) {
+  switch (m->eos) {
+    case CSPH_EOS_MIE_GRUNEISEN: *alpha = m->s, *beta = 0.0; break;
+    case CSPH_EOS_LINEAR: *alpha = *beta = 0.0; break;
+    default: *alpha = *beta = 0.25 * (m->gamma + 1.0);
+  }
+}
+
 /* Lowest pressure the EOS represents (below it the state is unphysical, not just cut off). */
 static inline double csph_eos_p_lowest(const csph_material *m) {
   return (m->eos == CSPH_EOS_IDEAL || m->eos == CSPH_EOS_STIFFENED) ? -m->p_inf : -INFINITY;

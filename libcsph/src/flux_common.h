@@ -80,6 +80,7 @@ typedef struct csph_flux_view {
 #undef CSPH_VIEW_INPUT
   double inv_w_dp;   /* 1 / w(dp/h), dp = h/k_h the particle spacing: scale of the artificial stress's f_ab */
   const csph_config *cfg; /* the settings: the coefficients of the optional terms */
+  const double *shock_slopes; /* alpha, beta per material (csph_eos_shock_slopes), two-shock solver */
   const int64_t *id, *start;
   const int32_t *mat, *list;
 #define CSPH_VIEW_OUTPUT(member, id) double *member;

@@ -12,6 +12,7 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
   CSPH_FLUX_OUTPUTS(CSPH_VIEW_FIELD)
 #undef CSPH_VIEW_FIELD
   fv->cfg = &sim->cfg;
+  fv->shock_slopes = sim->shock_slopes;
   fv->inv_w_dp = 1.0 / csph_kernel_w(sim->cfg.kernel == CSPH_KERNEL_WENDLAND_C2, sim->dim, 1.0 / sim->cfg.k_h);
   fv->id = CSPH_I64(sim, ID);
   fv->mat = CSPH_I32(sim, MAT);

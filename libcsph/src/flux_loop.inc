@@ -15,7 +15,8 @@
  *   pair_geometry   d_ab, r_ab, n_ab, F_ab and the weight w = 2 V_b F_ab (METHOD 2.2, 3.5)
  *   normal_states   the normal velocities and pressures fed to the solver, MUSCL-limited (4.3)
  *   contact         normal_contact (plain fluid), c2_pressure_contact (fluid with TKC) or
- *                   elastic_contact (strength): U*, T* by the acoustic solver (3.3, 5.2-5.3)
+ *                   elastic_contact (strength): U*, T* by the acoustic solver (3.3, 5.2-5.3),
+ *                   for fluids optionally with the two-shock impedances (pair/contact.h)
  *   optional terms  open interfaces, artificial stress, heat conduction
  *   accumulate      continuity, momentum, energy, contact velocity gradient (3.5, 3.6, 5.3)
  *   signal speed    for the time step (10.3)
@@ -35,6 +36,7 @@
 typedef struct {
   double x[D], v[D], C[D * D], gv[D * D], gp[D], S[D * D], gS[6 * D], R[D * D];
   double rho, inv_rho, p, e, c, Z, Zt, h;
+  double alpha, beta; /* Hugoniot coefficients of a's material (two-shock solver) */
   int64_t id;
   int32_t mat;
 } PART;
@@ -81,6 +83,8 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(load_particle_, D)(const csph_flu
   A->h = fv->h[a];
   A->id = fv->id[a];
   A->mat = fv->mat[a];
+  A->alpha = (T & CSPH_T_TWOSHOCK) ? fv->shock_slopes[2 * A->mat] : 0.0;
+  A->beta = (T & CSPH_T_TWOSHOCK) ? fv->shock_slopes[2 * A->mat + 1] : 0.0;
 }
 
 /* Separation, kernel gradient magnitude F_ab = -dW/dr(r_ab, h_ab) with h_ab = (h_a + h_b)/2
@@ -148,14 +152,37 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_states_, D)(const csph_flu
   csph_reconstruct(vanleer, P->half, A->p, p_b, P->dp_a, P->dp_b, &P->par, &P->pbr);
 }
 
+/* The impedances of the normal part of a fluid pair's solver in canonical order: the acoustic Z^l
+ * of both sides (METHOD 3.3) or, with the two-shock solver, those of the shocks the pair drives
+ * into them (pair/contact.h, csph_two_shock_impedances); uL, uR and coupling as the solver's
+ * contact velocity takes them. */
+static inline CSPH_ALWAYS_INLINE void CSPH_CAT(fluid_impedances_, D)(const csph_flux_view *fv, const PART *A,
+                                                                   int32_t b, const PAIR *P, const int T, double uL,
+                                                                   double uR, double coupling, double *ZL,
+                                                                   double *ZR) {
+  const int s = P->swap;
+  *ZL = csph_left(s, A->Z, P->Z_b);
+  *ZR = csph_right(s, A->Z, P->Z_b);
+  if (!(T & CSPH_T_TWOSHOCK)) return;
+  const int32_t mb = fv->mat[b];
+  const double rho_b = fv->rho[b], alpha_b = fv->shock_slopes[2 * mb], beta_b = fv->shock_slopes[2 * mb + 1];
+  csph_two_shock_impedances(*ZL, *ZR, csph_left(s, A->rho, rho_b), csph_right(s, A->rho, rho_b),
+                            csph_left(s, A->alpha, alpha_b), csph_left(s, A->beta, beta_b),
+                            csph_right(s, A->alpha, alpha_b), csph_right(s, A->beta, beta_b), uL, uR, coupling, ZL,
+                            ZR);
+}
+
 /* Plain fluid: tractions -p n, so only the normal part of the solver (METHOD 3.3) matters: the
  * contact velocity along n in a's frame (*us) and the normal traction -P* (*tsn). */
-static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_contact_, D)(const PART *A, const PAIR *P, double *us,
+static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_contact_, D)(const csph_flux_view *fv, const PART *A, int32_t b,
+                                                                 const PAIR *P, const int T, double *us,
                                                                  double *tsn) {
   const int s = P->swap;
-  const double ZL = csph_left(s, A->Z, P->Z_b), ZR = csph_right(s, A->Z, P->Z_b), inv_z = 1.0 / (ZL + ZR);
   const double tL = csph_left(s, -P->par, -P->pbr), tR = csph_right(s, -P->par, -P->pbr);
   const double uL = csph_left(s, P->uar, -P->ubr), uR = csph_right(s, -P->uar, P->ubr);
+  double ZL, ZR;
+  CSPH_CAT(fluid_impedances_, D)(fv, A, b, P, T, uL, uR, tR - tL, &ZL, &ZR);
+  const double inv_z = 1.0 / (ZL + ZR);
   const double jump = P->ubr - P->uar; /* u_R - u_L in either orientation */
   *us = (s ? -1.0 : 1.0) * csph_contact_velocity(ZL, ZR, uL, uR, tR - tL, inv_z);
   *tsn = csph_contact_traction(ZL, ZR, tL, tR, ZL * ZR * jump, inv_z);
@@ -167,17 +194,19 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_contact_, D)(const PART *A
  * The tangential contact velocity is the fluid-fluid rule (METHOD 3.3), as is s*, the mean of the
  * amplitudes. U* and T* in a's frame. */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(c2_pressure_contact_, D)(const csph_flux_view *fv, const PART *A,
-                                                                      int32_t b, const PAIR *P, double *Ustar,
-                                                                      double *Tstar) {
+                                                                      int32_t b, const PAIR *P, const int T,
+                                                                      double *Ustar, double *Tstar) {
   const int64_t st = fv->st;
   const int s = P->swap;
   double Cb[D * D], nt[D], mu = 0.0;
   for (int k = 0; k < D * D; ++k) Cb[k] = fv->kgc[k * st + b];
   csph_c2_normal(D, A->C, Cb, P->n, nt);
   for (int i = 0; i < D; ++i) mu += nt[i] * P->n[i];
-  const double ZL = csph_left(s, A->Z, P->Z_b), ZR = csph_right(s, A->Z, P->Z_b), inv_z = 1.0 / (ZL + ZR);
   const double sL = csph_left(s, -P->par, -P->pbr), sR = csph_right(s, -P->par, -P->pbr);
   const double uL = csph_left(s, P->uar, -P->ubr), uR = csph_right(s, -P->uar, P->ubr);
+  double ZL, ZR;
+  CSPH_CAT(fluid_impedances_, D)(fv, A, b, P, T, uL, uR, mu * (sR - sL), &ZL, &ZR);
+  const double inv_z = 1.0 / (ZL + ZR);
   const double jump = P->ubr - P->uar;
   const double us = (s ? -1.0 : 1.0) * csph_contact_velocity(ZL, ZR, uL, uR, mu * (sR - sL), inv_z);
   const double sstar = csph_contact_mean(ZR, ZL, sL, sR, inv_z);
@@ -299,9 +328,9 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
       P.swap = fv->id[b] < A.id;
       double Ustar[D] = {0}, Tstar[D], nt[D] = {0}, us = 0.0, tsn = 0.0;
       if (T & CSPH_T_STRENGTH) CSPH_CAT(elastic_contact_, D)(fv, &A, b, &P, T, Ustar, Tstar, nt, &tsn);
-      else if (T & CSPH_T_TKC) CSPH_CAT(c2_pressure_contact_, D)(fv, &A, b, &P, Ustar, Tstar);
+      else if (T & CSPH_T_TKC) CSPH_CAT(c2_pressure_contact_, D)(fv, &A, b, &P, T, Ustar, Tstar);
       else {
-        CSPH_CAT(normal_contact_, D)(&A, &P, &us, &tsn);
+        CSPH_CAT(normal_contact_, D)(fv, &A, b, &P, T, &us, &tsn);
         for (int k = 0; k < D; ++k) Tstar[k] = tsn * P.n[k];
       }
       /* open interface: a tensile contact between two materials exchanges nothing, as across a

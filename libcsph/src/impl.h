@@ -63,6 +63,7 @@ struct csph_sim {
   int need;   /* CSPH_NEED_* mask of this scheme */
 
   csph_material *mats;
+  double *shock_slopes; /* alpha, beta of csph_eos_shock_slopes per material, for the two-shock solver */
   int nmat;
 
   int64_t n;       /* real particles */

@@ -2,6 +2,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "eos.h"
 #include "impl.h"
 
 int csph_sim_create(csph_ctx *ctx, const csph_config *cfg, csph_sim **out) {
@@ -31,6 +32,7 @@ int csph_sim_destroy(csph_sim **sim) {
   if (s) {
     csph_fields_free(s);
     free(s->mats);
+    free(s->shock_slopes);
     free(s->ghost);
     free(s->nb_start);
     free(s->nb_list);
@@ -69,6 +71,10 @@ int csph_sim_add_material(csph_sim *sim, const csph_material *mat, int *id) {
   if (!m) return csph_error(sim->ctx, CSPH_ERR_NOMEM, "out of memory for materials");
   sim->mats = m;
   sim->mats[sim->nmat] = *mat;
+  double *slopes = realloc(sim->shock_slopes, (size_t)(sim->nmat + 1) * 2 * sizeof(*slopes));
+  if (!slopes) return csph_error(sim->ctx, CSPH_ERR_NOMEM, "out of memory for materials");
+  sim->shock_slopes = slopes;
+  csph_eos_shock_slopes(mat, &slopes[2 * sim->nmat], &slopes[2 * sim->nmat + 1]);
   *id = sim->nmat++;
   return CSPH_OK;
 }

@@ -54,7 +54,7 @@ static inline int csph_terms_valid(int mask) { return mask >= 0 && mask <= CSPH_
 
 /* The terms that only add physics to a scheme (not the reconstruction, the correction, the kernel
  * or strength): compiled variants carry them with the cubic spline only (csph_terms_compiled). */
-#define CSPH_T_OPTIONAL (CSPH_T_CONTACT | CSPH_T_ARTSTRESS | CSPH_T_SHOCKLIM | CSPH_T_CONDUCT)
+#define CSPH_T_OPTIONAL (CSPH_T_CONTACT | CSPH_T_ARTSTRESS | CSPH_T_SHOCKLIM | CSPH_T_CONDUCT | CSPH_T_TWOSHOCK)
 
 /* Masks with a compiled pair loop: every valid mask with the cubic spline (the default kernel);
  * with the Wendland kernel those without optional terms. The others run the generic loop, which

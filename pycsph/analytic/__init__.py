@@ -2,11 +2,12 @@
 C library so that a reference cannot share a bug with the code it checks.
 
 riemann:       exact Riemann solver for the 1D Euler equations (ideal/stiffened gas).
+noh:           the planar Noh problem (gas streaming into a wall) and the Rankine-Hugoniot residuals.
 radial:        high-resolution finite-volume reference for radially symmetric flow.
 elastoplastic: exact wave structure of a symmetric elastoplastic impact (Mie-Grueneisen, von Mises).
 elastic:       small-amplitude elastic waves.
 """
 
-from . import elastic, elastoplastic, radial, riemann
+from . import elastic, elastoplastic, noh, radial, riemann
 
-__all__ = ["elastic", "elastoplastic", "radial", "riemann"]
+__all__ = ["elastic", "elastoplastic", "noh", "radial", "riemann"]
