@@ -140,7 +140,7 @@ def run(n=200, scheme="tkc-muscl", t_end=T_END, threads=None, progress=False):
     return NohRun(n, name, sim, timing, errors, metrics, x, volume, profile, exact)
 
 
-def table(schemes=("csph", "tkc", "muscl", "tkc-muscl", "tkc-muscl-shock"),
+def table(schemes=("csph", "tkc", "muscl", "tkc-muscl", "tkc-muscl-shock", "tkc-muscl-strong"),
           resolutions=(100, 200, 400, 800), threads=1):
     """Print plateau, shock position, jump residuals, wall heating and L1(rho) (README.md)."""
     print("| scheme | n | plateau rho | error | shock x | error | jump mass | jump mom. | "

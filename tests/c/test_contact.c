@@ -1,5 +1,5 @@
 /* The value-only pieces of the pair loop against hand-computed states: the acoustic contact
- * solver (METHOD 3.3), the slope limiters and the reconstruction (METHOD 4.3), the kernel
+ * solver (METHOD 3.3), the two-shock impedances against exact Riemann states, the slope limiters and the reconstruction (METHOD 4.3), the kernel
  * correction's blend and normals (METHOD 5.2, 5.4). */
 #include <float.h>
 #include <math.h>
@@ -57,6 +57,49 @@ static void reversal(void) {
   }
 }
 
+/* p* and u* of the two-shock solver for gas states (rho, u, p) of one gamma (canonical order). */
+static void two_shock_star(double gamma, const double l[3], const double r[3], double *us, double *ps) {
+  const double a = 0.25 * (gamma + 1.0), zl = sqrt(gamma * l[2] * l[0]), zr = sqrt(gamma * r[2] * r[0]);
+  double wl, wr;
+  /* coupling t_R - t_L = p_L - p_R */
+  csph_two_shock_impedances(zl, zr, l[0], r[0], a, a, a, a, l[1], r[1], l[2] - r[2], &wl, &wr);
+  const double inv = 1.0 / (wl + wr), tl = -l[2], tr = -r[2];
+  *us = csph_contact_velocity(wl, wr, l[1], r[1], tr - tl, inv);
+  *ps = -csph_contact_traction(wl, wr, tl, tr, wl * wr * (r[1] - l[1]), inv);
+}
+
+static void two_shock(void) {
+  /* cold gas (gamma 5/3, rho 1, p 1e-6) colliding at +-1, the planar Noh problem: u* = 0 and p*
+   * on the exact shock Hugoniot, (p* - p) sqrt(A / (p* + B)) = 1 with A = 2 / ((gamma + 1) rho),
+   * B = (gamma - 1) / (gamma + 1) p (Toro 2009, eq. 4.21), from the first step; the acoustic
+   * solver gives p* = rho c = 1.3e-3 instead of 4/3 */
+  const double g = 5.0 / 3.0, noh_l[3] = {1.0, 1.0, 1e-6}, noh_r[3] = {1.0, -1.0, 1e-6};
+  double us, ps;
+  two_shock_star(g, noh_l, noh_r, &us, &ps);
+  const double A = 2.0 / (g + 1.0), B = (g - 1.0) / (g + 1.0) * 1e-6;
+  CHECK(us == 0.0);
+  CHECK(fabs((ps - 1e-6) * sqrt(A / (ps + B)) - 1.0) < 1e-14);
+  CHECK(fabs(ps - 4.0 / 3.0) < 1e-5);
+  /* Toro's test 5, two shocks (table 4.2: p* = 1691.64, u* = 8.68975, 6 digits): two Newton steps
+   * from the acoustic u* (p* = 531) come within 2e-5 of the exact root */
+  const double t5_l[3] = {5.99924, 19.5975, 460.894}, t5_r[3] = {5.99242, -6.19633, 46.0950};
+  two_shock_star(1.4, t5_l, t5_r, &us, &ps);
+  CHECK(fabs(ps / 1691.64 - 1.0) < 2e-5);
+  CHECK(fabs(us / 8.68975 - 1.0) < 1e-4);
+  /* a side moving away from the contact keeps its acoustic impedance: receding halves */
+  double wl, wr;
+  csph_two_shock_impedances(2.0, 3.0, 1.0, 1.5, 0.6, 0.6, 0.6, 0.6, -1.0, 1.0, 0.0, &wl, &wr);
+  CHECK(wl == 2.0 && wr == 3.0);
+  /* alpha = beta = 0 (the linear EOS): the acoustic solver */
+  csph_two_shock_impedances(2.0, 3.0, 1.0, 1.5, 0.0, 0.0, 0.0, 0.0, 1.0, -1.0, 0.5, &wl, &wr);
+  CHECK(wl == 2.0 && wr == 3.0);
+  /* a linear U_s-u_p Hugoniot (alpha = s, beta = 0; copper, METHOD 11.3): two copper halves
+   * colliding at +-u0 each shock to p = rho0 (c0 + s u0) u0, W = rho0 (c0 + s u0) exactly */
+  const double rho0 = 8930.0, c0 = 3940.0, s = 1.49, u0 = 100.0;
+  csph_two_shock_impedances(rho0 * c0, rho0 * c0, rho0, rho0, s, 0.0, s, 0.0, u0, -u0, 0.0, &wl, &wr);
+  CHECK(close_to(wl, rho0 * (c0 + s * u0)) && close_to(wr, rho0 * (c0 + s * u0)));
+}
+
 static void limiters(void) {
   CHECK(csph_limit(0, 1.0, 2.0) == 1.0);  /* minmod: the smaller slope */
   CHECK(csph_limit(0, -3.0, -2.0) == -2.0);
@@ -105,6 +148,7 @@ int main(void) {
   normal_part();
   tangential_part();
   reversal();
+  two_shock();
   limiters();
   correction();
   CHECK_DONE();
