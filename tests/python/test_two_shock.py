@@ -1,0 +1,65 @@
+"""The two-shock contact solver (Scheme(solver="two-shock"), docs/theory/strong-shocks.md):
+its setting, its compiled loops, and what it changes on the strong-shock problems.
+
+The solver's formulas are tested against exact Riemann states in tests/c/test_contact.c, its
+pair symmetry in tests/c/test_pair_symmetry.c, the named scheme tkc-muscl-strong's
+conservation in test_conservation.py and its Noh numbers in test_noh_1d.py.
+"""
+
+import pathlib
+
+import numpy as np
+import pytest
+
+import pycsph as cs
+from pycsph import cases
+from test_strength_conservation import SOLID
+
+ROOT = pathlib.Path(__file__).resolve().parents[2] / "cases"
+TORO = cases.load("toro_1d", ROOT)
+TUBES = cases.load("strong_tubes_1d", ROOT)
+
+
+def test_setting_names_and_default():
+    assert cs.Scheme().solver == "acoustic"
+    assert cases.SCHEMES["tkc-muscl-strong"]["solver"] == "two-shock"
+    with pytest.raises(ValueError, match="solver"):
+        cs.Scheme(solver="exact")
+
+
+def test_refused_with_strength():
+    scene = cs.Scene(dim=1, scheme=cs.Scheme(solver="two-shock"))
+    scene.add_block(SOLID, lo=(0.0,), hi=(1e-3,), rho=SOLID.rho0, p=0.0, dx=1e-5)
+    with pytest.raises(NotImplementedError,
+                       match="the two-shock contact solver cannot be combined with strength"):
+        cs.Simulation(scene, threads=1, progress=False)
+
+
+def test_named_scheme_runs_a_compiled_loop():
+    r = TORO.run(1, 50, "tkc-muscl-strong", t_end=0.01, threads=1)
+    info = r.sim.core.pair_loop()
+    assert info["compiled"] and "twoshock" in info["terms"]
+
+
+@pytest.mark.parametrize("test", [3, 4, 5])
+def test_blast_waves_better_than_the_acoustic_shock_scheme(test):
+    # n = 400: Toro 3 2.19e-2 against 4.28e-2, Toro 4 2.06e-2 against 3.94e-2, Toro 5 0.140
+    # against 0.334 (tkc-muscl-shock); at n = 200 the two-shock error must stay below 0.75 of
+    # the acoustic one
+    strong = TORO.run(test, 200, "tkc-muscl-strong", threads=1)
+    acoustic = TORO.run(test, 200, "tkc-muscl-shock", threads=1)
+    assert strong.errors["rho"] < 0.75 * acoustic.errors["rho"]
+    for key in ("rho", "p", "e"):
+        assert strong.sim.field(key).min() > 0.0
+
+
+def test_the_100_to_1_tube_runs_through():
+    # the default's time step collapses on it (the run stops at t = 0.0085 of 0.1, dt below
+    # 1e-3 dx / c); the two-shock scheme runs to the end with the shock within 2 % at n = 200
+    # (measured -1.36 %) and e > 0
+    with pytest.raises(cs.PhysicsError, match="below the floor dt_min"):
+        TUBES.run(1, 200, "tkc-muscl", threads=1)
+    r = TUBES.run(1, 200, "tkc-muscl-strong", threads=1)
+    assert r.t == TUBES.TUBES[1][1].t_end
+    assert abs(r.metrics["shock error"]) < 0.02
+    assert r.metrics["min e"] > 0.0 and np.all(np.isfinite(r.sim.e))
