@@ -33,13 +33,13 @@ TUBES = {
 }
 
 
-def crossing(x, q, level, outermost=True):
-    """Where q (x sorted, q falling through level) crosses level: the last (outermost) or the
-    first crossing, interpolated linearly; nan if it never does."""
+def crossing(x, q, level, falling=True):
+    """Where q (x sorted) last crosses level, falling through it or rising, interpolated
+    linearly (nan if it does not)."""
+    if not falling:
+        q, level = -q, -level
     above = np.nonzero(q >= level)[0]
-    if above.size == 0:
-        return float("nan")
-    k = above[-1] if outermost else int(np.argmax(q < level)) - 1
+    k = above[-1] if above.size else -1
     if k < 0 or k + 1 >= x.size:
         return float("nan")
     f = (q[k] - level) / (q[k] - q[k + 1])
@@ -76,7 +76,10 @@ def run(test=1, n=100, scheme="tkc-muscl", equal_mass=False, t_end=None, threads
     rho_r = t.right[0]
     x, rho = r.x, r.profile["rho"]
     xs = crossing(x, rho, 0.5 * (ex.rho_star_r + rho_r))
-    xc = crossing(x[x < xs], rho[x < xs], 0.5 * (ex.rho_star_l + ex.rho_star_r))
+    # the contact: the crossing between the two star densities, between the fan's tail and the shock
+    shell = (x > t.x0 + ex.wave_speeds[1] * r.t) & (x < xs)
+    xc = crossing(x[shell], rho[shell], 0.5 * (ex.rho_star_l + ex.rho_star_r),
+                  falling=ex.rho_star_l > ex.rho_star_r)
     r.metrics.update({
         "min e": float(sim.e.min()),
         "inversions": int(np.count_nonzero(np.diff(sim.x[0][by_id]) <= 0.0)),

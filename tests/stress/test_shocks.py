@@ -105,3 +105,26 @@ BLASTS = ["toro3-left-blast", "toro4-right-blast", "toro5-shock-collision", "rat
 def test_blast_keeps_particle_order(name, scheme):
     sim, _, _ = run_problem(name, scheme, 0.005)
     assert sl.order_violations(sim) == 0
+
+
+# tkc-muscl-strong: the shock scheme with the two-shock contact solver (docs/theory/strong-shocks.md)
+STRONG = cs.Scheme(limiter="vanleer-shock", conduction=0.5, solver="two-shock")
+
+
+@pytest.mark.parametrize("name", [
+    "toro3-left-blast", "toro4-right-blast", "ratio-1000",
+    pytest.param("toro5-shock-collision", marks=pytest.mark.xfail(strict=True, reason=(
+        "one pair still swaps at the contact of the two shocks' collision"))),
+])
+def test_two_shock_scheme_keeps_blast_particle_order(name):
+    """The blast waves whose contact particles cross with the acoustic solver (20-32 pairs with
+    the shock scheme): the two-shock impedances keep them in order; L1(rho) measured 0.060,
+    0.063, 0.059 (toro3, toro4, ratio-1000) against 0.088-0.089 with the acoustic solver."""
+    left, right, t_end = PROBLEMS[name]
+    sim = sl.start(sl.tube(left, right, GAS, GAS, 0.005, STRONG))
+    sim.run(t_end)
+    assert sl.order_violations(sim) == 0
+    x = sl.wrapped(sim.x[0], -1.0, 1.0)
+    ref = riemann.sample(left, right, 1.4, x, sim.t)
+    inside = np.abs(x) < WINDOW
+    assert sl.l1_relative(sim.rho[inside], ref.rho[inside]) < 0.08
