@@ -89,6 +89,12 @@ class Scheme:
         rho (a w + sqrt(a^2 w^2 + c^2)), a = (gamma + 1)/4 for a gas, w the side's
         compression), which keeps the contact pressure right where the gas ahead is
         cold (docs/theory/strong-shocks.md). Fluid scenes only.
+    kernel_core : {"none", "peak"}
+        The pair weight F(q) as r -> 0: the kernel's (default), which vanishes,
+        so two particles that come close feel no force and can pass each other,
+        or "peak": F held at its maximum inside the q of the maximum (2/3 for the
+        cubic spline), in the pair loop and the gradients alike
+        (docs/theory/strong-shocks.md).
     """
 
     integrator: str = "rk2"
@@ -106,6 +112,7 @@ class Scheme:
     artificial_stress: float = 0.0
     conduction: float = 0.0
     solver: str = "acoustic"
+    kernel_core: str = "none"
 
     def __post_init__(self):
         self.validate()

@@ -75,6 +75,10 @@ enum csph_interfaces { CSPH_INTERFACE_BONDED = 0, CSPH_INTERFACE_OPEN = 1 };
  * two-shock one (the impedances of the shocks the pair drives into its sides, Dukowicz 1985),
  * fluid scenes only (docs/theory/strong-shocks.md). */
 enum csph_solver { CSPH_SOLVER_ACOUSTIC = 0, CSPH_SOLVER_TWO_SHOCK = 1 };
+/* The pair weight F(q) near r -> 0: the kernel's (it goes to 0 with r), or held at its maximum
+ * inside the q of that maximum (2/3 for the cubic spline), so that particles that come close keep
+ * pushing each other apart (docs/theory/strong-shocks.md). */
+enum csph_kernel_core { CSPH_CORE_NONE = 0, CSPH_CORE_PEAK = 1 };
 
 /*
  * The scheme and scene settings, one row a member of csph_config in the struct's order:
@@ -126,6 +130,10 @@ enum csph_solver { CSPH_SOLVER_ACOUSTIC = 0, CSPH_SOLVER_TWO_SHOCK = 1 };
               "contact solver: the acoustic one (impedance rho c, METHOD 3.3) or two-shock (Hugoniot impedances, " \
               "fluid scenes only, docs/theory/strong-shocks.md)", \
               "acoustic", "two-shock") \
+  CHOICE(kernel_core, 1, CSPH_ALL(CSPH_CORE_NONE), 0, \
+              "pair weight near r -> 0: the kernel's F(q), or F at its maximum inside the q of the maximum (2/3 " \
+              "for the cubic spline), so close particles repel (docs/theory/strong-shocks.md)", \
+              "none", "peak") \
   CHOICE(bc_lo, 3, CSPH_ALL(CSPH_BC_FREE), 0, "boundary at the lower end of each axis", "free", "wall", \
               "periodic") \
   CHOICE(bc_hi, 3, CSPH_ALL(CSPH_BC_FREE), 0, "boundary at the upper end of each axis", "free", "wall", \

@@ -13,6 +13,9 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
 #undef CSPH_VIEW_FIELD
   fv->cfg = &sim->cfg;
   fv->shock_slopes = sim->shock_slopes;
+  fv->q_core = sim->cfg.kernel_core == CSPH_CORE_PEAK
+                   ? csph_kernel_peak_q(sim->cfg.kernel == CSPH_KERNEL_WENDLAND_C2, sim->dim)
+                   : 0.0;
   fv->inv_w_dp = 1.0 / csph_kernel_w(sim->cfg.kernel == CSPH_KERNEL_WENDLAND_C2, sim->dim, 1.0 / sim->cfg.k_h);
   fv->id = CSPH_I64(sim, ID);
   fv->mat = CSPH_I32(sim, MAT);

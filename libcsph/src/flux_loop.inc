@@ -88,7 +88,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(load_particle_, D)(const csph_flu
 }
 
 /* Separation, kernel gradient magnitude F_ab = -dW/dr(r_ab, h_ab) with h_ab = (h_a + h_b)/2
- * (METHOD 2.2), the pair weight 2 V_b F_ab (METHOD 3.5) and the normal velocities; V_b and the
+ * (METHOD 2.2; with kernel_core taken at max(q, q_core), the same in the gradient pre-pass), the pair weight 2 V_b F_ab (METHOD 3.5) and the normal velocities; V_b and the
  * impedances are per-particle fields (integrate.c, store_outputs). */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(pair_geometry_, D)(const csph_flux_view *fv, const PART *A, int32_t b,
                                                                 const int T, PAIR *P) {
@@ -104,7 +104,8 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(pair_geometry_, D)(const csph_flu
   P->q = r * inv_h;
   double inv_hd1 = inv_h * inv_h;
   for (int k = 1; k < D; ++k) inv_hd1 *= inv_h;
-  P->F = -csph_kernel_sigma(wendland, D) * inv_hd1 * csph_kernel_dw(wendland, D, P->q);
+  const double q_weight = P->q > fv->q_core ? P->q : fv->q_core; /* kernel_core: F held near r -> 0 */
+  P->F = -csph_kernel_sigma(wendland, D) * inv_hd1 * csph_kernel_dw(wendland, D, q_weight);
   const double inv_r = r2 > 0.0 ? 1.0 / r : 0.0;
   P->ua = P->ub = 0.0;
   for (int k = 0; k < D; ++k) {

@@ -22,6 +22,10 @@ static inline double csph_kernel_w(int wendland, int dim, double q) {
   return q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q : 0.25 * a * a * a;
 }
 
+/* Where |dw/dq| is largest: q = 2/3 for the cubic spline and for Wendland C2 in 1D, 1/2 for Wendland
+ * C2 in 2D and 3D (the kernel_core setting holds F there for smaller q). */
+static inline double csph_kernel_peak_q(int wendland, int dim) { return wendland && dim > 1 ? 0.5 : 2.0 / 3.0; }
+
 /* dw/dq (<= 0): M4 -3q + 9/4 q^2 (q<1), -3/4 (2-q)^2 (q<2); Wendland -5q(1-q/2)^3 (2D/3D),
  * -3q(1-q/2)^2 (1D). Written branch-light so pair loops vectorise. */
 static inline double csph_kernel_dw(int wendland, int dim, double q) {
