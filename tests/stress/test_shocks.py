@@ -107,24 +107,38 @@ def test_blast_keeps_particle_order(name, scheme):
     assert sl.order_violations(sim) == 0
 
 
-# tkc-muscl-strong: the shock scheme with the two-shock contact solver (docs/theory/strong-shocks.md)
-STRONG = cs.Scheme(limiter="vanleer-shock", conduction=0.5, solver="two-shock")
+# tkc-muscl-strong: the shock scheme with the two-shock contact solver; the default scheme with the
+# pair weight held near r -> 0 (docs/theory/strong-shocks.md)
+ORDERED = {
+    "tkc-muscl-strong": cs.Scheme(limiter="vanleer-shock", conduction=0.5, solver="two-shock"),
+    "muscl-tkc-core": cs.Scheme(reconstruction="muscl", correction="tkc", kernel_core="peak"),
+}
 
 
+@pytest.mark.parametrize("scheme", sorted(ORDERED))
 @pytest.mark.parametrize("name", [
     "toro3-left-blast", "toro4-right-blast", "ratio-1000",
     pytest.param("toro5-shock-collision", marks=pytest.mark.xfail(strict=True, reason=(
         "one pair still swaps at the contact of the two shocks' collision"))),
 ])
-def test_two_shock_scheme_keeps_blast_particle_order(name):
-    """The blast waves whose contact particles cross with the acoustic solver (20-32 pairs with
-    the shock scheme): the two-shock impedances keep them in order; L1(rho) measured 0.060,
-    0.063, 0.059 (toro3, toro4, ratio-1000) against 0.088-0.089 with the acoustic solver."""
+def test_blast_particle_order_kept_by_two_shock_or_core(name, scheme):
+    """The blast waves whose contact particles cross with the default scheme (2-32 pairs): the
+    two-shock impedances in the shock scheme, or the default with kernel_core = "peak", keep them
+    in order. L1(rho) measured 0.057-0.063 (tkc-muscl-strong) and 0.044-0.051 (core) on toro3,
+    toro4 and ratio-1000, against 0.087-0.093 with the default."""
     left, right, t_end = PROBLEMS[name]
-    sim = sl.start(sl.tube(left, right, GAS, GAS, 0.005, STRONG))
+    sim = sl.start(sl.tube(left, right, GAS, GAS, 0.005, ORDERED[scheme]))
     sim.run(t_end)
     assert sl.order_violations(sim) == 0
     x = sl.wrapped(sim.x[0], -1.0, 1.0)
     ref = riemann.sample(left, right, 1.4, x, sim.t)
     inside = np.abs(x) < WINDOW
     assert sl.l1_relative(sim.rho[inside], ref.rho[inside]) < 0.08
+
+
+def test_near_vacuum_particle_order_kept_by_core():
+    """Toro 123 (26 inversions with the default, xfail above): none with kernel_core = "peak"."""
+    left, right, t_end = PROBLEMS["toro123-near-vacuum"]
+    sim = sl.start(sl.tube(left, right, GAS, GAS, 0.005, ORDERED["muscl-tkc-core"]))
+    sim.run(t_end)
+    assert sl.order_violations(sim) == 0
