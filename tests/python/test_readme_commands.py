@@ -78,6 +78,10 @@ VERDICTS = {
     ("pycsph run sod_1d --scheme tkc-muscl-shock --k-h 1.3",):
         ((), lambda out: max(number(out, r"oscillation rho/jump (\S+)"),
                              number(out, r"oscillation p/jump (\S+)")) <= 0.02),
+    ("pycsph run noh_1d --scheme tkc-muscl-strong",):
+        ((), lambda out: abs(number(out, r"plateau rho \S+ \((\S+) of")) <= 0.02
+         and abs(number(out, r"shock at \S+ \((\S+) of its path\)")) <= 0.01
+         and number(out, r"inversions (\d+),") == 0),
     tuple(f"pycsph run toro_1d --test {k}" for k in TORO_END):
         (("--n", "100"), toro_reaches_its_end_time),
     ("pycsph run sod_cylindrical_2d",):
