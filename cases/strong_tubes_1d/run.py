@@ -1,4 +1,4 @@
-"""Shock tubes of strong contrasts (a 100:1 tube, LeBlanc's tube, a 1e10 pressure ratio) against the exact solution.
+"""Shock tubes of strong contrasts (100:1, LeBlanc, a 1e10 pressure ratio) against the exact solution.
 
 1. ratio-100: rho, p = 1, 1 | 0.01, 0.01, gamma 1.4, interface at 0.5 on [0, 1], t = 0.1;
 2. leblanc: gamma 5/3, rho 1 | 1e-3, p (gamma - 1) 1e-1 | (gamma - 1) 1e-10, interface at 3 on
@@ -24,12 +24,13 @@ from pycsph.shocktube import ShockTube, run_tube
 
 # test number: (name, tube)
 TUBES = {
-    1: ("ratio-100", ShockTube(left=(1.0, 0.0, 1.0), right=(0.01, 0.0, 0.01), x0=0.5, view=(0.0, 1.0),
-                           t_end=0.1)),
-    2: ("leblanc", ShockTube(left=(1.0, 0.0, 2.0 / 3.0 * 1e-1), right=(1e-3, 0.0, 2.0 / 3.0 * 1e-10),
-                         x0=3.0, view=(0.0, 9.0), t_end=6.0, gamma=5.0 / 3.0)),
+    1: ("ratio-100", ShockTube(left=(1.0, 0.0, 1.0), right=(0.01, 0.0, 0.01), x0=0.5,
+                               view=(0.0, 1.0), t_end=0.1)),
+    2: ("leblanc", ShockTube(left=(1.0, 0.0, 2.0 / 3.0 * 1e-1),
+                             right=(1e-3, 0.0, 2.0 / 3.0 * 1e-10), x0=3.0, view=(0.0, 9.0),
+                             t_end=6.0, gamma=5.0 / 3.0)),
     3: ("pressure-1e10", ShockTube(left=(1.0, 0.0, 1e10), right=(1.0, 0.0, 1.0), x0=0.5,
-                               view=(0.0, 1.0), t_end=5e-6)),
+                                   view=(0.0, 1.0), t_end=5e-6)),
 }
 
 
