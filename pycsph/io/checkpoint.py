@@ -15,9 +15,10 @@ Layout of a checkpoint file (HDF5)
         dataset has HDF5 Fletcher-32 checksums and an attribute ``sha256``
         of its bytes.
 
-``digest`` is the SHA-256 of the clock, settings, materials, Python state
+``digest`` is the SHA-256 of every other root attribute (name and value)
 and the field digests, so a changed attribute is caught as well as changed
-data. Files are written under a temporary name, flushed to disk and renamed,
+data; a file damaged in a way HDF5 itself cannot parse is refused as well,
+so any damage a reader can see ends in a :class:`CheckpointError`. Files are written under a temporary name, flushed to disk and renamed,
 so a crash leaves the previous checkpoint intact; a file damaged later
 (truncated copy, bad disk) is refused by :func:`read_checkpoint` with a
 :class:`CheckpointError` naming the file and what is wrong.
@@ -30,7 +31,7 @@ import pathlib
 
 import numpy as np
 
-from ._files import atomic_file, attr_value, get_json, put_json, require_h5py
+from ._files import atomic_file, attr_value, put_json, require_h5py
 from .metadata import run_metadata
 from .series import OutputSeries
 from .snapshots import Snapshots, write_attributes
@@ -39,8 +40,10 @@ __all__ = ["CheckpointError", "Checkpoints", "write_checkpoint", "read_checkpoin
            "checkpoint_fields", "stored_outputs", "FORMAT", "FORMAT_VERSION"]
 
 FORMAT = "csph-checkpoint"
-FORMAT_VERSION = 1
-_DIGEST_KEYS = ("clock", "settings", "materials", "python", "fields")
+FORMAT_VERSION = 2
+# version 2: the digest covers every root attribute (version 1 left the scheme and others out)
+_JSON_KEYS = ("clock", "settings", "materials", "python", "fields", "scheme", "boundaries",
+              "gravity", "metadata")
 
 
 class CheckpointError(ValueError):
@@ -59,10 +62,12 @@ def _sha256(array):
     return hashlib.sha256(np.ascontiguousarray(array).tobytes()).hexdigest()
 
 
-def _digest(json_texts, field_digests):
+def _digest(attrs, field_digests):
+    """SHA-256 over every root attribute but the digest (names and plain values) and
+    the field digests."""
     h = hashlib.sha256()
-    for key in _DIGEST_KEYS:
-        h.update(key.encode() + b"=" + json_texts[key].encode() + b"\n")
+    for key in sorted(k for k in attrs if k != "digest"):
+        h.update(key.encode() + b"=" + json.dumps(attrs[key]).encode() + b"\n")
     for name in sorted(field_digests):
         h.update(f"{name}:{field_digests[name]}\n".encode())
     return h.hexdigest()
@@ -100,8 +105,8 @@ def write_checkpoint(sim, path, python_state=None):
                 digests[name] = _sha256(data)
                 ds.attrs["sha256"] = digests[name]
                 ds.attrs["units"] = sim.core.field_info(name)["units"]
-            texts = {key: attr_value(f.attrs[key]) for key in _DIGEST_KEYS}
-            f.attrs["digest"] = _digest(texts, digests)
+            attrs = {key: attr_value(value) for key, value in f.attrs.items()}
+            f.attrs["digest"] = _digest(attrs, digests)
     return path
 
 
@@ -119,56 +124,74 @@ def read_checkpoint(path):
     ------
     CheckpointError
         The file is missing, is not HDF5 or is truncated, is not a pycsph
-        checkpoint of a known version, lacks a field, or fails a checksum.
+        checkpoint of a known version, lacks a field, fails a checksum, or is
+        damaged so that HDF5 cannot read it.
     """
     h5py = require_h5py()
-
-    def fail(problem):
-        raise CheckpointError(f"checkpoint {path}: {problem}")
-
     try:
         f = h5py.File(path, "r")
     except FileNotFoundError:
-        fail("no such file")
+        _fail(path, "no such file")
     except OSError as err:
-        fail(f"not a readable HDF5 file, probably truncated or corrupt ({err})")
-    with f:
+        _fail(path, f"not a readable HDF5 file, probably truncated or corrupt ({_text(err)})")
+    try:
+        with f:
+            return _read(f, path)
+    except CheckpointError:
+        raise
+    except Exception as err:  # noqa: BLE001 - h5py's errors on damaged metadata are of many types
+        # (KeyError, RuntimeError, OSError, TypeError, OverflowError, UnicodeDecodeError, ...)
+        _fail(path, f"the file is damaged, HDF5 cannot read it ({type(err).__name__}: "
+                    f"{_text(err)})")
+
+
+def _fail(path, problem):
+    raise CheckpointError(f"checkpoint {path}: {problem}") from None
+
+
+def _text(err):
+    """An exception's message, printable whatever bytes a damaged file put into it."""
+    return str(err).encode("utf-8", "backslashreplace").decode("utf-8")
+
+
+def _read(f, path):
+    """read_checkpoint of an open file: attributes and digest first, then the fields."""
+    meta = {key: attr_value(value) for key, value in f.attrs.items()}
+    if meta.get("format") != FORMAT:
+        _fail(path, f"not a pycsph checkpoint (format {meta.get('format')!r}, expected {FORMAT!r})")
+    if meta.get("format_version") != FORMAT_VERSION:
+        _fail(path, f"format version {meta.get('format_version')!r} is not supported "
+                    f"(this pycsph reads version {FORMAT_VERSION})")
+    missing = [key for key in ("digest", "dim", "n", *_JSON_KEYS) if key not in meta]
+    if missing:
+        _fail(path, f"attribute(s) {', '.join(missing)} missing")
+    stored_digest = meta["digest"]
+    fields, digests = {}, {}
+    names = json.loads(meta["fields"])
+    if not isinstance(names, list) or not all(isinstance(name, str) for name in names):
+        _fail(path, "attribute 'fields' is not a list of field names")
+    for name in names:
+        if f"fields/{name}" not in f:
+            _fail(path, f"field {name!r} is missing")
+        ds = f["fields"][name]
         try:
-            meta = {key: attr_value(value) for key, value in f.attrs.items()}
-        except OSError as err:
-            fail(f"the attributes cannot be read, the file is corrupt ({err})")
-        if meta.get("format") != FORMAT:
-            fail(f"not a pycsph checkpoint (format {meta.get('format')!r}, expected {FORMAT!r})")
-        if meta.get("format_version") != FORMAT_VERSION:
-            fail(f"format version {meta.get('format_version')!r} is not supported "
-                 f"(this pycsph reads version {FORMAT_VERSION})")
-        missing = [key for key in ("digest", "dim", "n", *_DIGEST_KEYS) if key not in meta]
-        if missing:
-            fail(f"attribute(s) {', '.join(missing)} missing")
-        texts = {key: meta[key] for key in _DIGEST_KEYS}
-        try:
-            for key in (*_DIGEST_KEYS, "scheme", "boundaries", "gravity", "metadata"):
-                meta[key] = get_json(f.attrs, key)
-        except (json.JSONDecodeError, TypeError) as err:
-            fail(f"attribute {key!r} is not valid JSON ({err})")
-        n, fields, digests = int(meta["n"]), {}, {}
-        for name in meta["fields"]:
-            if f"fields/{name}" not in f:
-                fail(f"field {name!r} is missing")
-            ds = f["fields"][name]
-            try:
-                data = ds[()]
-            except OSError as err:
-                fail(f"field {name!r} cannot be read, the data are corrupt ({err})")
-            if data.shape[-1] != n:
-                fail(f"field {name!r} has shape {data.shape}, expected {n} particles")
-            digests[name] = _sha256(data)
-            if digests[name] != attr_value(ds.attrs.get("sha256")):
-                fail(f"field {name!r} fails its SHA-256 checksum: the data were changed or damaged")
-            fields[name] = data
-        if _digest(texts, digests) != meta["digest"]:
-            fail("the digest of the settings, materials, clock and fields does not match: "
-                 "the file was changed or damaged")
+            data = ds[()]
+        except Exception as err:  # noqa: BLE001 - as in read_checkpoint
+            _fail(path, f"field {name!r} cannot be read, the data are corrupt "
+                        f"({type(err).__name__}: {_text(err)})")
+        digests[name] = _sha256(data)
+        if digests[name] != attr_value(ds.attrs.get("sha256")):
+            _fail(path, f"field {name!r} fails its SHA-256 checksum: the data were changed or damaged")
+        fields[name] = data
+    if _digest(meta, digests) != stored_digest:
+        _fail(path, "the digest of the attributes (settings, materials, scheme, clock, ...) and "
+                    "the fields does not match: the file was changed or damaged")
+    for key in _JSON_KEYS:
+        meta[key] = json.loads(meta[key])
+    n = int(meta["n"])
+    for name, data in fields.items():
+        if data.shape[-1] != n:
+            _fail(path, f"field {name!r} has shape {data.shape}, expected {n} particles")
     return {"meta": meta, "fields": fields}
 
 

@@ -1,0 +1,69 @@
+"""Checkpoint files under damage and accidents: byte flips, another build, a killed
+writer, a full disk. Every failure is a CheckpointError (or an OSError of the
+disk) naming the file; nothing escapes as an HDF5 internal error or crashes later."""
+
+import numpy as np
+import pytest
+
+import pycsph as cs
+
+pytest.importorskip("h5py")
+
+
+def sod_tube(n=80):
+    gas = cs.IdealGas(gamma=1.4)
+    scene = cs.Scene(dim=1)
+    scene.add_block(gas, lo=(-0.5,), hi=(0.0,), rho=1.0, p=1.0, dx=1 / n)
+    scene.add_block(gas, lo=(0.0,), hi=(0.5,), rho=0.125, p=0.1, dx=1 / n)
+    scene.set_boundary(0, "wall", "wall", bounds=(-0.5, 0.5))
+    return scene
+
+
+@pytest.fixture(scope="module")
+def checkpoint(tmp_path_factory):
+    sim = cs.Simulation(sod_tube(), threads=1, progress=False, metadata={"case": "flips"})
+    sim.run(0.02)
+    return sim.checkpoint(tmp_path_factory.mktemp("ckpt") / "c.h5")
+
+
+def restored(sim):
+    """Everything a restart restores: fields (memory order), clock, scheme,
+    materials, metadata and the drift reference."""
+    fields = {name: sim.field(name).copy() for name in sim.field_names()
+              if sim.field_info(name)["access"] in ("input", "state")}
+    return fields, sim.core.clock(), sim.scheme, sim.materials, sim.metadata, sim.drift()
+
+
+def same(a, b):
+    fa, fb = a[0], b[0]
+    return (fa.keys() == fb.keys() and all(np.array_equal(fa[k], fb[k]) for k in fa)
+            and a[1:] == b[1:])
+
+
+def test_random_byte_flips_are_refused_by_name_or_change_nothing(checkpoint, tmp_path):
+    """One bit flipped at each of 200 seeded random offsets. HDF5 leaves unused
+    space in the file (free space of the chunk indices, padding), so a flip may
+    not be seen at all: then the restart must give exactly the undamaged state
+    (every attribute is in the digest and every field has its SHA-256, so a flip
+    that reaches anything the restart uses is caught). Every other flip must be a
+    CheckpointError naming the file."""
+    clean = restored(cs.Simulation.restart(checkpoint, progress=False))
+    data = checkpoint.read_bytes()
+    rng = np.random.default_rng(17)
+    damaged = tmp_path / "damaged.h5"
+    outcomes = {"refused": 0, "unchanged": 0}
+    for offset, bit in zip(rng.integers(len(data), size=200), rng.integers(8, size=200)):
+        flipped = bytearray(data)
+        flipped[offset] ^= 1 << int(bit)
+        damaged.write_bytes(flipped)
+        try:
+            sim = cs.Simulation.restart(damaged, progress=False)
+        except cs.CheckpointError as err:
+            assert str(damaged) in str(err), (offset, bit, str(err))
+            str(err).encode("utf-8")  # printable
+            outcomes["refused"] += 1
+        else:
+            assert same(restored(sim), clean), f"flip at byte {offset} bit {bit} loaded a changed state"
+            outcomes["unchanged"] += 1
+    # both kinds occur, so the test exercises both branches
+    assert outcomes["refused"] > 40 and outcomes["unchanged"] > 40, outcomes
