@@ -99,7 +99,9 @@ class Simulation:
     def _init_core(self, scene):
         """The library simulation of the scene, initialised: its settings, materials and
         particles (the library checks them all)."""
+        from .io.restart import initial_state_digests
         data = scene.particles()
+        self._initial_state = initial_state_digests(data)  # checked by a restart given a scene
         self.core = _core.Simulation(self._context, scene.dim, scene.settings())
         for mat in self.materials:
             self.core.add_material(mat.params())
@@ -192,6 +194,7 @@ class Simulation:
         py = state["meta"]["python"]
         self._initial = dict(py["initial"], momentum=tuple(py["initial"]["momentum"]))
         self._momentum_scale = float(py["momentum_scale"])
+        self._initial_state = py.get("initial_state")
         self.restarted_from = pathlib.Path(path)
 
     def checkpoint(self, path):
@@ -204,6 +207,7 @@ class Simulation:
         from .io.checkpoint import write_checkpoint
         path = pathlib.Path(path)
         state = {"initial": self._initial, "momentum_scale": self._momentum_scale,
+                 "initial_state": self._initial_state,
                  "outputs": [s.describe(relative_to=path.parent) for s in self._active or self.outputs]}
         return pathlib.Path(write_checkpoint(self, path, python_state=state))
 

@@ -8,11 +8,18 @@ the stored clock. The library then rebuilds the neighbour lists from
 ``x_ref`` and ``h_ref`` exactly as the interrupted run had them.
 """
 
+import dataclasses
+import hashlib
+
+import numpy as np
+
 from .. import _core
 from ..errors import InputError
 from .checkpoint import CheckpointError
 
-__all__ = ["resume_core", "check_scene"]
+__all__ = ["resume_core", "check_scene", "initial_state_digests"]
+
+_INITIAL_FIELDS = ("x", "v", "m", "rho", "mat", "h", "p", "e")
 
 
 def _settings(meta):
@@ -64,9 +71,18 @@ def resume_core(context, state, path):
     return core
 
 
+def initial_state_digests(data):
+    """SHA-256 per field of a scene's particles (:meth:`pycsph.Scene.particles`), stored
+    in checkpoints so that a restart can tell whether a scene is the one the run
+    started from."""
+    return {name: hashlib.sha256(np.ascontiguousarray(data[name]).tobytes()).hexdigest()
+            for name in _INITIAL_FIELDS if data.get(name) is not None}
+
+
 def check_scene(scene, meta, path):
-    """ValueError unless a scene has the particle count, settings and materials of a
-    checkpoint (a restart given a scene continues that scene's run)."""
+    """ValueError unless a scene is the one a checkpoint's run started from: the same
+    particle count, settings, material parameters and initial particle state (each
+    difference named)."""
     problems = []
     if scene.n != int(meta["n"]):
         problems.append(f"{scene.n} particles in the scene, {meta['n']} in the checkpoint")
@@ -79,12 +95,39 @@ def check_scene(scene, meta, path):
             if _plain(value) != _plain(stored.get(key)):
                 problems.append(f"setting {key} = {value!r} in the scene, {stored.get(key)!r} "
                                 "in the checkpoint")
-    given = [type(m).__name__ for m in scene.materials]
-    stored = [rec.get("type") for rec in meta["materials"]]
-    if given != stored:
-        problems.append(f"materials {given} in the scene, {stored} in the checkpoint")
+    problems += _material_differences(scene.materials, meta["materials"])
+    if not problems:
+        problems += _initial_state_differences(scene, meta["python"].get("initial_state"))
     if problems:
         raise ValueError(f"checkpoint {path} is not a state of this scene: " + "; ".join(problems))
+
+
+def _material_differences(materials, records):
+    given = [type(m).__name__ for m in materials]
+    stored = [rec.get("type") for rec in records]
+    if given != stored:
+        return [f"materials {given} in the scene, {stored} in the checkpoint"]
+    out = []
+    for k, (mat, rec) in enumerate(zip(materials, records)):
+        for key, value in dataclasses.asdict(mat).items():
+            if _plain(value) != _plain(rec["params"].get(key)):
+                out.append(f"material {k} ({given[k]}) {key} = {value!r} in the scene, "
+                           f"{rec['params'].get(key)!r} in the checkpoint")
+    return out
+
+
+def _initial_state_differences(scene, stored):
+    """The initial particle fields that differ from those the run started from (none
+    when the checkpoint does not record them)."""
+    if stored is None:
+        return []
+    given = initial_state_digests(scene.particles())
+    differ = sorted(name for name in given.keys() | stored.keys()
+                    if given.get(name) != stored.get(name))
+    if not differ:
+        return []
+    return [f"the initial particle field(s) {', '.join(differ)} differ from those the run "
+            "started from"]
 
 
 def _plain(value):

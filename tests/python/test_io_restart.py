@@ -239,3 +239,33 @@ def test_restart_of_a_periodic_box_with_a_particle_across_a_face(tmp_path):
                                       progress=False)
     restarted.run(1.0, max_steps=40 - restarted.step)
     assert_same_state(whole, restarted)
+
+
+def _tube(gamma=1.4, p_left=1.0, v_right=0.0):
+    gas = cs.IdealGas(gamma=gamma)
+    scene = cs.Scene(dim=1, scheme=SCHEMES["euler"])
+    scene.add_block(gas, lo=(-0.5,), hi=(0.0,), rho=1.0, p=p_left, dx=1 / 40)
+    scene.add_block(gas, lo=(0.0,), hi=(0.5,), rho=0.125, p=0.1, v=(v_right,), dx=1 / 40)
+    scene.set_boundary(0, "wall", "wall", bounds=(-0.5, 0.5))
+    return scene
+
+
+def test_restart_refuses_a_scene_of_other_parameters_or_initial_state(tmp_path):
+    """A scene that differs only in a material constant or in the initial particle
+    state is not the run's scene: each difference is named."""
+    sim = cs.Simulation(_tube(), threads=1, progress=False)
+    sim.run(1.0, max_steps=5)
+    path = sim.checkpoint(tmp_path / "c.h5")
+    with pytest.raises(ValueError, match=r"material 0 \(IdealGas\) gamma = 1.67 in the scene, "
+                                         r"1.4 in the checkpoint"):
+        cs.Simulation.restart(path, scene=_tube(gamma=1.67))
+    with pytest.raises(ValueError, match=r"initial particle field\(s\) p differ"):
+        cs.Simulation.restart(path, scene=_tube(p_left=1.01))
+    with pytest.raises(ValueError, match=r"initial particle field\(s\) v differ"):
+        cs.Simulation.restart(path, scene=_tube(v_right=1e-12))
+    # the scene itself is accepted, also by the checkpoint of a restarted run
+    again = cs.Simulation.restart(path, scene=_tube(), progress=False)
+    again.run(1.0, max_steps=3)
+    cs.Simulation.restart(again.checkpoint(tmp_path / "d.h5"), scene=_tube(), progress=False)
+    with pytest.raises(ValueError, match=r"initial particle field\(s\) p differ"):
+        cs.Simulation.restart(tmp_path / "d.h5", scene=_tube(p_left=2.0))
