@@ -18,15 +18,15 @@ All quantities are SI (or any consistent unit system).
 
 from . import _core
 from .errors import InputError, PhysicsError, StateError, UnknownNameError
-from .io import CheckpointError, Checkpoints, Snapshots, load, open_run
+from .io import CheckpointError, CheckpointWarning, Checkpoints, Snapshots, load, open_run
 from .materials import IdealGas, LinearElastic, Material, MieGruneisen, StiffenedGas
 from .scene import Scene
 from .scheme import Scheme
 from .simulation import Simulation
 
 __all__ = [
-    "CheckpointError", "Checkpoints", "IdealGas", "InputError", "LinearElastic", "Material",
-    "MieGruneisen", "PhysicsError", "Scene", "Scheme", "Simulation", "Snapshots", "StateError",
+    "CheckpointError", "CheckpointWarning", "Checkpoints", "IdealGas", "InputError",
+    "LinearElastic", "Material", "MieGruneisen", "PhysicsError", "Scene", "Scheme", "Simulation", "Snapshots", "StateError",
     "StiffenedGas", "UnknownNameError", "build_info", "load", "open_run",
 ]
 

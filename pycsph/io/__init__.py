@@ -24,12 +24,12 @@ The XDMF index opens in ParaView or VisIt as a time-dependent point cloud
 with every field. See ``docs/output.md``.
 """
 
-from .checkpoint import (CheckpointError, Checkpoints, read_checkpoint, stored_outputs,
-                         write_checkpoint)
+from .checkpoint import (CheckpointError, CheckpointWarning, Checkpoints, read_checkpoint,
+                         stored_outputs, write_checkpoint)
 from .metadata import riemann_metadata, run_metadata
 from .reader import Run, Snapshot, load, open_run
 from .snapshots import DEFAULT_EVERY_STEPS, Snapshots, snapshot_fields, write_snapshot
 
-__all__ = ["CheckpointError", "Checkpoints", "DEFAULT_EVERY_STEPS", "Run", "Snapshot", "Snapshots",
+__all__ = ["CheckpointError", "CheckpointWarning", "Checkpoints", "DEFAULT_EVERY_STEPS", "Run", "Snapshot", "Snapshots",
            "load", "open_run", "read_checkpoint", "riemann_metadata", "run_metadata",
            "snapshot_fields", "stored_outputs", "write_checkpoint", "write_snapshot"]

@@ -36,7 +36,7 @@ from .metadata import run_metadata
 from .series import OutputSeries
 from .snapshots import Snapshots, write_attributes
 
-__all__ = ["CheckpointError", "Checkpoints", "write_checkpoint", "read_checkpoint",
+__all__ = ["CheckpointError", "CheckpointWarning", "Checkpoints", "write_checkpoint", "read_checkpoint",
            "checkpoint_fields", "stored_outputs", "FORMAT", "FORMAT_VERSION"]
 
 FORMAT = "csph-checkpoint"
@@ -49,6 +49,11 @@ _JSON_KEYS = ("clock", "settings", "materials", "python", "fields", "scheme", "b
 class CheckpointError(ValueError):
     """A checkpoint file that cannot be used: missing, truncated, corrupt, or of
     another format or version. The message names the file and the problem."""
+
+
+class CheckpointWarning(UserWarning):
+    """A checkpoint that can be used, but without the bit-for-bit promise: it was
+    written by another build of the library (``pycsph.build_info()``)."""
 
 
 def checkpoint_fields(sim):

@@ -10,12 +10,13 @@ the stored clock. The library then rebuilds the neighbour lists from
 
 import dataclasses
 import hashlib
+import warnings
 
 import numpy as np
 
 from .. import _core
 from ..errors import InputError
-from .checkpoint import CheckpointError
+from .checkpoint import CheckpointError, CheckpointWarning
 
 __all__ = ["resume_core", "check_scene", "initial_state_digests"]
 
@@ -37,6 +38,12 @@ def resume_core(context, state, path):
     path : str or Path
         The file, for messages.
 
+    Warns
+    -----
+    CheckpointWarning
+        The checkpoint was written by another build (the continuation is then
+        not promised bit for bit).
+
     Raises
     ------
     CheckpointError
@@ -46,6 +53,11 @@ def resume_core(context, state, path):
         The library refuses the stored state; the message names the file.
     """
     meta, fields = state["meta"], state["fields"]
+    if meta.get("build_info") != _core.build_info():
+        warnings.warn(f"checkpoint {path} was written by another build of csph "
+                      f"({meta.get('build_info')}; this one is {_core.build_info()}): the run "
+                      "continues, but not necessarily bit for bit as it would have in that build",
+                      CheckpointWarning, stacklevel=4)
     core = _core.Simulation(context, int(meta["dim"]), _settings(meta))
     for record in meta["materials"]:
         core.add_material(record["library"])

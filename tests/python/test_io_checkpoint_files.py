@@ -67,3 +67,23 @@ def test_random_byte_flips_are_refused_by_name_or_change_nothing(checkpoint, tmp
             outcomes["unchanged"] += 1
     # both kinds occur, so the test exercises both branches
     assert outcomes["refused"] > 40 and outcomes["unchanged"] > 40, outcomes
+
+
+def test_a_checkpoint_of_another_build_restarts_with_a_warning(tmp_path, monkeypatch):
+    import warnings
+
+    sim = cs.Simulation(sod_tube(), threads=1, progress=False)
+    sim.run(0.01)
+    same_build = sim.checkpoint(tmp_path / "same.h5")
+    with monkeypatch.context() as m:
+        m.setattr(cs._core, "build_info", lambda: "version=0.0.9 optimization=0 flags=-O0")
+        other_build = sim.checkpoint(tmp_path / "other.h5")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        cs.Simulation.restart(same_build, progress=False)
+    with pytest.warns(cs.CheckpointWarning, match=r"checkpoint .*other\.h5 was written by another "
+                                                  r"build of csph \(version=0\.0\.9 .*not "
+                                                  r"necessarily bit for bit") as record:
+        again = cs.Simulation.restart(other_build, progress=False)
+    assert record[0].filename == __file__  # reported at the caller's line
+    assert again.step == sim.step
