@@ -4,11 +4,31 @@ import contextlib
 import json
 import os
 import pathlib
+import re
+import socket
 import uuid
 
 import numpy as np
 
-__all__ = ["require_h5py", "atomic_file", "put_json", "get_json", "attr_value"]
+__all__ = ["require_h5py", "atomic_file", "remove_stale_temporaries", "put_json", "get_json",
+           "attr_value"]
+
+# the temporary of atomic_file: .<name>.<host>-<pid>-<12 hex digits>.tmp
+_TMP = re.compile(r"\.(?P<name>.+)\.(?P<host>[A-Za-z0-9-]*)-(?P<pid>\d+)-[0-9a-f]{12}\.tmp$")
+
+
+def _host():
+    return re.sub(r"[^A-Za-z0-9-]", "-", socket.gethostname().split(".")[0])
+
+
+def _alive(pid):
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's process
+        return True
+    return True
 
 
 def require_h5py():
@@ -28,13 +48,15 @@ def atomic_file(path, fsync=False):
     Yields the temporary path; when the block ends normally the file replaces
     ``path`` with ``os.replace`` (atomic on POSIX and Windows), so readers see
     either the old file or the complete new one. On an exception the
-    temporary file is removed. ``fsync`` flushes the data to the disk before
+    temporary file is removed; the temporary of a process killed while writing
+    stays, and :func:`remove_stale_temporaries` removes it later (its name holds
+    the host and the process id). ``fsync`` flushes the data to the disk before
     the rename, so that a crash of the machine cannot leave a renamed but
     empty file.
     """
     path = pathlib.Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:12]}.tmp")
+    tmp = path.with_name(f".{path.name}.{_host()}-{os.getpid()}-{uuid.uuid4().hex[:12]}.tmp")
     try:
         yield tmp
         if fsync:
@@ -45,6 +67,25 @@ def atomic_file(path, fsync=False):
         with contextlib.suppress(FileNotFoundError):
             os.unlink(tmp)
         raise
+
+
+def remove_stale_temporaries(directory, name_pattern):
+    """Remove the temporaries of :func:`atomic_file` in a directory left by processes of
+    this host that no longer run, for target names matching ``name_pattern`` (a
+    compiled regex). Returns the paths removed."""
+    removed = []
+    directory = pathlib.Path(directory)
+    if not directory.is_dir():
+        return removed
+    host = _host()
+    for path in directory.iterdir():
+        match = _TMP.match(path.name)
+        if (match and name_pattern.match(match["name"]) and match["host"] == host
+                and not _alive(int(match["pid"]))):
+            with contextlib.suppress(FileNotFoundError):
+                path.unlink()
+                removed.append(path)
+    return removed
 
 
 def put_json(attrs, key, value):

@@ -6,7 +6,8 @@ A series is given to :class:`pycsph.Simulation` (``output=``) or to
 ``bind(sim, event)``
     once, when the series first sees the simulation: it creates the
     directory and removes the files of the series with a step beyond the
-    simulation's (a run restarted from a checkpoint rewrites that future);
+    simulation's (a run restarted from a checkpoint rewrites that future)
+    and the temporaries of the series' files left by a killed writer;
 ``start(sim)``
     at the start of each run, writes the output of the current state if it
     is an output point (step 0, or on the cadence) not written yet;
@@ -28,6 +29,7 @@ import pathlib
 import re
 import weakref
 
+from ._files import remove_stale_temporaries
 from .cadence import Cadence
 
 __all__ = ["OutputSeries"]
@@ -117,7 +119,8 @@ class OutputSeries:
 
     # ------------------------------------------------------------ run hooks
     def bind(self, sim, event=None):
-        """Attach to a simulation (once); remove this series' files beyond its step."""
+        """Attach to a simulation (once); remove this series' files beyond its step and
+        the temporaries of its files that a killed process left."""
         if event is not None:
             self._event = event
         bound = self._sim() if self._sim is not None else None
@@ -132,6 +135,8 @@ class OutputSeries:
             if step > sim.step:
                 path.unlink()
                 self._event(f"removed {path} (step {step} is after this run's step {sim.step})")
+        for path in remove_stale_temporaries(self.directory, self._pattern):
+            self._event(f"removed {path} (the temporary of a write that was killed)")
 
     def _has_current(self, sim):
         return bool(self.written) and self.written[-1] == self.path_for(sim.step)

@@ -87,3 +87,55 @@ def test_a_checkpoint_of_another_build_restarts_with_a_warning(tmp_path, monkeyp
         again = cs.Simulation.restart(other_build, progress=False)
     assert record[0].filename == __file__  # reported at the caller's line
     assert again.step == sim.step
+
+
+_KILLED_WRITER = """
+import os, sys, time
+import pycsph as cs
+sys.path.insert(0, {test_dir!r})
+from test_io_checkpoint_files import sod_tube
+
+def stop_in_fsync(fd):  # the file is written, not yet renamed: tell the test, wait to be killed
+    open({marker!r}, "w").close()
+    time.sleep(60)
+
+os.fsync = stop_in_fsync
+sim = cs.Simulation(sod_tube(), threads=1, progress=False, output=cs.Checkpoints({directory!r}))
+sim.run(0.01)
+"""
+
+
+def test_the_temporary_of_a_killed_writer_is_removed_by_the_next_run(tmp_path):
+    """A writer process killed (SIGKILL) while writing a checkpoint leaves its temporary;
+    the next run with checkpoints in that directory removes it and logs it, and a
+    temporary of a process that still runs is left alone."""
+    import os
+    import pathlib
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    directory, marker = tmp_path / "ckpt", tmp_path / "in-fsync"
+    code = _KILLED_WRITER.format(test_dir=str(pathlib.Path(__file__).parent), marker=str(marker),
+                                 directory=str(directory))
+    child = subprocess.Popen([sys.executable, "-c", code])
+    deadline = time.monotonic() + 60
+    while not marker.exists() and child.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.02)
+    assert marker.exists(), "the writer did not reach the fsync of its checkpoint"
+    child.send_signal(signal.SIGKILL)
+    child.wait()
+    stale = list(directory.glob(".checkpoint_*.tmp"))
+    assert len(stale) == 1 and stale[0].stat().st_size > 10_000
+    # a temporary of this (running) process looks the same but is not stale
+    mine = directory / stale[0].name.replace(f"-{child.pid}-", f"-{os.getpid()}-")
+    mine.write_bytes(b"being written")
+    events = []
+    out = cs.Checkpoints(directory)
+    sim = cs.Simulation(sod_tube(), threads=1, progress=False)
+    out.bind(sim, events.append)
+    assert not stale[0].exists() and mine.exists()
+    assert events == [f"removed {stale[0]} (the temporary of a write that was killed)"]
+    sim.run(0.005, output=out)
+    assert sorted(p.name for p in directory.glob("*.h5*")) == [mine.name, out.files()[0][1].name]
