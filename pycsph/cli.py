@@ -14,12 +14,13 @@ import argparse
 import inspect
 import os
 import pathlib
+import signal
 import sys
 
 from . import __version__, _core, build_info, cases, materials
 from .errors import PhysicsError
 from .io import cli_commands
-from .io.checkpoint import CheckpointError
+from .io.checkpoint import CheckpointError, Checkpoints
 from .io.cli_commands import positive_int, positive_time
 
 __all__ = ["main", "script_main"]
@@ -115,9 +116,12 @@ def _run_module(module, name, args, stored):
             return 2
         kwargs[option] = value
     kept = {k: v for k, v in kwargs.items() if k not in _MACHINE_OPTIONS}
+    options = {"output": []}
     try:
-        with cli_commands.run_session(args, name, {OPTIONS_KEY: kept}):
+        with cli_commands.run_session(args, name, {OPTIONS_KEY: kept}) as options:
             result = module.run(progress=False if args.quiet else "auto", **kwargs)
+    except KeyboardInterrupt as err:  # Ctrl-C or SIGTERM: the run wrote its final outputs
+        return _interrupted(name, err, options["output"])
     except (PhysicsError, CheckpointError, ValueError, ImportError) as err:
         hint = f" (the checkpoint was written by: {_command(name, stored[OPTIONS_KEY])})" \
             if OPTIONS_KEY in stored else ""
@@ -131,6 +135,16 @@ def _run_module(module, name, args, stored):
     except ImportError as err:  # an optional extra: the results above stand
         print(f"pycsph run: no plot written: {err}", file=sys.stderr)
     return 0
+
+
+def _interrupted(name, err, outputs):
+    """Report a run stopped by Ctrl-C or SIGTERM; the exit status is 128 + the signal."""
+    signum = getattr(err, "signal", signal.SIGINT)
+    latest = [s.latest() for s in outputs if isinstance(s, Checkpoints)]
+    hint = f"; continue with: pycsph run --restart {latest[0]}" if latest and latest[0] else ""
+    print(f"pycsph run: {name} interrupted by {signal.Signals(signum).name}{hint}",
+          file=sys.stderr)
+    return 128 + signum
 
 
 def _cmd_run(args):

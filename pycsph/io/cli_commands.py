@@ -6,7 +6,8 @@ the ``pycsph`` parser; ``add_run_options(parser)`` adds ``--out-dir``,
 ``--every``, ``--every-steps``, ``--checkpoint-every``,
 ``--checkpoint-every-steps``, ``--keep``, ``--restart`` and ``--verbose``
 to ``pycsph run``, and ``run_session(args, case)`` is the scope in which
-the case runs with them (:mod:`pycsph.io.session`). ``positive_int`` and
+the case runs with them (:mod:`pycsph.io.session`), SIGTERM ending it as
+Ctrl-C does (:class:`Terminated`). ``positive_int`` and
 ``positive_time`` are the argparse types of the counts and times of both.
 """
 
@@ -15,6 +16,7 @@ import contextlib
 import json
 import math
 import pathlib
+import signal
 import sys
 
 from . import checkpoint, session
@@ -23,7 +25,7 @@ from .reader import load, open_run
 from .snapshots import Snapshots
 
 __all__ = ["register", "add_run_options", "run_session", "outputs_from_args", "positive_int",
-           "positive_time"]
+           "positive_time", "Terminated"]
 
 _PLOTS = "plots"  # subdirectory of a run directory where `pycsph plot` writes
 
@@ -98,18 +100,45 @@ def outputs_from_args(args):
                         every_steps=args.checkpoint_every_steps, keep=args.keep)]
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM during ``pycsph run``: raised in the main thread like Ctrl-C's
+    KeyboardInterrupt, so the run stops between two library calls and writes its
+    final checkpoint and log (``Checkpoints(at_end=True)``)."""
+
+    signal = signal.SIGTERM
+
+
+def _raise_terminated(signum, frame):
+    raise Terminated(f"signal {signal.Signals(signum).name}")
+
+
+@contextlib.contextmanager
+def _sigterm_as_interrupt():
+    try:
+        previous = signal.signal(signal.SIGTERM, _raise_terminated)
+    except ValueError:  # not the main thread, which alone receives signals: leave SIGTERM alone
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
 @contextlib.contextmanager
 def run_session(args, case, metadata=None):
     """The scope in which ``pycsph run`` runs a case: its first Simulation gets the
     outputs, the restart checkpoint, ``{"case": case}`` and ``metadata`` as metadata
-    (stored in its snapshots and checkpoints) and the verbose mode of the command line."""
+    (stored in its snapshots and checkpoints) and the verbose mode of the command line;
+    SIGTERM raises :class:`Terminated` (a KeyboardInterrupt) as Ctrl-C would."""
     outputs = outputs_from_args(args)
     progress = "verbose" if getattr(args, "verbose", False) else None
     if getattr(args, "quiet", False):
         progress = False
-    with session.defaults(output=outputs, restart=getattr(args, "restart", None),
-                          metadata={"case": case, **(metadata or {})},
-                          progress=progress) as options:
+    with _sigterm_as_interrupt(), \
+            session.defaults(output=outputs, restart=getattr(args, "restart", None),
+                             metadata={"case": case, **(metadata or {})},
+                             progress=progress) as options:
         yield options
 
 

@@ -154,3 +154,36 @@ def test_pycsph_command_has_plot_and_inspect(tmp_path):
     except SystemExit:
         pytest.skip("pycsph.cli does not register the output subcommands yet")
     assert code == 0
+
+
+def test_sigterm_ends_a_cli_run_like_ctrl_c_with_its_final_checkpoint(tmp_path):
+    """`pycsph run` sent SIGTERM in the middle of a run writes its final checkpoint
+    and log (as Ctrl-C does), says how to continue and exits with 128 + 15."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    out = tmp_path / "out"
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    child = subprocess.Popen([sys.executable, "-m", "pycsph.cli", "run", "sod_cylindrical_2d",
+                              "--n", "120", "--out-dir", str(out), "--quiet"], cwd=tmp_path,
+                             env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while not (out / "snapshot_000000000.h5").exists() and time.monotonic() < deadline:
+        assert child.poll() is None, child.communicate()
+        time.sleep(0.05)
+    time.sleep(0.5)  # a few steps in
+    child.send_signal(signal.SIGTERM)
+    stdout, stderr = child.communicate(timeout=120)
+    assert child.returncode == 128 + signal.SIGTERM, stderr
+    checkpoints = sorted((out / "checkpoints").glob("checkpoint_*.h5"))
+    assert len(checkpoints) == 1, "no final checkpoint"
+    last = cs.load(checkpoints[0])
+    assert 0 < last.step and last.t < 0.25  # the end time of the case: interrupted
+    assert f"interrupted by SIGTERM; continue with: pycsph run --restart {checkpoints[0]}" in stderr
+    assert "Traceback" not in stderr
+    log = (out / "run.log").read_text()
+    assert f", step {last.step}\n" in log and "interrupted at t = " in log
+    assert "error: Terminated: signal SIGTERM" in log
