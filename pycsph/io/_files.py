@@ -1,17 +1,19 @@
 """File helpers of the output modules: h5py import, atomic replacement, JSON attributes."""
 
 import contextlib
+import errno
 import json
 import os
 import pathlib
 import re
+import shutil
 import socket
 import uuid
 
 import numpy as np
 
-__all__ = ["require_h5py", "atomic_file", "remove_stale_temporaries", "put_json", "get_json",
-           "attr_value"]
+__all__ = ["require_h5py", "atomic_file", "hdf5_file", "remove_stale_temporaries", "put_json",
+           "get_json", "attr_value"]
 
 # the temporary of atomic_file: .<name>.<host>-<pid>-<12 hex digits>.tmp
 _TMP = re.compile(r"\.(?P<name>.+)\.(?P<host>[A-Za-z0-9-]*)-(?P<pid>\d+)-[0-9a-f]{12}\.tmp$")
@@ -67,6 +69,45 @@ def atomic_file(path, fsync=False):
         with contextlib.suppress(FileNotFoundError):
             os.unlink(tmp)
         raise
+
+
+@contextlib.contextmanager
+def hdf5_file(path, fsync=False):
+    """Write an HDF5 file: built in memory, then written to disk atomically.
+
+    Yields an ``h5py.File`` held in memory (HDF5's core driver); when the block
+    ends normally its image is written with :func:`atomic_file`. HDF5 itself
+    never writes to the disk, so a full disk cannot leave h5py objects in a
+    state that crashes their later clean-up: it is a plain ``OSError``
+    (``errno.ENOSPC``) naming the file and the space it needs, raised before
+    writing when the disk has less free space than the file's size, and no
+    temporary is left. The cost is a copy of the file in memory while it is
+    written.
+    """
+    h5py = require_h5py()
+    path = pathlib.Path(path)
+    with h5py.File(f"{path}.{uuid.uuid4().hex}", "w", driver="core", backing_store=False) as f:
+        yield f
+        f.flush()
+        image = f.id.get_file_image()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    free = shutil.disk_usage(path.parent).free
+    if free < len(image):
+        raise OSError(errno.ENOSPC, f"no space left for {path}: it needs {_size(len(image))}, "
+                      f"the disk of {path.parent} has {_size(free)} free", str(path))
+    try:
+        with atomic_file(path, fsync=fsync) as tmp:
+            with open(tmp, "wb") as out:
+                out.write(image)
+    except OSError as err:
+        if err.errno != errno.ENOSPC:
+            raise
+        raise OSError(errno.ENOSPC, f"no space left for {path}: the disk filled while writing "
+                      f"its {_size(len(image))}", str(path)) from None
+
+
+def _size(nbytes):
+    return f"{nbytes / 2**20:.3g} MiB" if nbytes >= 2**20 else f"{nbytes / 2**10:.3g} KiB"
 
 
 def remove_stale_temporaries(directory, name_pattern):

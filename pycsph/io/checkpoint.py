@@ -31,7 +31,7 @@ import pathlib
 
 import numpy as np
 
-from ._files import atomic_file, attr_value, put_json, require_h5py
+from ._files import attr_value, hdf5_file, put_json, require_h5py
 from .metadata import run_metadata
 from .series import OutputSeries
 from .snapshots import Snapshots, write_attributes
@@ -94,24 +94,22 @@ def write_checkpoint(sim, path, python_state=None):
     -------
     Path
     """
-    h5py = require_h5py()
     meta = run_metadata(sim)
     names = checkpoint_fields(sim)
-    with atomic_file(path, fsync=True) as tmp:
-        with h5py.File(tmp, "w") as f:
-            write_attributes(f.attrs, meta, FORMAT, FORMAT_VERSION)
-            put_json(f.attrs, "python", python_state or {})
-            put_json(f.attrs, "fields", names)
-            group = f.create_group("fields")
-            digests = {}
-            for name in names:
-                data = np.ascontiguousarray(sim.core.field(name))
-                ds = group.create_dataset(name, data=data, chunks=True, fletcher32=True)
-                digests[name] = _sha256(data)
-                ds.attrs["sha256"] = digests[name]
-                ds.attrs["units"] = sim.core.field_info(name)["units"]
-            attrs = {key: attr_value(value) for key, value in f.attrs.items()}
-            f.attrs["digest"] = _digest(attrs, digests)
+    with hdf5_file(path, fsync=True) as f:
+        write_attributes(f.attrs, meta, FORMAT, FORMAT_VERSION)
+        put_json(f.attrs, "python", python_state or {})
+        put_json(f.attrs, "fields", names)
+        group = f.create_group("fields")
+        digests = {}
+        for name in names:
+            data = np.ascontiguousarray(sim.core.field(name))
+            ds = group.create_dataset(name, data=data, chunks=True, fletcher32=True)
+            digests[name] = _sha256(data)
+            ds.attrs["sha256"] = digests[name]
+            ds.attrs["units"] = sim.core.field_info(name)["units"]
+        attrs = {key: attr_value(value) for key, value in f.attrs.items()}
+        f.attrs["digest"] = _digest(attrs, digests)
     return path
 
 

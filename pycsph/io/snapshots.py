@@ -24,7 +24,7 @@ global-id order, so that the same row of two snapshots is the same particle.
 
 import numpy as np
 
-from ._files import atomic_file, put_json, require_h5py
+from ._files import hdf5_file, put_json, require_h5py
 from .metadata import run_metadata
 from .series import OutputSeries
 from .xdmf import grid_entry, write_index
@@ -130,28 +130,26 @@ def write_snapshot(sim, path, fields=None, compression=None):
     -------
     Path
     """
-    h5py = require_h5py()
     names = snapshot_fields(sim, fields)
     meta = run_metadata(sim)
     ids = sim.core.field("id")
     n, dim = sim.n, sim.dim
-    with atomic_file(path) as tmp:
-        with h5py.File(tmp, "w") as f:
-            write_attributes(f.attrs, meta, FORMAT, FORMAT_VERSION)
-            group = f.create_group("fields")
-            for name in names:
-                info = sim.core.field_info(name)
-                data = _global_order(sim.core.field(name), ids)
-                ds = group.create_dataset(name, data=data, compression=compression)
-                ds.attrs["units"] = info["units"]
-                ds.attrs["doc"] = info["doc"]
-                ds.attrs["shape"] = info["shape"]
-                ds.attrs["components"] = _components(info, dim)
-            f.create_dataset("topology", data=np.arange(n, dtype=np.int32 if n < 2**31 else np.int64))
-            if dim == 1:
-                xy = np.zeros((n, 2))
-                xy[:, 0] = group["x"][:, 0]
-                f.create_dataset("geometry", data=xy)
+    with hdf5_file(path) as f:
+        write_attributes(f.attrs, meta, FORMAT, FORMAT_VERSION)
+        group = f.create_group("fields")
+        for name in names:
+            info = sim.core.field_info(name)
+            data = _global_order(sim.core.field(name), ids)
+            ds = group.create_dataset(name, data=data, compression=compression)
+            ds.attrs["units"] = info["units"]
+            ds.attrs["doc"] = info["doc"]
+            ds.attrs["shape"] = info["shape"]
+            ds.attrs["components"] = _components(info, dim)
+        f.create_dataset("topology", data=np.arange(n, dtype=np.int32 if n < 2**31 else np.int64))
+        if dim == 1:
+            xy = np.zeros((n, 2))
+            xy[:, 0] = group["x"][:, 0]
+            f.create_dataset("geometry", data=xy)
     return path
 
 

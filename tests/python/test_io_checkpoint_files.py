@@ -139,3 +139,42 @@ def test_the_temporary_of_a_killed_writer_is_removed_by_the_next_run(tmp_path):
     assert events == [f"removed {stale[0]} (the temporary of a write that was killed)"]
     sim.run(0.005, output=out)
     assert sorted(p.name for p in directory.glob("*.h5*")) == [mine.name, out.files()[0][1].name]
+
+
+def test_a_full_disk_is_an_oserror_naming_the_file_and_the_space_it_needs(tmp_path, monkeypatch):
+    """Files are built in memory and written with plain file I/O, so a full disk is
+    an OSError (ENOSPC) naming the file and its size, the previous file stays, no
+    temporary is left, and h5py's objects are clean (a garbage collection after the
+    error once crashed inside h5py)."""
+    import collections
+    import errno
+    import gc
+    import os
+
+    from pycsph.io import _files
+
+    sim = cs.Simulation(sod_tube(), threads=1, progress=False)
+    path = sim.checkpoint(tmp_path / "c.h5")
+    before = path.read_bytes()
+    sim.run(0.01)
+    usage = collections.namedtuple("usage", "total used free")
+    with monkeypatch.context() as m:  # a disk with 1000 bytes free: refused before writing
+        m.setattr(_files.shutil, "disk_usage", lambda p: usage(10**9, 10**9 - 1000, 1000))
+        with pytest.raises(OSError, match=rf"no space left for {path}: it needs \d+(\.\d+)? KiB, "
+                                          rf"the disk of {tmp_path} has 0.977 KiB free") as info:
+            sim.checkpoint(path)
+        assert info.value.errno == errno.ENOSPC
+        with pytest.raises(OSError, match=r"no space left for .*snap\.h5"):
+            cs.io.write_snapshot(sim, tmp_path / "snap.h5")
+
+    def full(fd):  # the disk fills while the data are flushed
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+
+    with monkeypatch.context() as m:
+        m.setattr(_files.os, "fsync", full)
+        with pytest.raises(OSError, match=rf"no space left for {path}: the disk filled while "
+                                          "writing its"):
+            sim.checkpoint(path)
+    gc.collect()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["c.h5"] and path.read_bytes() == before
+    assert cs.load(sim.checkpoint(path)).step == sim.step  # and the next write works
