@@ -15,7 +15,8 @@ py.extension_module('_core', '_core.pyx',
   subdir : 'pycsph')
 
 py.install_sources(
-  '__init__.py', 'errors.py', 'materials.py', 'material_library.py', 'scheme.py', 'lattice.py', 'scene.py',
+  '__init__.py', 'errors.py', 'materials.py', 'material_library.py', 'scheme.py', 'lattice.py', 'clipping.py',
+  'scene.py',
   'simulation.py', 'progress.py',
   subdir : 'pycsph')
 

@@ -18,7 +18,7 @@ from typing import Optional
 
 import numpy as np
 
-from . import _core
+from . import _core, clipping
 from .errors import InputError, UnknownNameError
 from .lattice import cell_centres, spacing_for_mass
 from .materials import Material
@@ -120,6 +120,7 @@ class Scene:
         self.scheme = scheme if scheme is not None else Scheme()
         self._materials = []
         self._groups = []
+        self._clipped = []  # blocks clipped by shape= whose mass is checked (clipping.check_blocks)
         self._bc = [("free", "free") for _ in range(self.dim)]
         self._bounds = [None] * self.dim
         self._gravity = (0.0,) * self.dim
@@ -174,7 +175,7 @@ class Scene:
         return sum(g.x.shape[0] for g in self._groups)
 
     def add_block(self, material, lo, hi, rho, p=None, e=None, v=None, dx=None, mass=None,
-                  shape=None):
+                  shape=None, exact_mass=False):
         """Fill a box with particles on a cell-centred lattice.
 
         Parameters
@@ -199,7 +200,17 @@ class Scene:
             needs a constant rho. Give exactly one of dx and mass.
         shape : callable, optional
             Mask ``shape(x) -> bool array (n,)`` keeping only the particles
-            where it is true, e.g. a disc cut out of the box.
+            where it is true, e.g. a disc cut out of the box. Each particle
+            keeps its lattice cell's mass, so the body's mass is that of the
+            cells kept, which differs from rho times the shape's volume (by a
+            few per cent at 10 particles per radius of a disc): the simulation
+            warns when it does by more than 0.5 %, unless the clipped blocks
+            of one lattice tile their box (``shape`` and ``~shape``: their sum
+            is exact). The shape's volume in the box is estimated by sampling
+            the cells its surface cuts (:mod:`pycsph.clipping`).
+        exact_mass : bool
+            With ``shape``, scale the block's particle masses so that its
+            volume is the shape's (default False: the lattice cells' masses).
 
         Returns
         -------
@@ -250,7 +261,24 @@ class Scene:
                 raise InputError(f"{where}: no particle of the lattice lies inside shape")
         rho_a = _scalar_field(where, "rho", rho, x)
         m = rho_a * float(np.prod(spacing))
+        if shape is not None:
+            m = m * self._clipped_block(where, shape, lo_a, hi_a, spacing, keep, exact_mass)
         return self._add(where, material, x, m, rho_a, p, e, v, None)
+
+    def _clipped_block(self, where, shape, lo, hi, spacing, keep, exact_mass):
+        """The factor of a clipped block's masses (1, or with exact_mass the shape's
+        volume over the cells'); the block is recorded for the check of particles()."""
+        try:
+            volume, error = clipping.clipped_volume(shape, lo, hi, spacing)
+        except ValueError as err:
+            raise InputError(f"{where}: {err}") from None
+        lattice_volume = int(np.count_nonzero(keep)) * float(np.prod(spacing))
+        if exact_mass:
+            return volume / lattice_volume
+        box = (tuple(lo), tuple(hi), tuple(spacing))
+        self._clipped.append(dict(where=where, box=box, keep=keep.astype(bool), volume=volume,
+                                  error=error, lattice_volume=lattice_volume))
+        return 1.0
 
     def add_particles(self, material, x, m, rho, p=None, e=None, v=None, h=None):
         """Add particles given as arrays.
@@ -383,9 +411,17 @@ class Scene:
             telling which. When some groups give p and others e, p is turned
             into e by the library's EOS, which checks p as it checks initial
             particles (InputError naming the first bad particle by its id).
+
+        Warns
+        -----
+        UserWarning
+            The first call after a block clipped by ``shape=`` whose mass is
+            off by more than 0.5 % (see :meth:`add_block`).
         """
         if not self._groups:
             raise InputError("the scene has no particles: add_block or add_particles first")
+        clipping.check_blocks(self._clipped)
+        self._clipped = []  # warned once
         with_h = [g for g in self._groups if g.h is not None]
         if with_h and len(with_h) != len(self._groups):
             missing = next(g for g in self._groups if g.h is None)

@@ -83,7 +83,8 @@ def test_block_shape_mask_and_callable_fields():
     scene = cs.Scene(dim=2)
     scene.add_block(cs.IdealGas(), lo=(0, 0), hi=(1, 1), dx=0.05, shape=disc,
                     rho=lambda x: 1.0 + x[:, 0], p=1.0, v=lambda x: np.stack([x[:, 1], -x[:, 0]], 1))
-    data = scene.particles()
+    with pytest.warns(UserWarning, match=r"differs by -0.98% from that of the shape"):
+        data = scene.particles()  # the cells kept have 0.280 of the disc's 0.283 m^2
     centres = (np.arange(20) + 0.5) * 0.05
     gx, gy = np.meshgrid(centres, centres, indexing="ij")
     inside = (gx - 0.5) ** 2 + (gy - 0.5) ** 2 < 0.09

@@ -7,7 +7,11 @@ scene group of the particle appended by pycsph); materials and settings are chec
 before they reach the library. docs/robustness.md holds the output.
 """
 
+import collections
 import math
+import pathlib
+import tempfile
+import warnings
 
 import numpy as np
 
@@ -132,6 +136,85 @@ def parameter_cases():
     ]
 
 
+def _tube(gamma=1.4, p_left=1.0):
+    gas = cs.IdealGas(gamma=gamma)
+    scene = cs.Scene(dim=1)
+    scene.add_block(gas, lo=(-0.5,), hi=(0.0,), rho=1.0, p=p_left, dx=1 / 40)
+    scene.add_block(gas, lo=(0.0,), hi=(0.5,), rho=0.125, p=0.1, dx=1 / 40)
+    scene.set_boundary(0, "wall", "wall", bounds=(-0.5, 0.5))
+    return scene
+
+
+def file_cases(directory):
+    """Checkpoints damaged, of another scene or build, a full disk, a clipped block (warnings
+    are raised as errors here)."""
+    from pycsph.io import _files
+
+    sim = cs.Simulation(_tube(), threads=1, progress=False)
+    sim.run(0.01)
+    good = sim.checkpoint(directory / "c.h5")
+    data = good.read_bytes()
+
+    def damaged(name, content):
+        path = directory / name
+        path.write_bytes(content)
+        return lambda: cs.Simulation.restart(path, progress=False)
+
+    def flipped_metadata():  # the first of seeded random bit flips that HDF5 cannot parse
+        rng = np.random.default_rng(0)
+        for offset in rng.integers(len(data), size=1000):
+            content = bytearray(data)
+            content[offset] ^= 4
+            restart = damaged("flipped.h5", content)
+            if "HDF5 cannot read it" in message(restart)[1]:
+                return restart()
+
+    def changed_field():
+        import h5py
+        path = directory / "changed.h5"
+        path.write_bytes(data)
+        with h5py.File(path, "r+") as f:
+            f["fields/e"][3] += 1e-9
+        cs.Simulation.restart(path, progress=False)
+
+    def other_build():
+        original = cs._core.build_info
+        cs._core.build_info = lambda: "version=0.0.9 optimization=0"
+        try:
+            path = sim.checkpoint(directory / "other.h5")
+        finally:
+            cs._core.build_info = original
+        cs.Simulation.restart(path, progress=False)
+
+    def full_disk():
+        usage = collections.namedtuple("usage", "total used free")
+        original = _files.shutil.disk_usage
+        _files.shutil.disk_usage = lambda p: usage(10**9, 10**9 - 1024, 1024)
+        try:
+            sim.checkpoint(directory / "full.h5")
+        finally:
+            _files.shutil.disk_usage = original
+
+    def clipped_disc():
+        scene = cs.Scene(dim=2)
+        scene.add_block(cs.IdealGas(), lo=(-1, -1), hi=(1, 1), rho=1.0, p=1.0, dx=1 / 8,
+                        shape=lambda x: np.sum(x**2, axis=1) < 1.0)
+        start(scene)
+
+    return [
+        ("checkpoint truncated to half its size", damaged("half.h5", data[:len(data) // 2])),
+        ("checkpoint with a bit flipped in its HDF5 metadata", flipped_metadata),
+        ("checkpoint whose field e was changed by 1e-9", changed_field),
+        ("restart with a scene of gamma 1.67 (checkpoint: 1.4)",
+         lambda: cs.Simulation.restart(good, scene=_tube(gamma=1.67), progress=False)),
+        ("restart with a scene of another initial pressure",
+         lambda: cs.Simulation.restart(good, scene=_tube(p_left=2.0), progress=False)),
+        ("checkpoint written by another build (a warning)", other_build),
+        ("checkpoint on a disk with 1 KiB free", full_disk),
+        ("a disc of 8 particles per radius cut out by shape= (a warning)", clipped_disc),
+    ]
+
+
 def escape(text):
     return text.replace("|", "\\|").replace("\n", " ")
 
@@ -139,9 +222,13 @@ def escape(text):
 def main():
     print("| bad input | raises | message |")
     print("| --- | --- | --- |")
-    for label, make in particle_cases() + parameter_cases():
-        kind, text = message(make)
-        print(f"| {escape(label)} | {kind} | `{escape(text)}` |")
+    with tempfile.TemporaryDirectory() as tmp, warnings.catch_warnings():
+        warnings.simplefilter("error")
+        directory = pathlib.Path(tmp)
+        for label, make in particle_cases() + parameter_cases() + file_cases(directory):
+            kind, text = message(make)
+            text = text.replace(str(directory), "<dir>")
+            print(f"| {escape(label)} | {kind} | `{escape(text)}` |")
 
 
 if __name__ == "__main__":
