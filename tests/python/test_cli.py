@@ -197,3 +197,16 @@ def test_named_schemes_mean_the_same_for_every_material():
             default.add_particles(material, x=[[0.0]], m=1.0, rho=1.0, e=1.0)
             assert scene.settings()["limiter"] == default.settings()["limiter"] == limiter
     assert cases.scheme("tkc-muscl-shock").limiter == "vanleer-shock"
+
+
+def test_scheme_tkc_muscl_on_the_command_line_gives_a_solid_minmod(tmp_path):
+    """`pycsph run rings_2d --scheme tkc-muscl` (elastic rings): the run's settings, as
+    its checkpoint stores them, have the limiter Scheme() gives a solid."""
+    import pycsph as cs
+    done = pycsph("run", "rings_2d", "--scheme", "tkc-muscl", "--n", "2", "--t-end", "1e-5",
+                  "--threads", "1", "--out-dir", "out", "--quiet", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    checkpoint = sorted((tmp_path / "out" / "checkpoints").glob("checkpoint_*.h5"))[-1]
+    settings = cs.io.read_checkpoint(checkpoint)["meta"]["settings"]
+    assert (settings["reconstruction"], settings["correction"], settings["limiter"]) == \
+        ("muscl", "tkc", "minmod")
