@@ -25,9 +25,10 @@ from .scheme import Scheme
 from .simulation import Simulation
 
 __all__ = [
-    "CheckpointError", "CheckpointWarning", "Checkpoints", "IdealGas", "InputError",
-    "LinearElastic", "Material", "MieGruneisen", "PhysicsError", "Scene", "Scheme", "Simulation", "Snapshots", "StateError",
+    "CheckpointError", "Checkpoints", "IdealGas", "InputError", "LinearElastic", "Material",
+    "MieGruneisen", "PhysicsError", "Scene", "Scheme", "Simulation", "Snapshots", "StateError",
     "StiffenedGas", "UnknownNameError", "build_info", "load", "open_run",
+    "CheckpointWarning",
 ]
 
 

@@ -86,7 +86,8 @@ def clipped_volume(shape, lo, hi, spacing):
         c = corners[start:start + chunk]
         jitter = rng.random((c.shape[0], k, dim))
         points = c[:, None, :] + (sub[None, :, :] + jitter) * (spacing / s)
-        fractions[start:start + chunk] = _mask(shape, points.reshape(-1, dim)).reshape(-1, k).mean(1)
+        inside_points = _mask(shape, points.reshape(-1, dim)).reshape(-1, k)
+        fractions[start:start + chunk] = inside_points.mean(axis=1)
     volume = cell * (int(all_in.sum()) + float(fractions.sum()))
     error = cell * float(np.sqrt(np.sum(fractions * (1.0 - fractions)) / k))
     return volume, error

@@ -17,11 +17,11 @@ Layout of a checkpoint file (HDF5)
 
 ``digest`` is the SHA-256 of every other root attribute (name and value)
 and the field digests, so a changed attribute is caught as well as changed
-data; a file damaged in a way HDF5 itself cannot parse is refused as well,
-so any damage a reader can see ends in a :class:`CheckpointError`. Files are written under a temporary name, flushed to disk and renamed,
-so a crash leaves the previous checkpoint intact; a file damaged later
-(truncated copy, bad disk) is refused by :func:`read_checkpoint` with a
-:class:`CheckpointError` naming the file and what is wrong.
+data. Files are built in memory, written under a temporary name, flushed to
+disk and renamed, so a crash leaves the previous checkpoint intact; a file
+damaged later (truncated copy, bad disk) is refused by
+:func:`read_checkpoint` with a :class:`CheckpointError` naming the file and
+what is wrong, including damage that HDF5 itself cannot parse.
 """
 
 import hashlib
@@ -36,8 +36,8 @@ from .metadata import run_metadata
 from .series import OutputSeries
 from .snapshots import Snapshots, write_attributes
 
-__all__ = ["CheckpointError", "CheckpointWarning", "Checkpoints", "write_checkpoint", "read_checkpoint",
-           "checkpoint_fields", "stored_outputs", "FORMAT", "FORMAT_VERSION"]
+__all__ = ["CheckpointError", "CheckpointWarning", "Checkpoints", "write_checkpoint",
+           "read_checkpoint", "checkpoint_fields", "stored_outputs", "FORMAT", "FORMAT_VERSION"]
 
 FORMAT = "csph-checkpoint"
 FORMAT_VERSION = 2
