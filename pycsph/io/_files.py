@@ -13,7 +13,7 @@ import uuid
 import numpy as np
 
 __all__ = ["require_h5py", "atomic_file", "hdf5_file", "remove_stale_temporaries", "put_json",
-           "get_json", "attr_value"]
+           "get_json", "attr_value", "error_text"]
 
 # the temporary of atomic_file: .<name>.<host>-<pid>-<12 hex digits>.tmp
 _TMP = re.compile(r"\.(?P<name>.+)\.(?P<host>[A-Za-z0-9-]*)-(?P<pid>\d+)-[0-9a-f]{12}\.tmp$")
@@ -153,3 +153,9 @@ def attr_value(value):
     if isinstance(value, np.generic):
         return value.item()
     return value
+
+
+def error_text(err):
+    """An exception's type and message, printable whatever bytes a damaged file put into it."""
+    text = str(err).encode("utf-8", "backslashreplace").decode("utf-8")
+    return f"{type(err).__name__}: {text}"

@@ -31,7 +31,7 @@ import pathlib
 
 import numpy as np
 
-from ._files import attr_value, hdf5_file, put_json, require_h5py
+from ._files import attr_value, error_text, hdf5_file, put_json, require_h5py
 from .metadata import run_metadata
 from .series import OutputSeries
 from .snapshots import Snapshots, write_attributes
@@ -67,14 +67,14 @@ def _sha256(array):
     return hashlib.sha256(np.ascontiguousarray(array).tobytes()).hexdigest()
 
 
-def _digest(attrs, field_digests):
-    """SHA-256 over every root attribute but the digest (names and plain values) and
-    the field digests."""
+def _digest(attrs, field_digests, units):
+    """SHA-256 over every root attribute but the digest (names and plain values), the
+    field digests and the fields' units."""
     h = hashlib.sha256()
     for key in sorted(k for k in attrs if k != "digest"):
         h.update(key.encode() + b"=" + json.dumps(attrs[key]).encode() + b"\n")
     for name in sorted(field_digests):
-        h.update(f"{name}:{field_digests[name]}\n".encode())
+        h.update(f"{name}:{field_digests[name]}:{units[name]}\n".encode())
     return h.hexdigest()
 
 
@@ -101,15 +101,16 @@ def write_checkpoint(sim, path, python_state=None):
         put_json(f.attrs, "python", python_state or {})
         put_json(f.attrs, "fields", names)
         group = f.create_group("fields")
-        digests = {}
+        digests, units = {}, {}
         for name in names:
             data = np.ascontiguousarray(sim.core.field(name))
             ds = group.create_dataset(name, data=data, chunks=True, fletcher32=True)
             digests[name] = _sha256(data)
+            units[name] = sim.core.field_info(name)["units"]
             ds.attrs["sha256"] = digests[name]
-            ds.attrs["units"] = sim.core.field_info(name)["units"]
+            ds.attrs["units"] = units[name]
         attrs = {key: attr_value(value) for key, value in f.attrs.items()}
-        f.attrs["digest"] = _digest(attrs, digests)
+        f.attrs["digest"] = _digest(attrs, digests, units)
     return path
 
 
@@ -120,8 +121,8 @@ def read_checkpoint(path):
     -------
     dict
         ``meta`` (root attributes decoded: dim, n, t, step, clock, settings,
-        scheme, materials, boundaries, metadata, python, ...) and ``fields``
-        (name: array in the stored memory order).
+        scheme, materials, boundaries, metadata, python, ...), ``fields``
+        (name: array in the stored memory order) and ``units`` (name: units).
 
     Raises
     ------
@@ -135,8 +136,8 @@ def read_checkpoint(path):
         f = h5py.File(path, "r")
     except FileNotFoundError:
         _fail(path, "no such file")
-    except OSError as err:
-        _fail(path, f"not a readable HDF5 file, probably truncated or corrupt ({_text(err)})")
+    except Exception as err:  # noqa: BLE001 - OSError mostly; any error of h5py's opening
+        _fail(path, f"not a readable HDF5 file, probably truncated or corrupt ({error_text(err)})")
     try:
         with f:
             return _read(f, path)
@@ -144,17 +145,11 @@ def read_checkpoint(path):
         raise
     except Exception as err:  # noqa: BLE001 - h5py's errors on damaged metadata are of many types
         # (KeyError, RuntimeError, OSError, TypeError, OverflowError, UnicodeDecodeError, ...)
-        _fail(path, f"the file is damaged, HDF5 cannot read it ({type(err).__name__}: "
-                    f"{_text(err)})")
+        _fail(path, f"the file is damaged, HDF5 cannot read it ({error_text(err)})")
 
 
 def _fail(path, problem):
     raise CheckpointError(f"checkpoint {path}: {problem}") from None
-
-
-def _text(err):
-    """An exception's message, printable whatever bytes a damaged file put into it."""
-    return str(err).encode("utf-8", "backslashreplace").decode("utf-8")
 
 
 def _read(f, path):
@@ -169,7 +164,7 @@ def _read(f, path):
     if missing:
         _fail(path, f"attribute(s) {', '.join(missing)} missing")
     stored_digest = meta["digest"]
-    fields, digests = {}, {}
+    fields, digests, units = {}, {}, {}
     names = json.loads(meta["fields"])
     if not isinstance(names, list) or not all(isinstance(name, str) for name in names):
         _fail(path, "attribute 'fields' is not a list of field names")
@@ -181,12 +176,13 @@ def _read(f, path):
             data = ds[()]
         except Exception as err:  # noqa: BLE001 - as in read_checkpoint
             _fail(path, f"field {name!r} cannot be read, the data are corrupt "
-                        f"({type(err).__name__}: {_text(err)})")
+                        f"({error_text(err)})")
         digests[name] = _sha256(data)
         if digests[name] != attr_value(ds.attrs.get("sha256")):
             _fail(path, f"field {name!r} fails its SHA-256 checksum: the data were changed or damaged")
         fields[name] = data
-    if _digest(meta, digests) != stored_digest:
+        units[name] = attr_value(ds.attrs.get("units"))
+    if _digest(meta, digests, units) != stored_digest:
         _fail(path, "the digest of the attributes (settings, materials, scheme, clock, ...) and "
                     "the fields does not match: the file was changed or damaged")
     for key in _JSON_KEYS:
@@ -195,7 +191,7 @@ def _read(f, path):
     for name, data in fields.items():
         if data.shape[-1] != n:
             _fail(path, f"field {name!r} has shape {data.shape}, expected {n} particles")
-    return {"meta": meta, "fields": fields}
+    return {"meta": meta, "fields": fields, "units": units}
 
 
 class Checkpoints(OutputSeries):

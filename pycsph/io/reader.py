@@ -5,7 +5,7 @@ import pathlib
 
 import numpy as np
 
-from ._files import attr_value, get_json, require_h5py
+from ._files import attr_value, error_text, get_json, require_h5py
 from . import checkpoint, snapshots
 
 __all__ = ["Snapshot", "Run", "load", "open_run"]
@@ -91,10 +91,7 @@ def _load_checkpoint(path):
         out = np.empty_like(data)
         out[..., ids] = data
         fields[name] = out
-    h5py = require_h5py()
-    with h5py.File(path, "r") as f:
-        units = {name: attr_value(f["fields"][name].attrs.get("units", "")) for name in fields}
-    return Snapshot(path, "checkpoint", state["meta"], fields, units)
+    return Snapshot(path, "checkpoint", state["meta"], fields, state["units"])
 
 
 def load(path):
@@ -125,9 +122,9 @@ def load(path):
     try:
         with h5py.File(path, "r") as f:
             kind = attr_value(f.attrs.get("format"))
-    except OSError as err:
+    except Exception as err:  # noqa: BLE001 - h5py's errors on a damaged file are of many types
         raise ValueError(f"{path}: not a readable HDF5 file, probably truncated or corrupt "
-                         f"({err})") from None
+                         f"({error_text(err)})") from None
     if kind == snapshots.FORMAT:
         return _load_snapshot(path)
     if kind == checkpoint.FORMAT:

@@ -2,6 +2,8 @@
 writer, a full disk. Every failure is a CheckpointError (or an OSError of the
 disk) naming the file; nothing escapes as an HDF5 internal error or crashes later."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -40,14 +42,20 @@ def same(a, b):
             and a[1:] == b[1:])
 
 
+def loaded(snap):
+    return ({name: snap[name] for name in snap}, snap.units, snap.meta["clock"], snap.metadata)
+
+
 def test_random_byte_flips_are_refused_by_name_or_change_nothing(checkpoint, tmp_path):
     """One bit flipped at each of 200 seeded random offsets. HDF5 leaves unused
     space in the file (free space of the chunk indices, padding), so a flip may
-    not be seen at all: then the restart must give exactly the undamaged state
-    (every attribute is in the digest and every field has its SHA-256, so a flip
-    that reaches anything the restart uses is caught). Every other flip must be a
-    CheckpointError naming the file."""
+    not be seen at all: then a restart must give exactly the undamaged state, and
+    load() the undamaged fields and units (every attribute and unit is in the
+    digest and every field has its SHA-256, so a flip that reaches anything they
+    use is caught). Every other flip must be a CheckpointError naming the file
+    (load: a ValueError naming it when the file type itself is unreadable)."""
     clean = restored(cs.Simulation.restart(checkpoint, progress=False))
+    clean_load = loaded(cs.load(checkpoint))
     data = checkpoint.read_bytes()
     rng = np.random.default_rng(17)
     damaged = tmp_path / "damaged.h5"
@@ -56,14 +64,20 @@ def test_random_byte_flips_are_refused_by_name_or_change_nothing(checkpoint, tmp
         flipped = bytearray(data)
         flipped[offset] ^= 1 << int(bit)
         damaged.write_bytes(flipped)
+        where = f"flip at byte {offset} bit {bit}"
         try:
             sim = cs.Simulation.restart(damaged, progress=False)
         except cs.CheckpointError as err:
-            assert str(damaged) in str(err), (offset, bit, str(err))
+            assert str(damaged) in str(err), (where, str(err))
             str(err).encode("utf-8")  # printable
             outcomes["refused"] += 1
+            with pytest.raises(ValueError, match=re.escape(str(damaged))):
+                cs.load(damaged)
         else:
-            assert same(restored(sim), clean), f"flip at byte {offset} bit {bit} loaded a changed state"
+            assert same(restored(sim), clean), f"{where} restarted a changed state"
+            snap = loaded(cs.load(damaged))
+            assert snap[0].keys() == clean_load[0].keys() and snap[1:] == clean_load[1:], where
+            assert all(np.array_equal(snap[0][k], clean_load[0][k]) for k in snap[0]), where
             outcomes["unchanged"] += 1
     # both kinds occur, so the test exercises both branches
     assert outcomes["refused"] > 40 and outcomes["unchanged"] > 40, outcomes
