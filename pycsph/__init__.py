@@ -19,14 +19,14 @@ All quantities are SI (or any consistent unit system).
 from . import _core
 from .errors import InputError, PhysicsError, StateError, UnknownNameError
 from .io import CheckpointError, Checkpoints, Snapshots, load, open_run
-from .materials import IdealGas, LinearElastic, Material, MieGruneisen, StiffenedGas
+from .materials import IdealGas, LinearElastic, Material, MieGruneisen, Prescribed, StiffenedGas
 from .scene import Scene
 from .scheme import Scheme
 from .simulation import Simulation
 
 __all__ = [
     "CheckpointError", "Checkpoints", "IdealGas", "InputError", "LinearElastic", "Material",
-    "MieGruneisen", "PhysicsError", "Scene", "Scheme", "Simulation", "Snapshots", "StateError",
+    "MieGruneisen", "PhysicsError", "Prescribed", "Scene", "Scheme", "Simulation", "Snapshots", "StateError",
     "StiffenedGas", "UnknownNameError", "build_info", "load", "open_run",
 ]
 

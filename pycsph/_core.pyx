@@ -341,7 +341,9 @@ cdef class Simulation:
     def stats(self):
         """Diagnostics: dict with t, step, dt, dt_limit (name), dt_particle
         (global id or -1), rebuilds, pairs, ghosts, mass, momentum (tuple of
-        dim floats), energy (sum m E), kinetic, potential (sum -m g.x)."""
+        dim floats), energy (sum m E), kinetic, potential (sum -m g.x), work (of the
+        prescribed particles on the others since the start); the sums leave the
+        prescribed particles out."""
         cdef c.csph_stats s
         cdef int rc
         with nogil:
@@ -350,22 +352,24 @@ cdef class Simulation:
         return dict(t=s.t, step=s.step, dt=s.dt, dt_limit=DT_LIMITS.get(s.dt_limit, "unknown"),
                     dt_particle=s.dt_particle, rebuilds=s.rebuilds, pairs=s.pairs, ghosts=s.ghosts,
                     mass=s.mass, momentum=tuple(s.momentum[k] for k in range(self.dim)),
-                    energy=s.energy, kinetic=s.kinetic, potential=s.potential)
+                    energy=s.energy, kinetic=s.kinetic, potential=s.potential, work=s.work)
 
     def clock(self):
         """The integrator's private state for a checkpoint: dict t, step, dt_prev, rebuilds,
         and the last step as :meth:`stats` reports it, dt_last, dt_limit (a csph_dt_limit
-        value), dt_particle."""
+        value), dt_particle, work (of the prescribed particles)."""
         cdef c.csph_clock clk
         _check(self.context, c.csph_sim_get_clock(self.ptr, &clk))
         return dict(t=clk.t, step=clk.step, dt_prev=clk.dt_prev, rebuilds=clk.rebuilds,
-                    dt_last=clk.dt_last, dt_limit=clk.dt_limit, dt_particle=clk.dt_particle)
+                    dt_last=clk.dt_last, dt_limit=clk.dt_limit, dt_particle=clk.dt_particle,
+                    work=clk.work)
 
     def resume(self, dict clock):
         """Continue from a checkpoint: every state/input field and ``x_ref``,
         ``h_ref`` must have been written in the stored particle order; clock is
         a dict as returned by :meth:`clock` (checkpoints older than dt_last, dt_limit and
-        dt_particle resume with 0, CFL and -1 there). Validates like :meth:`init`."""
+        dt_particle resume with 0, CFL and -1 there, older than work with 0). Validates like
+        :meth:`init`."""
         cdef c.csph_clock clk
         cdef int rc
         clk.t = float(clock["t"])
@@ -375,6 +379,7 @@ cdef class Simulation:
         clk.dt_last = float(clock.get("dt_last", 0.0))
         clk.dt_limit = int(clock.get("dt_limit", c.CSPH_DT_CFL))
         clk.dt_particle = int(clock.get("dt_particle", -1))
+        clk.work = float(clock.get("work", 0.0))
         with nogil:
             rc = c.csph_sim_resume(self.ptr, &clk)
         _check(self.context, rc)

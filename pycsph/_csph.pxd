@@ -45,6 +45,8 @@ cdef extern from "csph.h" nogil:
         CSPH_INT_RK2
     enum csph_boundary:
         CSPH_BC_FREE
+        CSPH_BC_SYMMETRY
+        CSPH_BC_RIGID
         CSPH_BC_WALL
         CSPH_BC_PERIODIC
     enum csph_reconstruction:
@@ -109,6 +111,7 @@ cdef extern from "csph.h" nogil:
         double shear_modulus
         double yield_stress
         double hardening
+        int motion
 
     int csph_material_default(csph_material *mat)
     int csph_material_check(csph_ctx *ctx, const csph_material *mat, int *param)
@@ -230,6 +233,7 @@ cdef extern from "csph.h" nogil:
         double energy
         double kinetic
         double potential
+        double work
 
     int csph_sim_advance(csph_sim *sim, double t_end, int64_t max_steps, double dt_max)
     int csph_sim_stats(csph_sim *sim, csph_stats *stats)
@@ -243,5 +247,6 @@ cdef extern from "csph.h" nogil:
         double dt_last
         int dt_limit
         int64_t dt_particle
+        double work
     int csph_sim_get_clock(const csph_sim *sim, csph_clock *clock)
     int csph_sim_resume(csph_sim *sim, const csph_clock *clock)

@@ -11,7 +11,8 @@ Solids and condensed matter
     hardening.
 
 The pressure is clamped below at ``p_min`` and the sound speed at
-``cs_floor``. Materials are immutable values: two materials with equal
+``cs_floor``. :class:`Prescribed` wraps any of them for particles whose motion
+is prescribed (pistons, clamps, anvils, moving walls; docs/boundaries.md). Materials are immutable values: two materials with equal
 parameters (and name) are the same material of a scene.
 """
 
@@ -22,7 +23,7 @@ from dataclasses import dataclass, fields
 from . import _core
 from .errors import InputError
 
-__all__ = ["Material", "IdealGas", "StiffenedGas", "MieGruneisen", "LinearElastic"]
+__all__ = ["Material", "IdealGas", "StiffenedGas", "MieGruneisen", "LinearElastic", "Prescribed"]
 
 
 class Material:
@@ -238,3 +239,57 @@ class LinearElastic(_Solid):
     c0: float
 
     eos = "linear"
+
+
+@dataclass(frozen=True)
+class Prescribed(Material):
+    """A material whose particles move as prescribed: boundary particles.
+
+    They keep the velocity they are given (the position advances with it;
+    velocity, energy, density and stress are not integrated: their own rates
+    are discarded) and take part in the pairs like any particle, so their state
+    (density, pressure, stress, velocity, through ``material``'s equation of
+    state) enters the contact solver: a piston, a clamp, a rigid anvil, a
+    moving wall. The work their pairs do on the other particles is
+    ``Simulation.stats()["work"]``, which :meth:`Simulation.drift` counts; the
+    other sums of the stats leave them out. A piston acts as a rigid one when
+    its impedance rho c is large against the body's (a dense material): the
+    contact velocity differs from the piston's by about p / (rho c)_piston.
+
+    Parameters
+    ----------
+    material : Material
+        The equation of state (and strength) of the particles.
+    name : str
+        Optional label; default "prescribed " and the material's label.
+    """
+
+    material: Material
+    name: str = ""
+
+    def __post_init__(self):
+        if not isinstance(self.material, Material) or isinstance(self.material, Prescribed):
+            raise TypeError(f"Prescribed: material must be a pycsph material (not a Prescribed one), "
+                            f"got {self.material!r:.80}")
+        if not isinstance(self.name, str):
+            raise TypeError(f"Prescribed: name must be a str, got {self.name!r}")
+
+    @property
+    def eos(self):
+        """The equation of state of the wrapped material."""
+        return self.material.eos
+
+    def params(self):
+        """The wrapped material's parameters with ``motion = "prescribed"``."""
+        return dict(self.material.params(), motion="prescribed")
+
+    @property
+    def label(self):
+        """The name if given, else "prescribed " and the material's label."""
+        return self.name or f"prescribed {self.material.label}"
+
+    def __getattr__(self, key):
+        """The wrapped material's parameters and properties (e.g. shear_modulus)."""
+        if key.startswith("_") or key == "material":
+            raise AttributeError(key)
+        return getattr(self.material, key)

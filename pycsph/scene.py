@@ -43,6 +43,10 @@ class _Group:
     start: int
 
 
+#: Old names of boundary kinds: the symmetry plane was called a wall.
+_BOUNDARY_ALIASES = {"wall": "symmetry"}
+
+
 def _numbers(where, name, value):
     """value as a float64 array, or TypeError naming the field."""
     arr = np.asarray(value)
@@ -315,9 +319,14 @@ class Scene:
         ----------
         axis : int
             0 .. dim-1.
-        lo, hi : {"free", "wall", "periodic"}
-            Kind at the lower and upper end. "wall" is a rigid free-slip wall
-            (mirror particles), "periodic" must be set at both ends.
+        lo, hi : {"free", "symmetry", "rigid", "periodic"}
+            Kind at the lower and upper end (docs/boundaries.md). "symmetry" is
+            a symmetry plane (mirror particles: free slip, and it carries
+            tension, so a body sticks to it); "wall" is its old name, still
+            accepted. "rigid" is a rigid free-slip wall that pushes but never
+            pulls, so a body can rebound from it (in scenes with strength; in
+            fluid scenes it is the symmetry plane). "periodic" must be set at
+            both ends.
         bounds : (float, float)
             Position of the lower and upper end (m); needed by walls and
             periodic axes. Particles must lie strictly inside walls and in
@@ -325,6 +334,7 @@ class Scene:
         """
         if isinstance(axis, bool) or not isinstance(axis, (int, np.integer)) or not 0 <= axis < self.dim:
             raise ValueError(f"set_boundary: axis = {axis!r} must be an integer in [0, {self.dim})")
+        lo, hi = (_BOUNDARY_ALIASES.get(kind, kind) if isinstance(kind, str) else kind for kind in (lo, hi))
         for end, kind in (("lo", lo), ("hi", hi)):
             if kind not in _core.BOUNDARIES:
                 raise ValueError(f"set_boundary: {end} = {kind!r} is not a boundary kind; choose "

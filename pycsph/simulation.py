@@ -265,7 +265,10 @@ class Simulation:
             "user"; "none" before the first step), ``dt_particle`` (id of the
             limiting particle or -1), ``rebuilds``, ``pairs``, ``ghosts``,
             ``mass``, ``momentum`` (tuple), ``energy`` (sum m E, kinetic +
-            internal), ``kinetic``, ``potential`` (sum -m g.x).
+            internal), ``kinetic``, ``potential`` (sum -m g.x), ``work`` (done
+            on the other particles by the prescribed ones since the start,
+            :class:`pycsph.Prescribed`). The sums leave the prescribed
+            particles out.
         """
         s = self.core.stats()
         if s["step"] == 0:
@@ -280,18 +283,20 @@ class Simulation:
         dict
             ``momentum``: ``|P - P0|`` divided by ``sum m|v|`` at the start,
             or by ``sqrt(2 M E0)`` (M total mass, E0 initial energy) if
-            everything started at rest; ``energy``: ``(E + W) - (E0 + W0)``
-            divided by ``E0``, with E = sum m E (kinetic + internal) and W the
-            potential energy of gravity. Both are NaN where the scale is zero.
-            Walls and gravity exchange momentum with the outside, so the
-            momentum drift measures conservation only without them.
+            everything started at rest; ``energy``: ``(E + W - A) - (E0 + W0)``
+            divided by ``E0``, with E = sum m E (kinetic + internal), W the
+            potential energy of gravity and A the work of the prescribed
+            particles (``stats()["work"]``). Both are NaN where the scale is
+            zero. Walls, prescribed particles and gravity exchange momentum
+            with the outside, so the momentum drift measures conservation only
+            without them.
         """
         s = self.stats() if stats is None else stats
         s0 = self._initial
         dp = np.subtract(s["momentum"], s0["momentum"])
         scale_p = self._momentum_scale
         scale_e = s0["energy"]
-        de = (s["energy"] + s["potential"]) - (s0["energy"] + s0["potential"])
+        de = (s["energy"] + s["potential"] - s["work"]) - (s0["energy"] + s0["potential"] - s0.get("work", 0.0))
         return dict(momentum=float(np.sqrt(np.sum(dp * dp))) / scale_p if scale_p > 0 else math.nan,
                     energy=de / scale_e if scale_e != 0 else math.nan)
 

@@ -60,7 +60,13 @@ CSPH_API const char *csph_status_name(int status);
 enum csph_geometry { CSPH_GEOM_1D = 1, CSPH_GEOM_2D = 2, CSPH_GEOM_3D = 3, CSPH_GEOM_RZ = 4 };
 enum csph_kernel { CSPH_KERNEL_CUBIC = 0, CSPH_KERNEL_WENDLAND_C2 = 1 };
 enum csph_integrator { CSPH_INT_EULER = 0, CSPH_INT_RK2 = 1 };
-enum csph_boundary { CSPH_BC_FREE = 0, CSPH_BC_WALL = 1, CSPH_BC_PERIODIC = 2 };
+/* Domain boundaries (docs/boundaries.md). CSPH_BC_SYMMETRY: a symmetry plane, mirror ghosts that carry
+ * tension (free slip); CSPH_BC_RIGID: a rigid free-slip wall that pushes but never pulls, so a body
+ * can rebound from it (mirror ghosts whose tensile pairs exchange nothing, in scenes with strength;
+ * in fluid scenes it is the symmetry plane). CSPH_BC_WALL: the old name of CSPH_BC_SYMMETRY (the
+ * choice name "wall" is accepted for "symmetry"). */
+enum csph_boundary { CSPH_BC_FREE = 0, CSPH_BC_SYMMETRY = 1, CSPH_BC_PERIODIC = 2, CSPH_BC_RIGID = 3,
+                     CSPH_BC_WALL = CSPH_BC_SYMMETRY };
 enum csph_reconstruction { CSPH_RECON_NONE = 0, CSPH_RECON_MUSCL = 1 };
 /* CSPH_LIM_VANLEER_SHOCK: van Leer, but minmod for the normal velocity of approaching pairs (u_a.n > u_b.n,
  * the compressive side of a shock), fluid scenes only (docs/theory/sod-oscillation.md) */
@@ -118,10 +124,10 @@ enum csph_interfaces { CSPH_INTERFACE_BONDED = 0, CSPH_INTERFACE_OPEN = 1 };
   REAL(conduction, 1, 0.0, 2.0, 0, CSPH_ALL(0.0), 0, \
             "artificial heat conduction alpha_u between particles of one material (Price 2008), fluid scenes only; " \
             "0: off") \
-  CHOICE(bc_lo, 3, CSPH_ALL(CSPH_BC_FREE), 0, "boundary at the lower end of each axis", "free", "wall", \
-              "periodic") \
-  CHOICE(bc_hi, 3, CSPH_ALL(CSPH_BC_FREE), 0, "boundary at the upper end of each axis", "free", "wall", \
-              "periodic") \
+  CHOICE(bc_lo, 3, CSPH_ALL(CSPH_BC_FREE), 0, "boundary at the lower end of each axis", "free", "symmetry", \
+              "periodic", "rigid") \
+  CHOICE(bc_hi, 3, CSPH_ALL(CSPH_BC_FREE), 0, "boundary at the upper end of each axis", "free", "symmetry", \
+              "periodic", "rigid") \
   REAL(box_lo, 3, -INFINITY, INFINITY, 0, CSPH_ALL(0.0), 0, \
             "lower bound of the domain on each axis (m), used by walls and periodic axes") \
   REAL(box_hi, 3, -INFINITY, INFINITY, 0, CSPH_ALL(0.0), 0, \
@@ -161,6 +167,7 @@ enum csph_eos {
 /** Material parameters. Initialise with csph_material_default, then set what the EOS uses. */
 typedef struct csph_material {
   int eos;            /* csph_eos */
+  int motion;         /* csph_motion: CSPH_MOTION_PRESCRIBED makes the particles boundary particles */
   double gamma;       /* ratio of specific heats, > 1 (ideal and stiffened gas) */
   double p_inf;       /* stiffened-gas constant P_inf >= 0 (0 = ideal gas) */
   double rho0;        /* reference density (Mie-Grueneisen, linear), kg/m^3 */
@@ -173,6 +180,13 @@ typedef struct csph_material {
   double yield_stress;   /* von Mises yield stress Y0 (METHOD 1.4); +inf = purely elastic */
   double hardening;      /* linear hardening modulus: Y = Y0 + hardening * plastic strain, >= 0 */
 } csph_material;
+
+/* How the particles of a material move (docs/boundaries.md). Prescribed particles keep the velocity
+ * they were given (x advances with it; v, E, eps and S are not integrated: their own rates are
+ * discarded) and take part in the pairs as any particle, so their state enters the contact solver:
+ * a piston, a clamp, a rigid anvil or a moving wall. The power of their pairs on the other
+ * particles is integrated into csph_stats.work, and the sums of csph_stats leave them out. */
+enum csph_motion { CSPH_MOTION_FREE = 0, CSPH_MOTION_PRESCRIBED = 1 };
 
 /** Fill *mat with the defaults of an ideal gas with gamma = 1.4 and no strength. */
 CSPH_API int csph_material_default(csph_material *mat);
@@ -243,7 +257,7 @@ CSPH_API const char *csph_param_choice(int table, int param, int value);
 
 /** Set a setting by name ("k_h", "gravity[1]"); a choice by its value. CSPH_ERR_NOTFOUND: unknown name. */
 CSPH_API int csph_config_set(csph_ctx *ctx, csph_config *cfg, const char *name, double value);
-/** Set a choice setting by the name of the choice: csph_config_set_choice(ctx, &cfg, "bc_lo[0]", "wall"). */
+/** Set a choice setting by the name of the choice: csph_config_set_choice(ctx, &cfg, "bc_lo[0]", "rigid"). */
 CSPH_API int csph_config_set_choice(csph_ctx *ctx, csph_config *cfg, const char *name, const char *choice);
 /** A setting by name; a choice as its value. */
 CSPH_API int csph_config_get(csph_ctx *ctx, const csph_config *cfg, const char *name, double *value);
@@ -358,6 +372,8 @@ typedef struct csph_stats {
   double energy;         /* sum m E (kinetic + internal) */
   double kinetic;        /* sum m |v|^2 / 2 */
   double potential;      /* sum -m g.x (gravity), so energy + potential is conserved */
+  double work;           /* work done on the other particles by the prescribed ones since init
+                            (csph_motion), so energy + potential - work is conserved */
 } csph_stats;
 
 /**
@@ -367,7 +383,7 @@ typedef struct csph_stats {
  * position, the field and the value; the state is left at the last good step.
  */
 CSPH_API int csph_sim_advance(csph_sim *sim, double t_end, int64_t max_steps, double dt_max);
-/** Current diagnostics (sums over real particles). */
+/** Current diagnostics (sums over the real particles that are not prescribed, csph_motion). */
 CSPH_API int csph_sim_stats(csph_sim *sim, csph_stats *stats);
 
 /* ---------------------------------------------------------------- pair loops */
@@ -400,6 +416,7 @@ typedef struct csph_clock {
   double dt_last;      /* the last step as csph_sim_stats reports it: its dt (0 before the first), */
   int dt_limit;        /* what set it (csph_dt_limit) */
   int64_t dt_particle; /* and the global id of the particle that limited it (-1 if none) */
+  double work;         /* work of the prescribed particles since init (csph_stats.work) */
 } csph_clock;
 CSPH_API int csph_sim_get_clock(const csph_sim *sim, csph_clock *clock);
 /**

@@ -1,5 +1,5 @@
-/* boundaries.c - the ghosts of the domain boundaries (METHOD 9.2-9.4): mirror images at rigid
- * walls and periodic images. A ghost is a copy of one real particle transformed per axis; corners
+/* boundaries.c - the ghosts of the domain boundaries (METHOD 9.2-9.4): mirror images at symmetry
+ * planes and rigid walls, and periodic images (docs/boundaries.md). A ghost is a copy of one real particle transformed per axis; corners
  * get ghosts of ghosts, composed into one transform of the real owner. Which fields a ghost
  * carries, and how a mirror transforms each, comes from the registry (fields.def). */
 #include <math.h>
@@ -21,10 +21,11 @@ static double ghost_coord(const csph_config *cfg, int k, int op, double x) {
 
 /* Append a ghost: a copy of parent (or of real particle src) with axis k transformed by op.
  * parent is taken by value: growing the ghost array may move it. */
-static int add_ghost(csph_sim *sim, csph_ghost parent, int k, int op) {
+static int add_ghost(csph_sim *sim, csph_ghost parent, int k, int op, int rigid) {
   CSPH_CALL(csph_grow(sim->ctx, (void **)&sim->ghost, &sim->ghost_cap, sim->ng + 1, sizeof(csph_ghost), "ghosts"));
   parent.op[k] = (int8_t)op;
   if (op == CSPH_GOP_MIRROR_LO || op == CSPH_GOP_MIRROR_HI) parent.flip |= (uint8_t)(1u << k);
+  parent.rigid |= (uint8_t)rigid;
   sim->ghost[sim->ng++] = parent;
   return CSPH_OK;
 }
@@ -54,19 +55,21 @@ int csph_boundary_ghosts(csph_sim *sim) {
     csph_comm_reduce(sim, out, 2, CSPH_COMM_MAX);
     int64_t count = n + sim->ng;
     for (int64_t i = 0; i < count; ++i) {
-      csph_ghost parent = {(int32_t)i, {0, 0, 0}, 0};
+      csph_ghost parent = {(int32_t)i, {0, 0, 0}, 0, 0};
       if (i >= n) parent = sim->ghost[i - n];
       const int32_t src = parent.src;
       double xk = ghost_coord(cfg, k, parent.op[k], xr[k * st + src]);
       double range = (CSPH_KAPPA + sim->cfg.skin) * 0.5 * (hr[src] + hmax); /* largest list reach */
       int near_lo = xk - cfg->box_lo[k] < range + out[1], near_hi = cfg->box_hi[k] - xk < range + out[0];
       if (lo == CSPH_BC_PERIODIC) {
-        if (near_lo) CSPH_CALL(add_ghost(sim, parent, k, CSPH_GOP_SHIFT_UP));
-        if (near_hi) CSPH_CALL(add_ghost(sim, parent, k, CSPH_GOP_SHIFT_DOWN));
+        if (near_lo) CSPH_CALL(add_ghost(sim, parent, k, CSPH_GOP_SHIFT_UP, 0));
+        if (near_hi) CSPH_CALL(add_ghost(sim, parent, k, CSPH_GOP_SHIFT_DOWN, 0));
         continue;
       }
-      if (lo == CSPH_BC_WALL && near_lo) CSPH_CALL(add_ghost(sim, parent, k, CSPH_GOP_MIRROR_LO));
-      if (hi == CSPH_BC_WALL && near_hi) CSPH_CALL(add_ghost(sim, parent, k, CSPH_GOP_MIRROR_HI));
+      if (csph_boundary_mirrors(lo) && near_lo)
+        CSPH_CALL(add_ghost(sim, parent, k, CSPH_GOP_MIRROR_LO, lo == CSPH_BC_RIGID));
+      if (csph_boundary_mirrors(hi) && near_hi)
+        CSPH_CALL(add_ghost(sim, parent, k, CSPH_GOP_MIRROR_HI, hi == CSPH_BC_RIGID));
     }
   }
   return CSPH_OK;
@@ -97,8 +100,10 @@ void csph_boundary_fill(csph_sim *sim, int what) {
         for (int64_t g = 0; g < ng; ++g) q[n + g] = parity_sign[gh[g].flip & mirror] * q[gh[g].src];
       } else if (es == sizeof(int32_t)) {
         int32_t *q = (int32_t *)row;
+        /* an image in a rigid wall is another body to the open-interface rule (flux_loop.inc) */
+        const int32_t mark = f == CSPH_F_MAT && (sim->terms & CSPH_T_CONTACT) ? CSPH_MAT_RIGID_IMAGE : 0;
 #pragma omp for schedule(static) nowait
-        for (int64_t g = 0; g < ng; ++g) q[n + g] = q[gh[g].src];
+        for (int64_t g = 0; g < ng; ++g) q[n + g] = q[gh[g].src] | (gh[g].rigid ? mark : 0);
       } else {
         uint64_t *q = (uint64_t *)row;
 #pragma omp for schedule(static) nowait
@@ -129,7 +134,7 @@ void csph_boundary_reflect(csph_sim *sim) {
   for (int k = 0; k < sim->dim; ++k) {
     double *xk = x + k * sim->stride, *vk = v + k * sim->stride;
     double lo = cfg->box_lo[k], hi = cfg->box_hi[k], g = cfg->gravity[k];
-    int wlo = cfg->bc_lo[k] == CSPH_BC_WALL, whi = cfg->bc_hi[k] == CSPH_BC_WALL;
+    int wlo = csph_boundary_mirrors(cfg->bc_lo[k]), whi = csph_boundary_mirrors(cfg->bc_hi[k]);
     if (!wlo && !whi) continue;
 #pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))
     for (int64_t i = 0; i < sim->n; ++i) {

@@ -5,6 +5,8 @@
 
 #include <stdint.h>
 
+#include "csph.h"
+
 struct csph_sim;
 
 /* One ghost: a copy of real particle src transformed per axis by op. */
@@ -13,8 +15,16 @@ enum { CSPH_GOP_NONE = 0, CSPH_GOP_SHIFT_UP = 1, CSPH_GOP_SHIFT_DOWN = 2,
 typedef struct csph_ghost {
   int32_t src;
   int8_t op[3];
-  uint8_t flip; /* bit k: axis k is mirrored */
+  uint8_t flip;  /* bit k: axis k is mirrored */
+  uint8_t rigid; /* 1: an image in a rigid wall (at least one of its mirrors) */
 } csph_ghost;
+
+/* The material id of an image in a rigid wall carries this bit in scenes with open interfaces:
+ * the pair of a particle with it is an open interface (flux_loop.inc), never one of the same body. */
+#define CSPH_MAT_RIGID_IMAGE ((int32_t)1 << 30)
+
+/* Whether a boundary kind makes mirror ghosts: the symmetry plane and the rigid wall. */
+static inline int csph_boundary_mirrors(int kind) { return kind == CSPH_BC_SYMMETRY || kind == CSPH_BC_RIGID; }
 
 /* The ghosts of the real particles near walls and periodic ends, from x_ref/h_ref: sets sim->ng
  * (their storage is sized by the caller). */

@@ -82,6 +82,7 @@ typedef struct csph_flux_view {
   const csph_config *cfg; /* the settings: the coefficients of the optional terms */
   const int64_t *id, *start;
   const int32_t *mat, *list;
+  int32_t open_bits; /* open interfaces: a pair whose material ids differ in these bits is open */
 #define CSPH_VIEW_OUTPUT(member, id) double *member;
   CSPH_FLUX_OUTPUTS(CSPH_VIEW_OUTPUT)
 #undef CSPH_VIEW_OUTPUT

@@ -3,6 +3,7 @@
 #include <ctype.h>
 #include <string.h>
 
+#include "boundaries.h"
 #include "flux_common.h"
 
 void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
@@ -15,6 +16,8 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
   fv->inv_w_dp = 1.0 / csph_kernel_w(sim->cfg.kernel == CSPH_KERNEL_WENDLAND_C2, sim->dim, 1.0 / sim->cfg.k_h);
   fv->id = CSPH_I64(sim, ID);
   fv->mat = CSPH_I32(sim, MAT);
+  /* between bodies (materials) when interfaces are open, else only at images in rigid walls */
+  fv->open_bits = sim->cfg.interfaces == CSPH_INTERFACE_OPEN ? ~(int32_t)0 : CSPH_MAT_RIGID_IMAGE;
   fv->start = sim->nb_start;
   fv->list = sim->nb_list;
 }

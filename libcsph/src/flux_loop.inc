@@ -304,10 +304,10 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
         CSPH_CAT(normal_contact_, D)(&A, &P, &us, &tsn);
         for (int k = 0; k < D; ++k) Tstar[k] = tsn * P.n[k];
       }
-      /* open interface: a tensile contact between two materials exchanges nothing, as across a
-       * free surface; tsn is the same number on both visits, so the pair stays conservative
-       * (docs/theory/contact.md) */
-      const double w = (T & CSPH_T_CONTACT) && fv->mat[b] != A.mat && tsn > 0.0 ? 0.0 : P.w;
+      /* open interface: a tensile contact between two materials, or with an image in a rigid
+       * wall, exchanges nothing, as across a free surface; tsn is the same number on both visits,
+       * so the pair stays conservative (docs/theory/contact.md, docs/boundaries.md) */
+      const double w = (T & CSPH_T_CONTACT) && ((fv->mat[b] ^ A.mat) & fv->open_bits) && tsn > 0.0 ? 0.0 : P.w;
       if (T & CSPH_T_ARTSTRESS) {
         double Rb[D * D], tas[D];
         for (int i = 0; i < D; ++i)

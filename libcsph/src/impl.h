@@ -168,6 +168,11 @@ int64_t csph_state_outputs(csph_sim *sim);
 /* Reflect real particles that crossed a wall (position and normal velocity). */
 void csph_boundary_reflect(csph_sim *sim);
 
+/* ---- prescribed particles (prescribed.c) */
+int csph_prescribed_any(const csph_sim *sim);         /* a material has prescribed motion */
+int csph_prescribed(const csph_sim *sim, int64_t i);  /* particle i is prescribed */
+double csph_prescribed_rates(csph_sim *sim);          /* their pairs' power on the others; their rates zeroed */
+
 /* ---- neighbours (neighbors.c) */
 /* Rebuild lists if particles moved (or, within lookahead seconds, may move) more than the skin
  * allows; allow_sort: reorder along cells when rebuilding. */

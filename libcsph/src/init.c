@@ -142,7 +142,8 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
   }
   CSPH_CALL(resolve_sound_floors(sim));
   CSPH_CALL(finish_setup(sim, 1));
-  const csph_clock start = {0.0, 0, 0.0, 1, 0.0, CSPH_DT_CFL, -1}; /* t, step, dt_prev, rebuilds (the first build), no step yet */
+  /* t, step, dt_prev, rebuilds (the first build), no step yet, no work of prescribed particles */
+  const csph_clock start = {0.0, 0, 0.0, 1, 0.0, CSPH_DT_CFL, -1, 0.0};
   sim->clock = start;
   return CSPH_OK;
 }
@@ -155,12 +156,12 @@ int csph_sim_resume(csph_sim *sim, const csph_clock *clock) {
   if (sim->n < 1 || sim->nmat < 1) return csph_error(sim->ctx, CSPH_ERR_STATE, "resume needs particles and materials");
   if (!(clock->t >= 0.0) || !isfinite(clock->t) || clock->step < 0 || !(clock->dt_prev >= 0.0) || clock->rebuilds < 0 ||
       !(clock->dt_last >= 0.0) || !isfinite(clock->dt_last) || clock->dt_limit < CSPH_DT_CFL ||
-      clock->dt_limit > CSPH_DT_USER || clock->dt_particle < -1)
+      clock->dt_limit > CSPH_DT_USER || clock->dt_particle < -1 || !isfinite(clock->work))
     return csph_error(sim->ctx, CSPH_ERR_INPUT,
                       "resume: invalid clock (t = %g, step = %lld, dt_prev = %g, dt_last = %g, dt_limit = %d, "
-                      "dt_particle = %lld)",
+                      "dt_particle = %lld, work = %g)",
                       clock->t, (long long)clock->step, clock->dt_prev, clock->dt_last, clock->dt_limit,
-                      (long long)clock->dt_particle);
+                      (long long)clock->dt_particle, clock->work);
   sim->initialized = 1; /* validation reports stored global ids */
   int rc = validate_inputs(sim, CSPH_INIT_FROM_ENERGY, 1);
   sim->initialized = 0;

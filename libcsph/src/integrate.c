@@ -220,6 +220,10 @@ static double choose_dt(csph_sim *sim, double t_end, double dt_max) {
 static int one_step(csph_sim *sim, double t_end, double dt_max) {
   CSPH_CALL(csph_neighbors_refresh(sim, 1, sim->clock.dt_prev * sim->cfg.dt_growth));
   CSPH_CALL(csph_rhs(sim));
+  /* prescribed particles: their rates discarded, the power of their pairs kept (prescribed.c) */
+  const int prescribed = csph_prescribed_any(sim);
+  const double power0 = prescribed ? csph_prescribed_rates(sim) : 0.0;
+  double work = 0.0;
   double saved_dt_prev = sim->clock.dt_prev;
   double dt = choose_dt(sim, t_end, dt_max);
   if (!(dt > 0.0) || dt < sim->cfg.dt_min) {
@@ -239,6 +243,7 @@ static int one_step(csph_sim *sim, double t_end, double dt_max) {
     int rc = update_state(sim, "RK2 predictor");
     if (rc == CSPH_OK) rc = csph_neighbors_refresh(sim, 0, 0.0);
     if (rc == CSPH_OK) rc = csph_rhs(sim);
+    if (rc == CSPH_OK && prescribed) work = 0.5 * dt * (power0 + csph_prescribed_rates(sim)); /* as rk2_average */
     if (rc != CSPH_OK) {
       copy_state(sim, 0); /* back to the last good step */
       derive_state(sim);
@@ -248,12 +253,14 @@ static int one_step(csph_sim *sim, double t_end, double dt_max) {
     rk2_average(sim, dt);
   } else {
     euler_stage(sim, dt, 1);
+    work = dt * power0;
   }
   if (strength) csph_strength_return(sim, 1);
   csph_boundary_reflect(sim);
   CSPH_CALL(update_state(sim, "state update"));
   sim->clock.t = sim->clock.dt_limit == CSPH_DT_END && dt == t_end - sim->clock.t ? t_end : sim->clock.t + dt;
   sim->clock.dt_last = dt;
+  sim->clock.work += work;
   sim->clock.step++;
   return CSPH_OK;
 }
@@ -284,6 +291,7 @@ int csph_sim_stats(csph_sim *sim, csph_stats *s) {
   s->dt_particle = sim->clock.dt_particle;
   s->rebuilds = sim->clock.rebuilds;
   s->ghosts = sim->ng;
+  s->work = sim->clock.work;
   if (!sim->initialized) return CSPH_OK;
   int64_t counts[2] = {sim->lists_stale ? 0 : sim->nb_start[sim->n], sim->ng}; /* no lists since an add or remove */
   csph_comm_reduce_i64(sim, counts, 2, CSPH_COMM_SUM);
@@ -293,12 +301,14 @@ int csph_sim_stats(csph_sim *sim, csph_stats *s) {
   const int dim = sim->dim;
   const double *x = CSPH_R(sim, X), *v = CSPH_R(sim, V), *m = CSPH_R(sim, M), *E = CSPH_R(sim, E_TOT);
   const double *g = sim->cfg.gravity;
+  const int prescribed = csph_prescribed_any(sim); /* they are boundaries, not the body */
   double part[STATS_BLOCKS][STATS_SUMS]; /* mass, energy, kinetic, potential, momentum */
 #pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, n))
   for (int b = 0; b < STATS_BLOCKS; ++b) {
     double sum[STATS_SUMS] = {0, 0, 0, 0, 0, 0, 0};
     const int64_t end = (b + 1) * per_block < n ? (b + 1) * per_block : n;
     for (int64_t i = b * per_block; i < end; ++i) {
+      if (prescribed && csph_prescribed(sim, i)) continue;
       double v2 = 0.0;
       sum[0] += m[i];
       sum[1] += m[i] * E[i];

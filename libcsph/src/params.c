@@ -125,8 +125,14 @@ static void rule_text(const csph_param *p, char *buf, size_t size) {
     snprintf(buf, size, "must be in %c%g, %g%c", lo_open ? '(' : '[', p->lo, p->hi, hi_open ? ')' : ']');
 }
 
+/* Old names of choices, accepted when set by name: the symmetry plane was called a wall. */
+static const char *const choice_aliases[][2] = {{"wall", "symmetry"}};
+
 static int set_choice(csph_ctx *ctx, const csph_table *t, void *obj, const char *name, const char *choice) {
   int r, k;
+  const char *given = choice;
+  for (size_t a = 0; choice && a < sizeof(choice_aliases) / sizeof(choice_aliases[0]); ++a)
+    if (!strcmp(choice, choice_aliases[a][0])) choice = choice_aliases[a][1];
   if (!obj) return csph_error(ctx, CSPH_ERR_ARG, "NULL %s", t->type);
   CSPH_CALL(find(ctx, t, name, &r, &k));
   const csph_param *p = &t->rows[r];
@@ -139,7 +145,7 @@ static int set_choice(csph_ctx *ctx, const csph_table *t, void *obj, const char 
     }
   char rule[128];
   rule_text(p, rule, sizeof(rule));
-  return csph_error(ctx, CSPH_ERR_ARG, "%s = '%s' %s", name, choice ? choice : "(null)", rule);
+  return csph_error(ctx, CSPH_ERR_ARG, "%s = '%s' %s", name, given ? given : "(null)", rule);
 }
 
 static int get(csph_ctx *ctx, const csph_table *t, const void *obj, const char *name, double *value) {

@@ -271,7 +271,7 @@ static void check_bad_settings(csph_ctx *ctx) {
       {"artificial_stress", NAN, CSPH_ERR_ARG, "artificial_stress = nan", NULL, 0},
       {"gravity[0]", NAN, CSPH_ERR_ARG, "gravity[0] = nan must be finite", NULL, 0},
       {"gravity[0]", -INFINITY, CSPH_ERR_ARG, "gravity[0] = -inf", NULL, 0},
-      {"bc_lo[0]", 3, CSPH_ERR_ARG, "bc_lo[0] = 3 must be one of 'free', 'wall', 'periodic'", NULL, 0},
+      {"bc_lo[0]", 4, CSPH_ERR_ARG, "bc_lo[0] = 4 must be one of 'free', 'symmetry', 'periodic', 'rigid'", NULL, 0},
       {"bc_hi[2]", -1, CSPH_ERR_ARG, "bc_hi[2] = -1 must be one of", NULL, 0},
       {"bc_lo[1]", CSPH_BC_WALL, CSPH_ERR_ARG, "axis 1: boundary set on an axis the 1D geometry does not have", NULL,
        0},

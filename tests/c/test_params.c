@@ -60,8 +60,8 @@ static void choices_are_the_enum_values(csph_ctx *ctx) {
       {"correction", "none", CSPH_CORR_NONE},        {"correction", "tkc", CSPH_CORR_TKC},
       {"h_mode", "evolve", CSPH_H_EVOLVE},           {"h_mode", "constant", CSPH_H_CONSTANT},
       {"interfaces", "bonded", CSPH_INTERFACE_BONDED}, {"interfaces", "open", CSPH_INTERFACE_OPEN},
-      {"bc_lo[0]", "free", CSPH_BC_FREE},            {"bc_lo[1]", "wall", CSPH_BC_WALL},
-      {"bc_hi[2]", "periodic", CSPH_BC_PERIODIC},
+      {"bc_lo[0]", "free", CSPH_BC_FREE},            {"bc_lo[1]", "symmetry", CSPH_BC_SYMMETRY},
+      {"bc_hi[2]", "periodic", CSPH_BC_PERIODIC},    {"bc_hi[0]", "rigid", CSPH_BC_RIGID},
   };
   for (size_t i = 0; i < sizeof(cases) / sizeof(cases[0]); ++i) {
     csph_config cfg;
@@ -77,6 +77,8 @@ static void choices_are_the_enum_values(csph_ctx *ctx) {
   }
   csph_config cfg;
   OK(ctx, csph_config_default(&cfg, 2));
+  OK(ctx, csph_config_set_choice(ctx, &cfg, "bc_lo[0]", "wall")); /* the old name of the symmetry plane */
+  CHECK(cfg.bc_lo[0] == CSPH_BC_SYMMETRY && CSPH_BC_WALL == CSPH_BC_SYMMETRY);
   OK(ctx, csph_config_set_choice(ctx, &cfg, "bc_hi[1]", "periodic"));
   OK(ctx, csph_config_set(ctx, &cfg, "gravity[1]", -9.81));
   OK(ctx, csph_config_set(ctx, &cfg, "limiter", CSPH_LIM_MINMOD));
@@ -150,7 +152,7 @@ static void bad_access(csph_ctx *ctx) {
   csph_material m;
   csph_material_default(&m);
   EXPECT_ERR(ctx, csph_material_set(ctx, &m, "gama", 1.3), CSPH_ERR_NOTFOUND,
-             "unknown material parameter 'gama'; known: eos, gamma,");
+             "unknown material parameter 'gama'; known: eos, motion, gamma,");
   EXPECT_ERR(ctx, csph_material_set_choice(ctx, &m, "eos", "vdw"), CSPH_ERR_ARG,
              "eos = 'vdw' must be one of 'ideal', 'stiffened', 'mie_gruneisen', 'linear'");
   EXPECT_ERR(ctx, csph_material_get(ctx, NULL, "gamma", &v), CSPH_ERR_ARG, "NULL material");

@@ -313,7 +313,7 @@ def test_bad_scheme(kwargs, words):
 # ---------------------------------------------------------------- boundaries, gravity, arguments
 def test_bad_boundaries():
     scene = cs.Scene(dim=2)
-    with pytest.raises(ValueError, match="hi = 'slip' is not a boundary kind; choose one of 'free', 'wall', 'periodic'"):
+    with pytest.raises(ValueError, match="hi = 'slip' is not a boundary kind; choose one of 'free', 'symmetry', 'periodic', 'rigid'"):
         scene.set_boundary(0, "wall", "slip", bounds=(0, 1))
     with pytest.raises(ValueError, match="periodic at one end only"):
         scene.set_boundary(0, "periodic", "wall", bounds=(0, 1))

@@ -52,7 +52,7 @@ def test_snapshot_holds_the_fields_in_global_id_order_with_units_and_metadata(tm
     assert meta["scheme"]["integrator"] == "euler" and meta["settings"]["k_h"] == 1.55
     assert meta["materials"][0]["type"] == "IdealGas"
     assert meta["materials"][0]["library"] == sim.core.material(0)
-    assert meta["boundaries"][0] == {"axis": 0, "lo": "wall", "hi": "wall", "bounds": [0.0, 1.0]}
+    assert meta["boundaries"][0] == {"axis": 0, "lo": "symmetry", "hi": "symmetry", "bounds": [0.0, 1.0]}
     assert meta["clock"] == sim.core.clock() and snap.metadata == {"case": "box"}
     with h5py.File(path, "r") as f:  # on disk: particle-major rows for the viewers
         assert f["fields/x"].shape == (sim.n, 2) and f["fields/x"].attrs["components"] == "x y"

@@ -20,7 +20,7 @@ def test_tables_are_the_structs():
     assert config["skin"] == 0.25 and config["bc_lo"] == ("free", "free")
     gas = _core.Simulation(_core.Context(), 1)
     assert list(gas.material(gas.add_material({}))) == list(_core.MATERIAL_PARAMS)
-    assert _core.BOUNDARIES == ("free", "wall", "periodic")
+    assert _core.BOUNDARIES == ("free", "symmetry", "periodic", "rigid")
     assert _core.EOS_KINDS == ("ideal", "stiffened", "mie_gruneisen", "linear")
     assert _core.SETTINGS["limiter"]["choices"] == ("minmod", "vanleer", "vanleer-shock")
     k_h = _core.SETTINGS["k_h"]
@@ -59,7 +59,7 @@ def test_simulation_settings_by_name():
                                      "box_hi": (1.0, 2.0), "gravity": (0.0, -9.81), "k_h": 1.4,
                                      "limiter": "minmod"})
     config = core.config()
-    assert config["bc_hi"] == ("wall", "periodic") and config["box_hi"] == (1.0, 2.0)
+    assert config["bc_hi"] == ("symmetry", "periodic") and config["box_hi"] == (1.0, 2.0)
     assert config["gravity"] == (0.0, -9.81) and config["k_h"] == 1.4 and config["limiter"] == "minmod"
     assert config["cfl"] == 0.5  # resolved by the library: the RK2 default
     with pytest.raises(cs.UnknownNameError, match="unknown setting 'skn'"):
@@ -68,7 +68,7 @@ def test_simulation_settings_by_name():
         _core.Simulation(ctx, 1, {"interfaces": "glued"})
     with pytest.raises(TypeError):
         _core.Simulation(ctx, 1, {"k_h": "large"})
-    with pytest.raises(cs.UnknownNameError, match="unknown material parameter 'gama'; known: eos, gamma"):
+    with pytest.raises(cs.UnknownNameError, match="unknown material parameter 'gama'; known: eos, motion, gamma"):
         core.add_material({"gama": 1.3})
 
 
