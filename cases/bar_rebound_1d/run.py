@@ -7,8 +7,11 @@ free end and back; at t = 2L/C_l the interface is unloaded and both bars
 leave with their velocities reversed, -V and +V, and stay apart. Each bar is
 its own material (a copy of the same solid), so the interface between them
 is open (Scheme(interfaces="open"), the default); with "bonded" the bars
-stick. Usage: python run.py [--n 200] [--scheme tkc-muscl] [--out FILE.png];
-python run.py --table prints the README table.
+stick. ``wall="rigid"``: the left bar alone against a rigid wall at x = 0,
+the mirror image of the two-bar problem (docs/boundaries.md), which must give
+the same numbers; ``wall="symmetry"``: against a symmetry plane, to which the
+bar sticks. Usage: python run.py [--n 200] [--scheme tkc-muscl] [--wall rigid]
+[--out FILE.png]; python run.py --table prints the README table.
 """
 
 import dataclasses
@@ -35,11 +38,14 @@ def bars():
     return solid, dataclasses.replace(solid, name="right bar")
 
 
-def scene(n, scheme="tkc-muscl", interfaces="open"):
-    """n particles per bar, spacing L/n; the bars' ends touch at x = 0 at t = 0."""
+def scene(n, scheme="tkc-muscl", interfaces="open", wall=None):
+    """n particles per bar, spacing L/n; the bars' ends touch at x = 0 at t = 0. With a wall
+    kind, only the left bar, against that wall at x = 0."""
     sc = cs.Scene(dim=1, scheme=cases.scheme(scheme, interfaces=interfaces))
     dx = LENGTH / n
-    for side, mat in zip((-1.0, 1.0), bars()):
+    if wall is not None:
+        sc.set_boundary(0, "free", wall, bounds=(-2.0 * LENGTH, 0.0))
+    for side, mat in zip((-1.0, 1.0) if wall is None else (-1.0,), bars()):
         x = side * (np.arange(n) + 0.5) * dx
         sc.add_particles(mat, x=x.reshape(-1, 1), m=np.full(n, RHO0 * dx), rho=RHO0, e=0.0,
                          v=(-side * SPEED,))
@@ -51,14 +57,15 @@ class ReboundRun(cases.CaseRun):
     """A finished collision; history rows are (t, u_left/V, u_right/V, kinetic/E0, gap/dx)."""
 
     interfaces: str
+    wall: object
     history: np.ndarray
 
     title = "elastic bar rebound"
     tag = "bar_rebound_1d"
 
     def setup(self):
-        return (f", interfaces {self.interfaces}, {self.n} particles per bar, t = {self.t:.4g} "
-                f"(rebound at {T_REBOUND:.4g})")
+        against = f", against a {self.wall} wall" if self.wall else f", interfaces {self.interfaces}"
+        return f"{against}, {self.n} particles per bar, t = {self.t:.4g} (rebound at {T_REBOUND:.4g})"
 
     def findings(self):
         m = self.metrics
@@ -88,16 +95,23 @@ class ReboundRun(cases.CaseRun):
         return _save(fig, path)
 
 
-def run(n=200, scheme="tkc-muscl", t_end=None, threads=None, progress=False, interfaces="open"):
-    """Run the collision with n particles per bar; returns a :class:`ReboundRun`."""
+def run(n=200, scheme="tkc-muscl", t_end=None, threads=None, progress=False, interfaces="open",
+        wall=None):
+    """Run the collision with n particles per bar (wall: None for two bars, or the kind of the
+    wall at x = 0 the left bar hits, whose image is the right bar); returns a :class:`ReboundRun`."""
     t_end = T_END if t_end is None else float(t_end)
-    sim = cs.Simulation(scene(n, scheme, interfaces), threads=threads, progress=progress)
+    sim = cs.Simulation(scene(n, scheme, interfaces, wall), threads=threads, progress=progress)
     e0 = sim.stats()["kinetic"]
     dx = LENGTH / n
 
     def row():
-        ul, ur, gap = cases.two_bodies(sim, sim.id < n)
-        history.append([sim.t, ul / SPEED, ur / SPEED, sim.stats()["kinetic"] / e0, gap / dx])
+        if wall is None:
+            ul, ur, gap = cases.two_bodies(sim, sim.id < n)
+            kinetic = sim.stats()["kinetic"]
+        else:  # the right bar is the left one's mirror image
+            ul = np.sum(sim.m * sim.v[0]) / np.sum(sim.m)
+            ur, gap, kinetic = -ul, -2.0 * sim.x[0].max(), sim.stats()["kinetic"]
+        history.append([sim.t, ul / SPEED, ur / SPEED, kinetic / e0, gap / dx])
 
     history = []
     row()
@@ -111,7 +125,7 @@ def run(n=200, scheme="tkc-muscl", t_end=None, threads=None, progress=False, int
     drift = sim.drift()
     errors = {"rebound": 1.0 - metrics["rebound"], "energy drift": drift["energy"],
               "momentum drift": drift["momentum"]}
-    return ReboundRun(n, scheme, sim, timing, errors, metrics, interfaces, history)
+    return ReboundRun(n, scheme, sim, timing, errors, metrics, interfaces, wall, history)
 
 
 def table(schemes=("csph", "tkc-muscl"), resolutions=(50, 100, 200, 400), threads=1):

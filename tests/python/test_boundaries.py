@@ -1,0 +1,98 @@
+"""Prescribed particles and the wall kinds (docs/boundaries.md).
+
+A piston of prescribed particles driven into gas at rest (cases/piston_1d) gives the exact shock
+of the piston problem within 1 % in 1D and 2D, and its work closes the energy balance to 1e-10
+(measured: 2e-15, cases/piston_1d/README.md). A bar against a rigid wall is the mirror image of
+two bars colliding (cases/bar_rebound_1d) and must give their numbers to round-off; against a
+symmetry plane it sticks.
+"""
+
+import pathlib
+
+import numpy as np
+import pytest
+
+import pycsph as cs
+from pycsph import cases
+
+ROOT = pathlib.Path(__file__).resolve().parents[2] / "cases"
+PISTON = cases.load("piston_1d", ROOT)
+BARS = cases.load("bar_rebound_1d", ROOT)
+
+
+@pytest.mark.parametrize("dim, n", [(1, 200), (2, 200)])
+def test_piston_gives_the_exact_shock_and_closes_the_energy_balance(dim, n):
+    """Shock speed and the state behind it within 1 % (measured at these resolutions: at most
+    0.09 % for the speed and 0.9 % for rho and p in 2D, README.md); the balance to 1e-10."""
+    r = PISTON.run(n, dim=dim, threads=1)
+    for key in ("shock speed", "rho", "u", "p"):
+        assert abs(r.errors[key]) < 0.01, (key, r.errors)
+    # the work is the exact force times the distance, p* U t per unit area (width 0.1 in 2D)
+    _, _, _, p_star = PISTON.exact()
+    area = 1.0 if dim == 1 else PISTON.WIDTH_2D
+    assert r.sim.stats()["work"] == pytest.approx(p_star * PISTON.SPEED * r.sim.t * area, rel=0.01)
+    assert abs(r.errors["energy drift"]) < 1e-10
+
+
+def test_without_the_work_the_balance_does_not_close():
+    """The work term is what closes it: the gas's own energy grows by it (by 10 %)."""
+    r = PISTON.run(100, threads=1)
+    s, s0 = r.sim.stats(), r.sim._initial
+    assert abs((s["energy"] - s0["energy"]) / s0["energy"]) > 0.05
+    assert s["energy"] - s0["energy"] == pytest.approx(s["work"], rel=1e-12)
+
+
+def test_prescribed_particles_keep_their_velocity_and_state():
+    """x advances with the given velocity; v, E, rho never change (e = E - v^2/2 to round-off)."""
+    sim = cs.Simulation(PISTON.scene(100, 1), threads=1)
+
+    def piston():
+        """x, v, E, rho of the piston particles in id order."""
+        mask = sim.mat == 1
+        order = np.argsort(sim.id[mask])
+        return [np.array(f[mask][order]) for f in (sim.x[0], sim.v[0], sim.field("E"), sim.rho)]
+
+    x0, v0, energy0, rho0 = piston()
+    sim.run(0.1)
+    x, v, energy, rho = piston()
+    assert np.all(v == v0) and np.all(rho == rho0) and np.all(energy == energy0)
+    np.testing.assert_allclose(x, x0 + PISTON.SPEED * sim.t, rtol=0, atol=1e-14)
+    # the stats are the gas's: the piston's mass is not in them
+    assert sim.stats()["mass"] == pytest.approx(1.0, rel=1e-14)
+
+
+def test_a_scene_without_prescribed_particles_has_no_work():
+    r = BARS.run(20, "csph", threads=1)
+    assert r.sim.stats()["work"] == 0.0
+
+
+def test_prescribed_material_wraps_a_material():
+    gas = cs.IdealGas(gamma=1.4)
+    piston = cs.Prescribed(gas)
+    assert piston.params() == dict(gas.params(), motion="prescribed")
+    assert piston.label == "prescribed IdealGas(gamma=1.4)" and piston.eos == "ideal"
+    assert piston.gamma == 1.4 and piston != gas
+    with pytest.raises(TypeError, match="not a Prescribed one"):
+        cs.Prescribed(piston)
+    with pytest.raises(TypeError, match="must be a pycsph material"):
+        cs.Prescribed("air")
+
+
+@pytest.mark.parametrize("scheme", ["csph", "tkc-muscl"])
+def test_bar_rebounds_from_a_rigid_wall_as_from_its_mirror_image(scheme):
+    """The rigid wall's images are the right bar of the two-bar collision, so the numbers agree to
+    round-off; against the symmetry plane the bar sticks and swings back (rebound < 0)."""
+    two = BARS.run(50, scheme, threads=1)
+    rigid = BARS.run(50, scheme, threads=1, wall="rigid")
+    for key in ("rebound", "kinetic", "gap end/dx"):
+        assert rigid.metrics[key] == pytest.approx(two.metrics[key], rel=1e-12, abs=1e-12), key
+    assert rigid.metrics["rebound"] > 0.8
+    assert abs(rigid.errors["energy drift"]) < 1e-12
+    symmetry = BARS.run(50, scheme, threads=1, wall="symmetry")
+    assert symmetry.metrics["rebound"] < 0.0 and symmetry.metrics["gap end/dx"] < 1.01
+
+
+def test_wall_is_the_old_name_of_the_symmetry_plane():
+    scene = cs.Scene(dim=1)
+    scene.set_boundary(0, "wall", "rigid", bounds=(0.0, 1.0))
+    assert scene.boundary(0) == ("symmetry", "rigid", (0.0, 1.0))
