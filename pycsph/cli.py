@@ -31,7 +31,7 @@ OPTIONS_KEY = "case_options"
 
 # option -> keyword of the case's run(); a case takes only the options its run() accepts
 _CASE_OPTIONS = ("scheme", "n", "t_end", "threads", "test", "equal_mass", "cfl", "k_h", "limiter",
-                 "artificial_stress", "interfaces", "jitter", "seed", "full")
+                 "artificial_stress", "interfaces", "wall", "dim", "jitter", "seed", "full")
 # options that change where and how fast a run goes, not what it computes (not stored)
 _MACHINE_OPTIONS = ("threads",)
 
@@ -63,6 +63,9 @@ def _add_run_options(parser):
                        help="artificial stress factor in [0, 5] (default 0; rings_2d)")
     group.add_argument("--interfaces", choices=list(_core.INTERFACES),
                        help="interfaces between bodies (default open; bar_rebound_1d)")
+    group.add_argument("--wall", choices=["rigid", "symmetry"],
+                       help="one bar against a wall of this kind instead of two bars (bar_rebound_1d)")
+    group.add_argument("--dim", type=int, choices=[1, 2], help="dimensions (default 1; piston_1d)")
     group.add_argument("--jitter", type=float, metavar="FRACTION",
                        help="random particle offsets, a fraction of dx in [0, 0.5) (default 0; "
                             "sod_cylindrical_3d)")

@@ -131,11 +131,11 @@ def run(n=400, scheme="tkc-muscl", t_end=None, threads=None, progress=False, dim
     (t1, x1), (t2, x2) = history
     _, rho, u, p = measure(sim, n, speed)
     s_exact, rho_x, u_x, p_x = exact(speed)
-    speed = (x2 - x1) / (t2 - t1)
+    shock_speed = (x2 - x1) / (t2 - t1)
     drift = sim.drift()
-    metrics = {"shock speed": speed, "exact shock speed": s_exact, "rho": rho, "u": u, "p": p,
+    metrics = {"shock speed": shock_speed, "exact shock speed": s_exact, "rho": rho, "u": u, "p": p,
                "work": sim.stats()["work"]}
-    errors = {"shock speed": speed / s_exact - 1.0, "rho": rho / rho_x - 1.0, "u": u / u_x - 1.0,
+    errors = {"shock speed": shock_speed / s_exact - 1.0, "rho": rho / rho_x - 1.0, "u": u / u_x - 1.0,
               "p": p / p_x - 1.0, "energy drift": drift["energy"]}
     return PistonRun(n, scheme, sim, timing, errors, metrics, dim, speed, np.array(history))
 
