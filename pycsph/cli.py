@@ -63,8 +63,9 @@ def _add_run_options(parser):
                        help="artificial stress factor in [0, 5] (default 0; rings_2d)")
     group.add_argument("--interfaces", choices=list(_core.INTERFACES),
                        help="interfaces between bodies (default open; bar_rebound_1d)")
-    group.add_argument("--wall", choices=["rigid", "symmetry"],
-                       help="one bar against a wall of this kind instead of two bars (bar_rebound_1d)")
+    group.add_argument("--wall", choices=["rigid", "symmetry", "anvil"],
+                       help="one bar against a wall of this kind, or an anvil of prescribed "
+                            "particles, instead of two bars (bar_rebound_1d)")
     group.add_argument("--dim", type=int, choices=[1, 2], help="dimensions (default 1; piston_1d)")
     group.add_argument("--jitter", type=float, metavar="FRACTION",
                        help="random particle offsets, a fraction of dx in [0, 0.5) (default 0; "

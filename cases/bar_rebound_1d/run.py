@@ -10,7 +10,9 @@ is open (Scheme(interfaces="open"), the default); with "bonded" the bars
 stick. ``wall="rigid"``: the left bar alone against a rigid wall at x = 0,
 the mirror image of the two-bar problem (docs/boundaries.md), which must give
 the same numbers; ``wall="symmetry"``: against a symmetry plane, to which the
-bar sticks. Usage: python run.py [--n 200] [--scheme tkc-muscl] [--wall rigid]
+bar sticks; ``wall="anvil"``: against an anvil of prescribed particles at rest
+(a million times denser), which acts as a rigid wall. Usage: python run.py
+[--n 200] [--scheme tkc-muscl] [--wall rigid]
 [--out FILE.png]; python run.py --table prints the README table.
 """
 
@@ -30,6 +32,8 @@ SPEED = 20.0          # each bar's speed toward the other (m/s): strain V / C_l 
 T_REBOUND = 2.0 * LENGTH / C_L
 T_END = 2.0 * T_REBOUND
 SAMPLES = 40
+ANVIL_DENSITY = 1.0e6 * RHO0  # its impedance is a million times the bar's: a rigid anvil
+ANVIL_LAYERS = 4              # anvil particles through its thickness, more than the kernel's reach
 
 
 def bars():
@@ -43,7 +47,13 @@ def scene(n, scheme="tkc-muscl", interfaces="open", wall=None):
     kind, only the left bar, against that wall at x = 0."""
     sc = cs.Scene(dim=1, scheme=cases.scheme(scheme, interfaces=interfaces))
     dx = LENGTH / n
-    if wall is not None:
+    if wall == "anvil":
+        solid = bars()[0]
+        anvil = cs.Prescribed(dataclasses.replace(solid, rho0=ANVIL_DENSITY, name=""), name="anvil")
+        x = (np.arange(ANVIL_LAYERS) + 0.5) * dx
+        sc.add_particles(anvil, x=x.reshape(-1, 1), m=np.full(ANVIL_LAYERS, ANVIL_DENSITY * dx),
+                         rho=ANVIL_DENSITY, e=0.0)
+    elif wall is not None:
         sc.set_boundary(0, "free", wall, bounds=(-2.0 * LENGTH, 0.0))
     for side, mat in zip((-1.0, 1.0) if wall is None else (-1.0,), bars()):
         x = side * (np.arange(n) + 0.5) * dx
@@ -108,9 +118,10 @@ def run(n=200, scheme="tkc-muscl", t_end=None, threads=None, progress=False, int
         if wall is None:
             ul, ur, gap = cases.two_bodies(sim, sim.id < n)
             kinetic = sim.stats()["kinetic"]
-        else:  # the right bar is the left one's mirror image
-            ul = np.sum(sim.m * sim.v[0]) / np.sum(sim.m)
-            ur, gap, kinetic = -ul, -2.0 * sim.x[0].max(), sim.stats()["kinetic"]
+        else:  # the right bar is the left one's mirror image (in the wall or the anvil's face)
+            bar = sim.mat == sim.scene.material_id("left bar")
+            ul = np.sum((sim.m * sim.v[0])[bar]) / np.sum(sim.m[bar])
+            ur, gap, kinetic = -ul, -2.0 * sim.x[0][bar].max(), sim.stats()["kinetic"]
         history.append([sim.t, ul / SPEED, ur / SPEED, kinetic / e0, gap / dx])
 
     history = []

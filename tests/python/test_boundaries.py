@@ -96,3 +96,14 @@ def test_wall_is_the_old_name_of_the_symmetry_plane():
     scene = cs.Scene(dim=1)
     scene.set_boundary(0, "wall", "rigid", bounds=(0.0, 1.0))
     assert scene.boundary(0) == ("symmetry", "rigid", (0.0, 1.0))
+
+
+@pytest.mark.parametrize("scheme", ["csph", "tkc-muscl"])
+def test_an_anvil_of_prescribed_particles_acts_as_the_rigid_wall(scheme):
+    """A dense anvil at rest gives the rigid wall's rebound within 1 % (measured 3e-5 and 1.4e-4
+    at 100 particles per bar); what it absorbs is in its work, so the balance closes."""
+    rigid = BARS.run(100, scheme, threads=1, wall="rigid")
+    anvil = BARS.run(100, scheme, threads=1, wall="anvil")
+    for key in ("rebound", "kinetic"):
+        assert anvil.metrics[key] == pytest.approx(rigid.metrics[key], rel=0.01), key
+    assert abs(anvil.errors["energy drift"]) < 1e-12

@@ -128,7 +128,10 @@ def parameter_cases():
         ("Scene(dim=4)", lambda: cs.Scene(dim=4)),
         ("set_boundary(0, 'periodic', 'wall')",
          lambda: cs.Scene(dim=1).set_boundary(0, "periodic", "wall", bounds=(0, 1))),
+        ("set_boundary(0, 'free', 'slip')",
+         lambda: cs.Scene(dim=1).set_boundary(0, "free", "slip", bounds=(0, 1))),
         ("gravity = (nan,)", lambda: setattr(cs.Scene(dim=1), "gravity", (nan,))),
+        ("Prescribed(Prescribed(IdealGas()))", lambda: cs.Prescribed(cs.Prescribed(cs.IdealGas()))),
     ]
 
 
