@@ -338,6 +338,17 @@ cdef class Simulation:
             rc = c.csph_sim_advance(self.ptr, t_end, max_steps, dt_max)
         _check(self.context, rc)
 
+    def set_velocity(self, int material, v):
+        """The velocity (dim numbers) of every particle of prescribed material id ``material``
+        from now on (csph_sim_set_velocity)."""
+        cdef double vel[3]
+        values = [float(x) for x in v]
+        if len(values) != self.dim:
+            raise ValueError(f"set_velocity: {len(values)} components for a {self.dim}D simulation")
+        for k in range(self.dim):
+            vel[k] = values[k]
+        _check(self.context, c.csph_sim_set_velocity(self.ptr, material, vel))
+
     def stats(self):
         """Diagnostics: dict with t, step, dt, dt_limit (name), dt_particle
         (global id or -1), rebuilds, pairs, ghosts, mass, momentum (tuple of

@@ -237,6 +237,7 @@ cdef extern from "csph.h" nogil:
 
     int csph_sim_advance(csph_sim *sim, double t_end, int64_t max_steps, double dt_max)
     int csph_sim_stats(csph_sim *sim, csph_stats *stats)
+    int csph_sim_set_velocity(csph_sim *sim, int material, const double *v)
 
     # ------------------------------------------------------------ restart
     ctypedef struct csph_clock:

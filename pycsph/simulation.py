@@ -254,6 +254,35 @@ class Simulation:
     id = property(lambda self: self.core.field("id"), doc="Global particle ids (input order), shape (n,).")
     mat = property(lambda self: self.core.field("mat"), doc="Material ids, shape (n,).")
 
+    def set_velocity(self, material, v):
+        """Give the particles of a prescribed material a new velocity (m/s, dim numbers) from
+        now on, keeping their internal energy: between runs, e.g. a piston that speeds up
+        (``for t in times: sim.set_velocity("piston", (u(t),)); sim.run(t + dt)``).
+
+        Parameters
+        ----------
+        material : Material, str or int
+            A :class:`pycsph.Prescribed` material of the scene, its name, or its id.
+
+        Raises
+        ------
+        UnknownNameError
+            No material of the scene has that name.
+        ValueError
+            The material is not in the scene or not prescribed, or v has the wrong length
+            or is not finite.
+        """
+        if isinstance(material, (int, np.integer)) and not isinstance(material, bool):
+            mid = int(material)
+        elif self.scene is not None and (isinstance(material, str) or material in self.scene.materials):
+            mid = self.scene.material_id(material)
+        else:
+            raise ValueError(f"set_velocity: {material!r:.80} is not a material of this scene")
+        values = np.asarray(v, dtype=float).reshape(-1)
+        if values.shape != (self.dim,) or not np.all(np.isfinite(values)):
+            raise ValueError(f"set_velocity: v = {v!r} must be {self.dim} finite numbers")
+        self.core.set_velocity(mid, values)
+
     def stats(self):
         """Diagnostics of the current state.
 

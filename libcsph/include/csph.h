@@ -383,6 +383,13 @@ typedef struct csph_stats {
  * position, the field and the value; the state is left at the last good step.
  */
 CSPH_API int csph_sim_advance(csph_sim *sim, double t_end, int64_t max_steps, double dt_max);
+/**
+ * Give every particle of a prescribed material (csph_motion) the velocity v (dim components) from
+ * now on, keeping its internal energy: between steps, e.g. a piston that speeds up. CSPH_ERR_ARG
+ * for an unknown material, one that is not prescribed or a non-finite v; CSPH_ERR_STATE before
+ * csph_sim_init.
+ */
+CSPH_API int csph_sim_set_velocity(csph_sim *sim, int material, const double *v);
 /** Current diagnostics (sums over the real particles that are not prescribed, csph_motion). */
 CSPH_API int csph_sim_stats(csph_sim *sim, csph_stats *stats);
 

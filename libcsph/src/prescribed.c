@@ -36,3 +36,30 @@ double csph_prescribed_rates(csph_sim *sim) {
   csph_comm_reduce(sim, &power, 1, CSPH_COMM_SUM);
   return power;
 }
+
+int csph_sim_set_velocity(csph_sim *sim, int material, const double *v) {
+  CSPH_CHECK_HANDLE(sim);
+  csph_clear_error(sim->ctx);
+  if (!sim->initialized) return csph_error(sim->ctx, CSPH_ERR_STATE, "csph_sim_set_velocity: call csph_sim_init first");
+  if (!v) return csph_error(sim->ctx, CSPH_ERR_ARG, "csph_sim_set_velocity: NULL velocity");
+  if (material < 0 || material >= sim->nmat)
+    return csph_error(sim->ctx, CSPH_ERR_ARG, "csph_sim_set_velocity: no material %d (the simulation has %d)", material,
+                      sim->nmat);
+  if (sim->mats[material].motion != CSPH_MOTION_PRESCRIBED)
+    return csph_error(sim->ctx, CSPH_ERR_ARG, "csph_sim_set_velocity: material %d is not prescribed (motion = free)",
+                      material);
+  for (int k = 0; k < sim->dim; ++k)
+    if (!isfinite(v[k])) return csph_error(sim->ctx, CSPH_ERR_ARG, "csph_sim_set_velocity: v[%d] = %g is not finite", k, v[k]);
+  const int64_t n = sim->n, st = sim->stride;
+  const int32_t *mat = CSPH_I32(sim, MAT);
+  const double *e = CSPH_R(sim, E_INT);
+  double *vel = CSPH_R(sim, V), *E = CSPH_R(sim, E_TOT);
+  double v2 = 0.0;
+  for (int k = 0; k < sim->dim; ++k) v2 += v[k] * v[k];
+  for (int64_t i = 0; i < n; ++i) {
+    if (mat[i] != material) continue;
+    for (int k = 0; k < sim->dim; ++k) vel[k * st + i] = v[k];
+    E[i] = e[i] + 0.5 * v2; /* the evolved energy, so that e = E - v^2/2 stays */
+  }
+  return CSPH_OK;
+}

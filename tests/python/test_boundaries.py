@@ -107,3 +107,21 @@ def test_an_anvil_of_prescribed_particles_acts_as_the_rigid_wall(scheme):
     for key in ("rebound", "kinetic"):
         assert anvil.metrics[key] == pytest.approx(rigid.metrics[key], rel=0.01), key
     assert abs(anvil.errors["energy drift"]) < 1e-12
+
+
+def test_a_piston_that_stops_between_runs():
+    """set_velocity between runs: the piston stops where it is, the gas's energy then stays, and
+    the balance with the work still closes."""
+    sim = cs.Simulation(PISTON.scene(100, 1), threads=1)
+    sim.run(0.1)
+    sim.set_velocity("piston", (0.0,))
+    x_stop = sim.x[0][sim.mat == 1].max()
+    work = sim.stats()["work"]
+    sim.run(0.2)
+    assert sim.x[0][sim.mat == 1].max() == x_stop and np.all(sim.v[0][sim.mat == 1] == 0.0)
+    assert abs(sim.stats()["work"] - work) < 1e-3 * work  # a piston at rest does (almost) no work
+    assert abs(sim.drift()["energy"]) < 1e-10
+    with pytest.raises(ValueError, match="material 0 is not prescribed"):
+        sim.set_velocity("gas", (1.0,))
+    with pytest.raises(ValueError, match="must be 1 finite numbers"):
+        sim.set_velocity(1, (float("nan"),))
