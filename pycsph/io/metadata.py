@@ -21,7 +21,28 @@ __all__ = ["run_metadata", "material_records", "materials_from_records", "scheme
            "riemann_metadata", "boundaries"]
 
 _MATERIAL_CLASSES = {cls.__name__: cls for cls in (_materials.IdealGas, _materials.StiffenedGas,
-                                                   _materials.MieGruneisen, _materials.LinearElastic)}
+                                                   _materials.MieGruneisen, _materials.LinearElastic,
+                                                   _materials.Prescribed)}
+
+
+def _params(mat):
+    """The constructor arguments of a Python material; a Prescribed one holds its material's
+    type and arguments."""
+    if isinstance(mat, _materials.Prescribed):
+        return {"material": {"type": type(mat.material).__name__, "params": _params(mat.material)},
+                "name": mat.name}
+    return dataclasses.asdict(mat)
+
+
+def _material(kind, params, where):
+    """A Python material from its type name and constructor arguments (:func:`_params`)."""
+    cls = _MATERIAL_CLASSES.get(kind)
+    if cls is None:
+        raise ValueError(f"{where}: unknown material type {kind!r}")
+    if cls is _materials.Prescribed:
+        inner = params["material"]
+        return cls(_material(inner.get("type"), inner["params"], where), name=params["name"])
+    return cls(**params)
 
 
 def boundaries(settings, dim):
@@ -45,22 +66,15 @@ def material_records(sim):
         mats = sim.materials
         if k < len(mats):
             mat = mats[k]
-            record.update(type=type(mat).__name__, label=mat.label,
-                          params=dataclasses.asdict(mat))
+            record.update(type=type(mat).__name__, label=mat.label, params=_params(mat))
         records.append(record)
     return records
 
 
 def materials_from_records(records):
     """Python material objects rebuilt from :func:`material_records`."""
-    out = []
-    for record in records:
-        cls = _MATERIAL_CLASSES.get(record.get("type"))
-        if cls is None:
-            raise ValueError(f"material {record.get('id')}: unknown material type "
-                             f"{record.get('type')!r}")
-        out.append(cls(**record["params"]))
-    return tuple(out)
+    return tuple(_material(record.get("type"), record["params"], f"material {record.get('id')}")
+                 for record in records)
 
 
 def scheme_from_record(record):

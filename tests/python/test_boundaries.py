@@ -125,3 +125,17 @@ def test_a_piston_that_stops_between_runs():
         sim.set_velocity("gas", (1.0,))
     with pytest.raises(ValueError, match="must be 1 finite numbers"):
         sim.set_velocity(1, (float("nan"),))
+
+
+def test_a_piston_run_restarts_bit_for_bit_with_its_work(tmp_path):
+    """The work is in the checkpoint's clock and the Prescribed material in its materials."""
+    scene = PISTON.scene(100, 1)
+    whole = cs.Simulation(scene, threads=1, progress=False)
+    whole.run(0.2)
+    first = cs.Simulation(scene, threads=1, progress=False)
+    first.run(0.2, max_steps=50)
+    again = cs.Simulation.restart(first.checkpoint(tmp_path / "piston.h5"), threads=1, progress=False)
+    assert again.stats() == first.stats() and again.stats()["work"] > 0.0
+    assert again.materials == first.materials
+    again.run(0.2)
+    assert again.stats() == whole.stats() and again.drift() == whole.drift()
