@@ -69,6 +69,13 @@ def bars_part(out):
             and number(out, r"gap at the end (\S+) spacings") > 1.0)
 
 
+def piston_targets(out):
+    # shock speed and the state behind it within 1 %, the energy balance with the work to 1e-10
+    errors = re.search(r"error (\S+)\); behind it .*\(errors (\S+), (\S+), (\S+)\)", out)
+    return (errors is not None and all(abs(float(e)) <= 0.01 for e in errors.groups())
+            and abs(number(out, r"energy balance closes to (\S+)$")) <= 1e-10)
+
+
 # row commands -> (options of a coarse run, verdict on the reports of the commands)
 VERDICTS = {
     ("pycsph run sod_1d --scheme csph --cfl 0.7",):
@@ -98,6 +105,13 @@ VERDICTS = {
      "pycsph run bar_rebound_1d --interfaces bonded"):
         ((), lambda csph, tkc, bonded: bars_part(csph) and bars_part(tkc)
          and not bars_part(bonded)),
+    ("pycsph run bar_rebound_1d --n 100 --wall rigid",
+     "pycsph run bar_rebound_1d --n 100 --wall anvil",
+     "pycsph run bar_rebound_1d --n 100 --wall symmetry"):
+        ((), lambda rigid, anvil, symmetry: bars_part(rigid) and bars_part(anvil)
+         and not bars_part(symmetry)),
+    ("pycsph run piston_1d", "pycsph run piston_1d --dim 2 --n 200"):
+        ((), lambda one, two: piston_targets(one) and piston_targets(two)),
 }
 
 
