@@ -139,3 +139,31 @@ def test_a_piston_run_restarts_bit_for_bit_with_its_work(tmp_path):
     assert again.materials == first.materials
     again.run(0.2)
     assert again.stats() == whole.stats() and again.drift() == whole.drift()
+
+
+def block_collision(wall, scheme):
+    """A 2D elastic block (plane strain, 20 x 8 particles) at 20 m/s against a second block
+    moving at -20 m/s (wall None) or against a wall at x = 0: its mean velocity after 4 L/C_l."""
+    solid = cs.LinearElastic(rho0=BARS.RHO0, c0=BARS.C0, shear_modulus=BARS.G, name="left")
+    length, height, dx = 0.05, 0.02, 0.0025
+    scene = cs.Scene(dim=2, scheme=cases.scheme(scheme))
+    scene.add_block(solid, (-length, 0.0), (0.0, height), rho=BARS.RHO0, p=0.0, dx=dx, v=(20.0, 0.0))
+    if wall is None:
+        scene.add_block(cs.LinearElastic(rho0=BARS.RHO0, c0=BARS.C0, shear_modulus=BARS.G, name="right"),
+                        (0.0, 0.0), (length, height), rho=BARS.RHO0, p=0.0, dx=dx, v=(-20.0, 0.0))
+    else:
+        scene.set_boundary(0, "free", wall, bounds=(-1.0, 0.0))
+    sim = cs.Simulation(scene, threads=1)
+    sim.run(4.0 * length / BARS.C_L)
+    left = sim.mat == 0
+    assert abs(sim.drift()["energy"]) < 1e-13
+    return np.sum((sim.m * sim.v[0])[left]) / np.sum(sim.m[left])
+
+
+@pytest.mark.parametrize("scheme", ["csph", "tkc-muscl"])
+def test_a_2d_block_rebounds_from_a_rigid_wall_as_from_its_mirror_image(scheme):
+    """Measured: -14.196 and -16.662 m/s, both ways, to 1e-15; against the symmetry plane the
+    block is still pressed on it (+1.7 and +6.9 m/s)."""
+    two = block_collision(None, scheme)
+    assert block_collision("rigid", scheme) == pytest.approx(two, rel=1e-12)
+    assert two < -10.0 and block_collision("symmetry", scheme) > 0.0
