@@ -11,9 +11,10 @@ Solids and condensed matter
     hardening.
 
 The pressure is clamped below at ``p_min`` and the sound speed at
-``cs_floor``. :class:`Prescribed` wraps any of them for particles whose motion
-is prescribed (pistons, clamps, anvils, moving walls; docs/boundaries.md). Materials are immutable values: two materials with equal
-parameters (and name) are the same material of a scene.
+``cs_floor``. Materials are immutable values: two materials with equal
+parameters (and name) are the same material of a scene. :class:`Prescribed`
+wraps any of them for particles whose motion is prescribed (pistons, clamps,
+anvils, moving walls; docs/boundaries.md).
 """
 
 import math

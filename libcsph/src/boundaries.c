@@ -1,7 +1,8 @@
 /* boundaries.c - the ghosts of the domain boundaries (METHOD 9.2-9.4): mirror images at symmetry
- * planes and rigid walls, and periodic images (docs/boundaries.md). A ghost is a copy of one real particle transformed per axis; corners
- * get ghosts of ghosts, composed into one transform of the real owner. Which fields a ghost
- * carries, and how a mirror transforms each, comes from the registry (fields.def). */
+ * planes and rigid walls, and periodic images (docs/boundaries.md). A ghost is a copy of one real
+ * particle transformed per axis; corners get ghosts of ghosts, composed into one transform of the
+ * real owner. Which fields a ghost carries, and how a mirror transforms each, comes from the
+ * registry (fields.def). */
 #include <math.h>
 #include <string.h>
 

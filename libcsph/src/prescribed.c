@@ -49,7 +49,8 @@ int csph_sim_set_velocity(csph_sim *sim, int material, const double *v) {
     return csph_error(sim->ctx, CSPH_ERR_ARG, "csph_sim_set_velocity: material %d is not prescribed (motion = free)",
                       material);
   for (int k = 0; k < sim->dim; ++k)
-    if (!isfinite(v[k])) return csph_error(sim->ctx, CSPH_ERR_ARG, "csph_sim_set_velocity: v[%d] = %g is not finite", k, v[k]);
+    if (!isfinite(v[k]))
+      return csph_error(sim->ctx, CSPH_ERR_ARG, "csph_sim_set_velocity: v[%d] = %g is not finite", k, v[k]);
   const int64_t n = sim->n, st = sim->stride;
   const int32_t *mat = CSPH_I32(sim, MAT);
   const double *e = CSPH_R(sim, E_INT);

@@ -157,7 +157,7 @@ def test_scheme_settings_reach_the_library():
     expected = dict(integrator="euler", reconstruction="muscl", limiter="minmod", correction="tkc",
                     kernel="wendland", k_h=1.5, cfl=0.2, h_mode="constant", interfaces="bonded",
                     skin=0.5,
-                    dt_growth=1.2, dt_min=1e-12, bc_lo=("wall",), bc_hi=("wall",),
+                    dt_growth=1.2, dt_min=1e-12, bc_lo=("symmetry",), bc_hi=("symmetry",),
                     box_lo=(-0.5,), box_hi=(0.5,), gravity=(-1.0,))
     assert {k: cfg[k] for k in expected} == expected
 
