@@ -98,7 +98,7 @@ class ShockTube:
         for (rho, u, p), lo, hi, dx in ((self.left, wall_lo, self.x0, dx_left),
                                         (self.right, self.x0, wall_hi, dx_right)):
             scene.add_block(gas, lo=(lo,), hi=(hi,), rho=rho, p=p, v=(u,), dx=dx)
-        scene.set_boundary(0, "wall", "wall", bounds=(wall_lo, wall_hi))
+        scene.set_boundary(0, "symmetry", "symmetry", bounds=(wall_lo, wall_hi))
         return scene
 
 

@@ -296,9 +296,9 @@ def test_stats_keys_and_initial_values():
     sim = cs.Simulation(sod_scene(20), threads=1, progress=False)
     s = sim.stats()
     assert set(s) == {"t", "step", "dt", "dt_limit", "dt_particle", "rebuilds", "pairs", "ghosts",
-                      "mass", "momentum", "energy", "kinetic", "potential"}
+                      "mass", "momentum", "energy", "kinetic", "potential", "work"}
     assert (s["t"], s["step"], s["dt"], s["dt_limit"]) == (0.0, 0, 0.0, "none")
-    assert s["momentum"] == (0.0,) and s["kinetic"] == 0.0 and s["pairs"] > 0
+    assert s["momentum"] == (0.0,) and s["kinetic"] == 0.0 and s["pairs"] > 0 and s["work"] == 0.0
     assert s["energy"] == pytest.approx(0.5 * 1.0 / 0.4 + 0.5 * 0.1 / 0.4, rel=1e-13)
     assert sim.drift() == {"momentum": 0.0, "energy": 0.0}
 

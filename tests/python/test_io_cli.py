@@ -92,7 +92,7 @@ def test_inspect_lists_a_run_and_describes_a_file(tmp_path, capsys):
     assert call("inspect", ckpt) == 0
     out = capsys.readouterr().out
     assert out.startswith(f"checkpoint {ckpt}: t = 0.2, step {sim.step}, 100 particles in 1D")
-    assert "x_ref" in out and "axis 0: wall / wall" in out
+    assert "x_ref" in out and "axis 0: symmetry / symmetry" in out
     ckpt.write_bytes(ckpt.read_bytes()[:1000])
     assert call("inspect", ckpt) == 1
     assert "truncated or corrupt" in capsys.readouterr().err

@@ -29,7 +29,7 @@ def test_log_has_settings_outputs_progress_and_final_stats(tmp_path):
     print(text)
     for expected in (f"pycsph {cs.__version__}: run to t = 0.1 from t = 0, step 0",
                      "build: version=", "particles: 100 in 1D, threads 1",
-                     "scheme: kernel=cubic, integrator=euler", "axis 0: wall / wall on [-0.5, 0.5]",
+                     "scheme: kernel=cubic, integrator=euler", "axis 0: symmetry / symmetry on [-0.5, 0.5]",
                      'material 0: {"eos": "ideal"', 'metadata: {"case": "sod"}',
                      "output: Snapshots(", "snapshot t = 0.05 step", "checkpoint t = 0.1 step",
                      "final: step", "wall time"):
