@@ -167,3 +167,10 @@ def test_a_2d_block_rebounds_from_a_rigid_wall_as_from_its_mirror_image(scheme):
     two = block_collision(None, scheme)
     assert block_collision("rigid", scheme) == pytest.approx(two, rel=1e-12)
     assert two < -10.0 and block_collision("symmetry", scheme) > 0.0
+
+
+def test_the_work_has_the_same_bits_on_any_thread_count():
+    runs = [cs.Simulation(PISTON.scene(100, 2), threads=t, progress=False) for t in (1, 2)]
+    for sim in runs:
+        sim.run(0.05)
+    assert runs[0].stats() == runs[1].stats() and runs[0].stats()["work"] > 0.0
