@@ -14,12 +14,13 @@ import argparse
 import inspect
 import os
 import pathlib
+import signal
 import sys
 
 from . import __version__, _core, build_info, cases, materials
 from .errors import PhysicsError
 from .io import cli_commands
-from .io.checkpoint import CheckpointError
+from .io.checkpoint import CheckpointError, Checkpoints
 from .io.cli_commands import positive_int, positive_time
 
 __all__ = ["main", "script_main"]
@@ -31,7 +32,7 @@ OPTIONS_KEY = "case_options"
 
 # option -> keyword of the case's run(); a case takes only the options its run() accepts
 _CASE_OPTIONS = ("scheme", "n", "t_end", "threads", "test", "equal_mass", "cfl", "k_h", "limiter",
-                 "artificial_stress", "interfaces", "jitter", "seed", "full")
+                 "artificial_stress", "interfaces", "wall", "dim", "jitter", "seed", "full")
 # options that change where and how fast a run goes, not what it computes (not stored)
 _MACHINE_OPTIONS = ("threads",)
 
@@ -63,6 +64,10 @@ def _add_run_options(parser):
                        help="artificial stress factor in [0, 5] (default 0; rings_2d)")
     group.add_argument("--interfaces", choices=list(_core.INTERFACES),
                        help="interfaces between bodies (default open; bar_rebound_1d)")
+    group.add_argument("--wall", choices=["rigid", "symmetry", "anvil"],
+                       help="one bar against a wall of this kind, or an anvil of prescribed "
+                            "particles, instead of two bars (bar_rebound_1d)")
+    group.add_argument("--dim", type=int, choices=[1, 2], help="dimensions (default 1; piston_1d)")
     group.add_argument("--jitter", type=float, metavar="FRACTION",
                        help="random particle offsets, a fraction of dx in [0, 0.5) (default 0; "
                             "sod_cylindrical_3d)")
@@ -115,9 +120,12 @@ def _run_module(module, name, args, stored):
             return 2
         kwargs[option] = value
     kept = {k: v for k, v in kwargs.items() if k not in _MACHINE_OPTIONS}
+    options = {"output": []}
     try:
-        with cli_commands.run_session(args, name, {OPTIONS_KEY: kept}):
+        with cli_commands.run_session(args, name, {OPTIONS_KEY: kept}) as options:
             result = module.run(progress=False if args.quiet else "auto", **kwargs)
+    except KeyboardInterrupt as err:  # Ctrl-C or SIGTERM: the run wrote its final outputs
+        return _interrupted(name, err, options["output"])
     except (PhysicsError, CheckpointError, ValueError, ImportError) as err:
         hint = f" (the checkpoint was written by: {_command(name, stored[OPTIONS_KEY])})" \
             if OPTIONS_KEY in stored else ""
@@ -131,6 +139,16 @@ def _run_module(module, name, args, stored):
     except ImportError as err:  # an optional extra: the results above stand
         print(f"pycsph run: no plot written: {err}", file=sys.stderr)
     return 0
+
+
+def _interrupted(name, err, outputs):
+    """Report a run stopped by Ctrl-C or SIGTERM; the exit status is 128 + the signal."""
+    signum = getattr(err, "signal", signal.SIGINT)
+    latest = [s.latest() for s in outputs if isinstance(s, Checkpoints)]
+    hint = f"; continue with: pycsph run --restart {latest[0]}" if latest and latest[0] else ""
+    print(f"pycsph run: {name} interrupted by {signal.Signals(signum).name}{hint}",
+          file=sys.stderr)
+    return 128 + signum
 
 
 def _cmd_run(args):

@@ -84,6 +84,7 @@ typedef struct csph_flux_view {
   double q_core;     /* the pair weights take F(max(q, q_core)): 0, or the kernel's peak (kernel_core) */
   const int64_t *id, *start;
   const int32_t *mat, *list;
+  int32_t open_bits; /* open interfaces: a pair whose material ids differ in these bits is open */
 #define CSPH_VIEW_OUTPUT(member, id) double *member;
   CSPH_FLUX_OUTPUTS(CSPH_VIEW_OUTPUT)
 #undef CSPH_VIEW_OUTPUT

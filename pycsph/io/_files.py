@@ -1,14 +1,36 @@
 """File helpers of the output modules: h5py import, atomic replacement, JSON attributes."""
 
 import contextlib
+import errno
 import json
 import os
 import pathlib
+import re
+import shutil
+import socket
 import uuid
 
 import numpy as np
 
-__all__ = ["require_h5py", "atomic_file", "put_json", "get_json", "attr_value"]
+__all__ = ["require_h5py", "atomic_file", "hdf5_file", "remove_stale_temporaries", "put_json",
+           "get_json", "attr_value", "error_text"]
+
+# the temporary of atomic_file: .<name>.<host>-<pid>-<12 hex digits>.tmp
+_TMP = re.compile(r"\.(?P<name>.+)\.(?P<host>[A-Za-z0-9-]*)-(?P<pid>\d+)-[0-9a-f]{12}\.tmp$")
+
+
+def _host():
+    return re.sub(r"[^A-Za-z0-9-]", "-", socket.gethostname().split(".")[0])
+
+
+def _alive(pid):
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's process
+        return True
+    return True
 
 
 def require_h5py():
@@ -28,13 +50,15 @@ def atomic_file(path, fsync=False):
     Yields the temporary path; when the block ends normally the file replaces
     ``path`` with ``os.replace`` (atomic on POSIX and Windows), so readers see
     either the old file or the complete new one. On an exception the
-    temporary file is removed. ``fsync`` flushes the data to the disk before
+    temporary file is removed; the temporary of a process killed while writing
+    stays, and :func:`remove_stale_temporaries` removes it later (its name holds
+    the host and the process id). ``fsync`` flushes the data to the disk before
     the rename, so that a crash of the machine cannot leave a renamed but
     empty file.
     """
     path = pathlib.Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{uuid.uuid4().hex[:12]}.tmp")
+    tmp = path.with_name(f".{path.name}.{_host()}-{os.getpid()}-{uuid.uuid4().hex[:12]}.tmp")
     try:
         yield tmp
         if fsync:
@@ -45,6 +69,64 @@ def atomic_file(path, fsync=False):
         with contextlib.suppress(FileNotFoundError):
             os.unlink(tmp)
         raise
+
+
+@contextlib.contextmanager
+def hdf5_file(path, fsync=False):
+    """Write an HDF5 file: built in memory, then written to disk atomically.
+
+    Yields an ``h5py.File`` held in memory (HDF5's core driver); when the block
+    ends normally its image is written with :func:`atomic_file`. HDF5 itself
+    never writes to the disk, so a full disk cannot leave h5py objects in a
+    state that crashes their later clean-up: it is a plain ``OSError``
+    (``errno.ENOSPC``) naming the file and the space it needs, raised before
+    writing when the disk has less free space than the file's size, and no
+    temporary is left. The cost is a copy of the file in memory while it is
+    written.
+    """
+    h5py = require_h5py()
+    path = pathlib.Path(path)
+    with h5py.File(f"{path}.{uuid.uuid4().hex}", "w", driver="core", backing_store=False) as f:
+        yield f
+        f.flush()
+        image = f.id.get_file_image()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    free = shutil.disk_usage(path.parent).free
+    if free < len(image):
+        raise OSError(errno.ENOSPC, f"no space left for {path}: it needs {_size(len(image))}, "
+                      f"the disk of {path.parent} has {_size(free)} free", str(path))
+    try:
+        with atomic_file(path, fsync=fsync) as tmp:
+            with open(tmp, "wb") as out:
+                out.write(image)
+    except OSError as err:
+        if err.errno != errno.ENOSPC:
+            raise
+        raise OSError(errno.ENOSPC, f"no space left for {path}: the disk filled while writing "
+                      f"its {_size(len(image))}", str(path)) from None
+
+
+def _size(nbytes):
+    return f"{nbytes / 2**20:.3g} MiB" if nbytes >= 2**20 else f"{nbytes / 2**10:.3g} KiB"
+
+
+def remove_stale_temporaries(directory, name_pattern):
+    """Remove the temporaries of :func:`atomic_file` in a directory left by processes of
+    this host that no longer run, for target names matching ``name_pattern`` (a
+    compiled regex). Returns the paths removed."""
+    removed = []
+    directory = pathlib.Path(directory)
+    if not directory.is_dir():
+        return removed
+    host = _host()
+    for path in directory.iterdir():
+        match = _TMP.match(path.name)
+        if (match and name_pattern.match(match["name"]) and match["host"] == host
+                and not _alive(int(match["pid"]))):
+            with contextlib.suppress(FileNotFoundError):
+                path.unlink()
+                removed.append(path)
+    return removed
 
 
 def put_json(attrs, key, value):
@@ -71,3 +153,9 @@ def attr_value(value):
     if isinstance(value, np.generic):
         return value.item()
     return value
+
+
+def error_text(err):
+    """An exception's type and message, printable whatever bytes a damaged file put into it."""
+    text = str(err).encode("utf-8", "backslashreplace").decode("utf-8")
+    return f"{type(err).__name__}: {text}"

@@ -15,12 +15,13 @@ Layout of a checkpoint file (HDF5)
         dataset has HDF5 Fletcher-32 checksums and an attribute ``sha256``
         of its bytes.
 
-``digest`` is the SHA-256 of the clock, settings, materials, Python state
+``digest`` is the SHA-256 of every other root attribute (name and value)
 and the field digests, so a changed attribute is caught as well as changed
-data. Files are written under a temporary name, flushed to disk and renamed,
-so a crash leaves the previous checkpoint intact; a file damaged later
-(truncated copy, bad disk) is refused by :func:`read_checkpoint` with a
-:class:`CheckpointError` naming the file and what is wrong.
+data. Files are built in memory, written under a temporary name, flushed to
+disk and renamed, so a crash leaves the previous checkpoint intact; a file
+damaged later (truncated copy, bad disk) is refused by
+:func:`read_checkpoint` with a :class:`CheckpointError` naming the file and
+what is wrong, including damage that HDF5 itself cannot parse.
 """
 
 import hashlib
@@ -30,22 +31,29 @@ import pathlib
 
 import numpy as np
 
-from ._files import atomic_file, attr_value, get_json, put_json, require_h5py
+from ._files import attr_value, error_text, hdf5_file, put_json, require_h5py
 from .metadata import run_metadata
 from .series import OutputSeries
 from .snapshots import Snapshots, write_attributes
 
-__all__ = ["CheckpointError", "Checkpoints", "write_checkpoint", "read_checkpoint",
-           "checkpoint_fields", "stored_outputs", "FORMAT", "FORMAT_VERSION"]
+__all__ = ["CheckpointError", "CheckpointWarning", "Checkpoints", "write_checkpoint",
+           "read_checkpoint", "checkpoint_fields", "stored_outputs", "FORMAT", "FORMAT_VERSION"]
 
 FORMAT = "csph-checkpoint"
-FORMAT_VERSION = 1
-_DIGEST_KEYS = ("clock", "settings", "materials", "python", "fields")
+FORMAT_VERSION = 2
+# version 2: the digest covers every root attribute (version 1 left the scheme and others out)
+_JSON_KEYS = ("clock", "settings", "materials", "python", "fields", "scheme", "boundaries",
+              "gravity", "metadata")
 
 
 class CheckpointError(ValueError):
     """A checkpoint file that cannot be used: missing, truncated, corrupt, or of
     another format or version. The message names the file and the problem."""
+
+
+class CheckpointWarning(UserWarning):
+    """A checkpoint that can be used, but without the bit-for-bit promise: it was
+    written by another build of the library (``pycsph.build_info()``)."""
 
 
 def checkpoint_fields(sim):
@@ -59,12 +67,14 @@ def _sha256(array):
     return hashlib.sha256(np.ascontiguousarray(array).tobytes()).hexdigest()
 
 
-def _digest(json_texts, field_digests):
+def _digest(attrs, field_digests, units):
+    """SHA-256 over every root attribute but the digest (names and plain values), the
+    field digests and the fields' units."""
     h = hashlib.sha256()
-    for key in _DIGEST_KEYS:
-        h.update(key.encode() + b"=" + json_texts[key].encode() + b"\n")
+    for key in sorted(k for k in attrs if k != "digest"):
+        h.update(key.encode() + b"=" + json.dumps(attrs[key]).encode() + b"\n")
     for name in sorted(field_digests):
-        h.update(f"{name}:{field_digests[name]}\n".encode())
+        h.update(f"{name}:{field_digests[name]}:{units[name]}\n".encode())
     return h.hexdigest()
 
 
@@ -84,24 +94,23 @@ def write_checkpoint(sim, path, python_state=None):
     -------
     Path
     """
-    h5py = require_h5py()
     meta = run_metadata(sim)
     names = checkpoint_fields(sim)
-    with atomic_file(path, fsync=True) as tmp:
-        with h5py.File(tmp, "w") as f:
-            write_attributes(f.attrs, meta, FORMAT, FORMAT_VERSION)
-            put_json(f.attrs, "python", python_state or {})
-            put_json(f.attrs, "fields", names)
-            group = f.create_group("fields")
-            digests = {}
-            for name in names:
-                data = np.ascontiguousarray(sim.core.field(name))
-                ds = group.create_dataset(name, data=data, chunks=True, fletcher32=True)
-                digests[name] = _sha256(data)
-                ds.attrs["sha256"] = digests[name]
-                ds.attrs["units"] = sim.core.field_info(name)["units"]
-            texts = {key: attr_value(f.attrs[key]) for key in _DIGEST_KEYS}
-            f.attrs["digest"] = _digest(texts, digests)
+    with hdf5_file(path, fsync=True) as f:
+        write_attributes(f.attrs, meta, FORMAT, FORMAT_VERSION)
+        put_json(f.attrs, "python", python_state or {})
+        put_json(f.attrs, "fields", names)
+        group = f.create_group("fields")
+        digests, units = {}, {}
+        for name in names:
+            data = np.ascontiguousarray(sim.core.field(name))
+            ds = group.create_dataset(name, data=data, chunks=True, fletcher32=True)
+            digests[name] = _sha256(data)
+            units[name] = sim.core.field_info(name)["units"]
+            ds.attrs["sha256"] = digests[name]
+            ds.attrs["units"] = units[name]
+        attrs = {key: attr_value(value) for key, value in f.attrs.items()}
+        f.attrs["digest"] = _digest(attrs, digests, units)
     return path
 
 
@@ -112,64 +121,77 @@ def read_checkpoint(path):
     -------
     dict
         ``meta`` (root attributes decoded: dim, n, t, step, clock, settings,
-        scheme, materials, boundaries, metadata, python, ...) and ``fields``
-        (name: array in the stored memory order).
+        scheme, materials, boundaries, metadata, python, ...), ``fields``
+        (name: array in the stored memory order) and ``units`` (name: units).
 
     Raises
     ------
     CheckpointError
         The file is missing, is not HDF5 or is truncated, is not a pycsph
-        checkpoint of a known version, lacks a field, or fails a checksum.
+        checkpoint of a known version, lacks a field, fails a checksum, or is
+        damaged so that HDF5 cannot read it.
     """
     h5py = require_h5py()
-
-    def fail(problem):
-        raise CheckpointError(f"checkpoint {path}: {problem}")
-
     try:
         f = h5py.File(path, "r")
     except FileNotFoundError:
-        fail("no such file")
-    except OSError as err:
-        fail(f"not a readable HDF5 file, probably truncated or corrupt ({err})")
-    with f:
+        _fail(path, "no such file")
+    except Exception as err:  # noqa: BLE001 - OSError mostly; any error of h5py's opening
+        _fail(path, f"not a readable HDF5 file, probably truncated or corrupt ({error_text(err)})")
+    try:
+        with f:
+            return _read(f, path)
+    except CheckpointError:
+        raise
+    except Exception as err:  # noqa: BLE001 - h5py's errors on damaged metadata are of many types
+        # (KeyError, RuntimeError, OSError, TypeError, OverflowError, UnicodeDecodeError, ...)
+        _fail(path, f"the file is damaged, HDF5 cannot read it ({error_text(err)})")
+
+
+def _fail(path, problem):
+    raise CheckpointError(f"checkpoint {path}: {problem}") from None
+
+
+def _read(f, path):
+    """read_checkpoint of an open file: attributes and digest first, then the fields."""
+    meta = {key: attr_value(value) for key, value in f.attrs.items()}
+    if meta.get("format") != FORMAT:
+        _fail(path, f"not a pycsph checkpoint (format {meta.get('format')!r}, expected {FORMAT!r})")
+    if meta.get("format_version") != FORMAT_VERSION:
+        _fail(path, f"format version {meta.get('format_version')!r} is not supported "
+                    f"(this pycsph reads version {FORMAT_VERSION})")
+    missing = [key for key in ("digest", "dim", "n", *_JSON_KEYS) if key not in meta]
+    if missing:
+        _fail(path, f"attribute(s) {', '.join(missing)} missing")
+    stored_digest = meta["digest"]
+    fields, digests, units = {}, {}, {}
+    names = json.loads(meta["fields"])
+    if not isinstance(names, list) or not all(isinstance(name, str) for name in names):
+        _fail(path, "attribute 'fields' is not a list of field names")
+    for name in names:
+        if f"fields/{name}" not in f:
+            _fail(path, f"field {name!r} is missing")
+        ds = f["fields"][name]
         try:
-            meta = {key: attr_value(value) for key, value in f.attrs.items()}
-        except OSError as err:
-            fail(f"the attributes cannot be read, the file is corrupt ({err})")
-        if meta.get("format") != FORMAT:
-            fail(f"not a pycsph checkpoint (format {meta.get('format')!r}, expected {FORMAT!r})")
-        if meta.get("format_version") != FORMAT_VERSION:
-            fail(f"format version {meta.get('format_version')!r} is not supported "
-                 f"(this pycsph reads version {FORMAT_VERSION})")
-        missing = [key for key in ("digest", "dim", "n", *_DIGEST_KEYS) if key not in meta]
-        if missing:
-            fail(f"attribute(s) {', '.join(missing)} missing")
-        texts = {key: meta[key] for key in _DIGEST_KEYS}
-        try:
-            for key in (*_DIGEST_KEYS, "scheme", "boundaries", "gravity", "metadata"):
-                meta[key] = get_json(f.attrs, key)
-        except (json.JSONDecodeError, TypeError) as err:
-            fail(f"attribute {key!r} is not valid JSON ({err})")
-        n, fields, digests = int(meta["n"]), {}, {}
-        for name in meta["fields"]:
-            if f"fields/{name}" not in f:
-                fail(f"field {name!r} is missing")
-            ds = f["fields"][name]
-            try:
-                data = ds[()]
-            except OSError as err:
-                fail(f"field {name!r} cannot be read, the data are corrupt ({err})")
-            if data.shape[-1] != n:
-                fail(f"field {name!r} has shape {data.shape}, expected {n} particles")
-            digests[name] = _sha256(data)
-            if digests[name] != attr_value(ds.attrs.get("sha256")):
-                fail(f"field {name!r} fails its SHA-256 checksum: the data were changed or damaged")
-            fields[name] = data
-        if _digest(texts, digests) != meta["digest"]:
-            fail("the digest of the settings, materials, clock and fields does not match: "
-                 "the file was changed or damaged")
-    return {"meta": meta, "fields": fields}
+            data = ds[()]
+        except Exception as err:  # noqa: BLE001 - as in read_checkpoint
+            _fail(path, f"field {name!r} cannot be read, the data are corrupt "
+                        f"({error_text(err)})")
+        digests[name] = _sha256(data)
+        if digests[name] != attr_value(ds.attrs.get("sha256")):
+            _fail(path, f"field {name!r} fails its SHA-256 checksum: the data were changed or damaged")
+        fields[name] = data
+        units[name] = attr_value(ds.attrs.get("units"))
+    if _digest(meta, digests, units) != stored_digest:
+        _fail(path, "the digest of the attributes (settings, materials, scheme, clock, ...) and "
+                    "the fields does not match: the file was changed or damaged")
+    for key in _JSON_KEYS:
+        meta[key] = json.loads(meta[key])
+    n = int(meta["n"])
+    for name, data in fields.items():
+        if data.shape[-1] != n:
+            _fail(path, f"field {name!r} has shape {data.shape}, expected {n} particles")
+    return {"meta": meta, "fields": fields, "units": units}
 
 
 class Checkpoints(OutputSeries):

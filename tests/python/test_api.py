@@ -83,7 +83,8 @@ def test_block_shape_mask_and_callable_fields():
     scene = cs.Scene(dim=2)
     scene.add_block(cs.IdealGas(), lo=(0, 0), hi=(1, 1), dx=0.05, shape=disc,
                     rho=lambda x: 1.0 + x[:, 0], p=1.0, v=lambda x: np.stack([x[:, 1], -x[:, 0]], 1))
-    data = scene.particles()
+    with pytest.warns(UserWarning, match=r"differs by -0.98% from that of the shape"):
+        data = scene.particles()  # the cells kept have 0.280 of the disc's 0.283 m^2
     centres = (np.arange(20) + 0.5) * 0.05
     gx, gy = np.meshgrid(centres, centres, indexing="ij")
     inside = (gx - 0.5) ** 2 + (gy - 0.5) ** 2 < 0.09
@@ -157,7 +158,7 @@ def test_scheme_settings_reach_the_library():
     expected = dict(integrator="euler", reconstruction="muscl", limiter="minmod", correction="tkc",
                     kernel="wendland", k_h=1.5, cfl=0.2, h_mode="constant", interfaces="bonded",
                     skin=0.5,
-                    dt_growth=1.2, dt_min=1e-12, bc_lo=("wall",), bc_hi=("wall",),
+                    dt_growth=1.2, dt_min=1e-12, bc_lo=("symmetry",), bc_hi=("symmetry",),
                     box_lo=(-0.5,), box_hi=(0.5,), gravity=(-1.0,))
     assert {k: cfg[k] for k in expected} == expected
 
@@ -296,9 +297,9 @@ def test_stats_keys_and_initial_values():
     sim = cs.Simulation(sod_scene(20), threads=1, progress=False)
     s = sim.stats()
     assert set(s) == {"t", "step", "dt", "dt_limit", "dt_particle", "rebuilds", "pairs", "ghosts",
-                      "mass", "momentum", "energy", "kinetic", "potential"}
+                      "mass", "momentum", "energy", "kinetic", "potential", "work"}
     assert (s["t"], s["step"], s["dt"], s["dt_limit"]) == (0.0, 0, 0.0, "none")
-    assert s["momentum"] == (0.0,) and s["kinetic"] == 0.0 and s["pairs"] > 0
+    assert s["momentum"] == (0.0,) and s["kinetic"] == 0.0 and s["pairs"] > 0 and s["work"] == 0.0
     assert s["energy"] == pytest.approx(0.5 * 1.0 / 0.4 + 0.5 * 0.1 / 0.4, rel=1e-13)
     assert sim.drift() == {"momentum": 0.0, "energy": 0.0}
 
