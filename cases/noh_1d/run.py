@@ -77,11 +77,11 @@ class NohRun(CaseRun):
 
 
 def scene(n, settings):
-    """Gas on (0, LENGTH] at spacing 1/n moving at -u0, a wall at 0, free at the other end."""
+    """Gas on (0, LENGTH] at spacing 1/n moving at -u0, a rigid wall at 0, free at the other end."""
     s = Scene(dim=1, scheme=settings)
     gas = IdealGas(gamma=NOH.gamma)
     s.add_block(gas, lo=(0.0,), hi=(LENGTH,), rho=NOH.rho0, p=NOH.p0, v=(-NOH.u0,), dx=1.0 / n)
-    s.set_boundary(0, "wall", "free", bounds=(0.0, 2.0 * LENGTH))
+    s.set_boundary(0, "rigid", "free", bounds=(0.0, 2.0 * LENGTH))
     return s
 
 
