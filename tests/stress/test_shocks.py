@@ -129,6 +129,8 @@ def test_blast_particle_order_kept_by_two_shock_or_core(name, scheme):
     left, right, t_end = PROBLEMS[name]
     sim = sl.start(sl.tube(left, right, GAS, GAS, 0.005, ORDERED[scheme]))
     sim.run(t_end)
+    drift = sim.drift()  # both options keep the pair fluxes exactly opposite
+    assert abs(drift["momentum"]) < 1e-12 and abs(drift["energy"]) < 1e-12
     assert sl.order_violations(sim) == 0
     x = sl.wrapped(sim.x[0], -1.0, 1.0)
     ref = riemann.sample(left, right, 1.4, x, sim.t)
