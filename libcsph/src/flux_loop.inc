@@ -104,7 +104,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(pair_geometry_, D)(const csph_flu
   P->q = r * inv_h;
   double inv_hd1 = inv_h * inv_h;
   for (int k = 1; k < D; ++k) inv_hd1 *= inv_h;
-  const double q_weight = P->q > fv->q_core ? P->q : fv->q_core; /* kernel_core: F held near r -> 0 */
+  const double q_weight = (T & CSPH_T_CORE) && P->q < fv->q_core ? fv->q_core : P->q; /* kernel_core: F held near r -> 0 */
   P->F = -csph_kernel_sigma(wendland, D) * inv_hd1 * csph_kernel_dw(wendland, D, q_weight);
   const double inv_r = r2 > 0.0 ? 1.0 / r : 0.0;
   P->ua = P->ub = 0.0;

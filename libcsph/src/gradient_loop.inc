@@ -43,7 +43,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
       const double r = sqrt(r2), q = r * inv_h;
       double inv_hd1 = inv_h * inv_h;
       for (int k = 1; k < D; ++k) inv_hd1 *= inv_h;
-      const double q_weight = q > fv->q_core ? q : fv->q_core; /* kernel_core, as in the pair loop */
+      const double q_weight = (T & CSPH_T_CORE) && q < fv->q_core ? fv->q_core : q; /* kernel_core, as in the pair loop */
       const double F = -sigma * inv_hd1 * csph_kernel_dw(wendland, D, q_weight);
       const double inv_r = r2 > 0.0 ? 1.0 / r : 0.0;
       const double VF = vol[b] * F * inv_r; /* V_b F_ab / r_ab: multiplies d = r n */

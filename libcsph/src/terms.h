@@ -56,19 +56,24 @@ static inline int csph_terms_valid(int mask) { return mask >= 0 && mask <= CSPH_
  * or strength): compiled variants carry them with the cubic spline only (csph_terms_compiled). */
 #define CSPH_T_OPTIONAL (CSPH_T_CONTACT | CSPH_T_ARTSTRESS | CSPH_T_SHOCKLIM | CSPH_T_CONDUCT | CSPH_T_TWOSHOCK)
 
+/* Research options that run in the generic loop only (no compiled variant: the build stays as it
+ * is, and a scene without them pays nothing): the kernel floor. */
+#define CSPH_T_GENERIC_ONLY CSPH_T_CORE
+
 /* Masks with a compiled pair loop: every valid mask with the cubic spline (the default kernel);
- * with the Wendland kernel those without optional terms. The others run the generic loop, which
+ * with the Wendland kernel those without optional terms; none with a generic-only term. The others run the generic loop, which
  * the simulation reports (csph_sim_pair_loop): a slowdown is never silent. This keeps the build
  * at 52 variants per geometry instead of 80 (docs/architecture.md). */
 static inline int csph_terms_compiled(int mask) {
-  return csph_terms_valid(mask) && (!(mask & CSPH_T_WENDLAND) || !(mask & CSPH_T_OPTIONAL));
+  return csph_terms_valid(mask) && !(mask & CSPH_T_GENERIC_ONLY) &&
+         (!(mask & CSPH_T_WENDLAND) || !(mask & CSPH_T_OPTIONAL));
 }
 
 /* The terms the gradient pre-pass depends on (0: it does not run): L_a with TKC, the particle
- * gradients with MUSCL, the gradient of S with MUSCL and strength, and the kernel. */
+ * gradients with MUSCL, the gradient of S with MUSCL and strength, the kernel and its floor. */
 static inline int csph_terms_gradient(int mask) {
   if (!(mask & (CSPH_T_TKC | CSPH_T_MUSCL))) return 0;
-  return mask & (CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_WENDLAND | ((mask & CSPH_T_MUSCL) ? CSPH_T_STRENGTH : 0));
+  return mask & (CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_WENDLAND | CSPH_T_CORE | ((mask & CSPH_T_MUSCL) ? CSPH_T_STRENGTH : 0));
 }
 
 #endif /* CSPH_TERMS_H */
