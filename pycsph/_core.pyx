@@ -154,6 +154,16 @@ cdef class Simulation:
     cdef c.csph_sim *ptr
     cdef readonly Context context
     cdef readonly int dim
+    cdef const char *busy  # the call running without the GIL, or NULL
+
+    cdef int _enter(self, const char *what) except -1:
+        """Mark the simulation busy with what for a call that releases the GIL; StateError if
+        another thread's call is under way (the library is not reentrant on one simulation)."""
+        if self.busy != NULL:
+            raise StateError(f"libcsph simulation: {what.decode()} called while "
+                             f"{self.busy.decode()} runs in another thread")
+        self.busy = what
+        return 0
 
     def __cinit__(self, Context context not None, int dim, dict settings=None):
         cdef c.csph_config cfg
@@ -288,6 +298,9 @@ cdef class Simulation:
         cdef int64_t n = 0
         cdef cnp.npy_intp dims[2]
         cdef int fid = self._lookup(name)
+        if self.busy != NULL:
+            raise StateError(f"libcsph simulation: field {name!r} requested while {self.busy.decode()} "
+                             "runs in another thread (its storage may move)")
         _check(self.context, c.csph_sim_field_info(self.ptr, fid, &info))
         _check(self.context, c.csph_sim_field(self.ptr, fid, &data, &stride))
         _check(self.context, c.csph_sim_count(self.ptr, &n))
@@ -320,8 +333,10 @@ cdef class Simulation:
         """
         cdef int rc
         cdef int mode = c.CSPH_INIT_FROM_PRESSURE if from_pressure else c.CSPH_INIT_FROM_ENERGY
+        self._enter(b"init")
         with nogil:
             rc = c.csph_sim_init(self.ptr, mode)
+        self.busy = NULL
         _check(self.context, rc)
 
     def advance(self, double t_end, int64_t max_steps=0, double dt_max=0.0):
@@ -334,8 +349,10 @@ cdef class Simulation:
             A run-time guard tripped; the state is left at the last good step.
         """
         cdef int rc
+        self._enter(b"advance")
         with nogil:
             rc = c.csph_sim_advance(self.ptr, t_end, max_steps, dt_max)
+        self.busy = NULL
         _check(self.context, rc)
 
     def stats(self):
@@ -344,8 +361,10 @@ cdef class Simulation:
         dim floats), energy (sum m E), kinetic, potential (sum -m g.x)."""
         cdef c.csph_stats s
         cdef int rc
+        self._enter(b"stats")
         with nogil:
             rc = c.csph_sim_stats(self.ptr, &s)
+        self.busy = NULL
         _check(self.context, rc)
         return dict(t=s.t, step=s.step, dt=s.dt, dt_limit=DT_LIMITS.get(s.dt_limit, "unknown"),
                     dt_particle=s.dt_particle, rebuilds=s.rebuilds, pairs=s.pairs, ghosts=s.ghosts,
@@ -375,6 +394,8 @@ cdef class Simulation:
         clk.dt_last = float(clock.get("dt_last", 0.0))
         clk.dt_limit = int(clock.get("dt_limit", c.CSPH_DT_CFL))
         clk.dt_particle = int(clock.get("dt_particle", -1))
+        self._enter(b"resume")
         with nogil:
             rc = c.csph_sim_resume(self.ptr, &clk)
+        self.busy = NULL
         _check(self.context, rc)

@@ -1,5 +1,6 @@
 """Numerical scheme: the settings of the CSPH discretisation and time stepping."""
 
+import numbers
 from dataclasses import dataclass, fields
 from typing import Optional
 
@@ -11,12 +12,9 @@ _OR_NONE = " (or None for the default)"
 
 
 def _real(name, value):
-    if isinstance(value, bool):
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise TypeError(f"Scheme: {name} must be a number, got {value!r}")
-    try:
-        return float(value)
-    except (TypeError, ValueError):
-        raise TypeError(f"Scheme: {name} must be a number, got {value!r}") from None
+    return float(value)
 
 
 @dataclass

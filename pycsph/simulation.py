@@ -2,6 +2,7 @@
 
 import dataclasses
 import math
+import numbers
 import pathlib
 import re
 import sys
@@ -10,6 +11,7 @@ import time
 import numpy as np
 
 from . import _core
+from .busy import BusyGuard
 from .errors import InputError, PhysicsError
 from .io import session
 from .progress import RunReport, check_mode
@@ -18,6 +20,13 @@ from .scene import Scene
 __all__ = ["Simulation"]
 
 _CHUNK_SECONDS = 0.25  # wall time of one advance call, hence of one progress update
+
+
+def _number(name, value):
+    """value of run's argument name as a float; TypeError for a non-number (a str included)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"run: {name} must be a number, got {value!r}")
+    return float(value)
 
 
 class Simulation:
@@ -93,8 +102,10 @@ class Simulation:
         self._initial = self.stats()
         v = self.v
         self._momentum_scale = float(np.sum(self.m * np.sqrt(np.sum(v * v, axis=0))))
-        if self._momentum_scale == 0.0:
-            self._momentum_scale = math.sqrt(2.0 * self._initial["mass"] * self._initial["energy"])
+        if self._momentum_scale == 0.0:  # at rest: from the energy, or (E0 <= 0) the sound speed
+            energy = self._initial["energy"]
+            self._momentum_scale = (math.sqrt(2.0 * self._initial["mass"] * energy) if energy > 0.0
+                                    else float(np.sum(self.m * self.cs)))
 
     def _init_core(self, scene):
         """The library simulation of the scene, initialised: its settings, materials and
@@ -127,6 +138,7 @@ class Simulation:
         self.metadata = dict(metadata or {})
         self.restarted_from = None
         self._active = ()  # the output series of the run going on
+        self._busy = BusyGuard("Simulation")
         self._context = _core.Context()
         self._context.threads = 0 if threads is None else int(threads)
 
@@ -199,13 +211,15 @@ class Simulation:
         continues bit for bit (see :mod:`pycsph.io.checkpoint`).
 
         The file is written under a temporary name and renamed, so it is
-        complete or absent. Returns its Path.
+        complete or absent. Returns its Path. StateError if another thread
+        is running the simulation (the state would be torn).
         """
         from .io.checkpoint import write_checkpoint
         path = pathlib.Path(path)
-        state = {"initial": self._initial, "momentum_scale": self._momentum_scale,
-                 "outputs": [s.describe(relative_to=path.parent) for s in self._active or self.outputs]}
-        return pathlib.Path(write_checkpoint(self, path, python_state=state))
+        with self._busy("checkpoint()"):
+            state = {"initial": self._initial, "momentum_scale": self._momentum_scale,
+                     "outputs": [s.describe(relative_to=path.parent) for s in self._active or self.outputs]}
+            return pathlib.Path(write_checkpoint(self, path, python_state=state))
 
     def _locate(self, message):
         """The library's message, with the scene group of the particle it names."""
@@ -280,9 +294,10 @@ class Simulation:
         dict
             ``momentum``: ``|P - P0|`` divided by ``sum m|v|`` at the start,
             or by ``sqrt(2 M E0)`` (M total mass, E0 initial energy) if
-            everything started at rest; ``energy``: ``(E + W) - (E0 + W0)``
-            divided by ``E0``, with E = sum m E (kinetic + internal) and W the
-            potential energy of gravity. Both are NaN where the scale is zero.
+            everything started at rest, by ``sum m c_s`` if also E0 <= 0 (a
+            compressed solid at p = 0 has e < 0); ``energy``:
+            ``(E + W) - (E0 + W0)`` divided by ``|E0|``, with E = sum m E
+            (kinetic + internal) and W the potential energy of gravity. Both are NaN where the scale is zero.
             Walls and gravity exchange momentum with the outside, so the
             momentum drift measures conservation only without them.
         """
@@ -293,7 +308,7 @@ class Simulation:
         scale_e = s0["energy"]
         de = (s["energy"] + s["potential"]) - (s0["energy"] + s0["potential"])
         return dict(momentum=float(np.sqrt(np.sum(dp * dp))) / scale_p if scale_p > 0 else math.nan,
-                    energy=de / scale_e if scale_e != 0 else math.nan)
+                    energy=de / abs(scale_e) if scale_e != 0 else math.nan)
 
     # ------------------------------------------------------------ running
     def _open_log(self, series):
@@ -333,6 +348,17 @@ class Simulation:
         PhysicsError
             A run-time guard tripped; the state is the last good step
             (written by outputs with ``at_end``, and the error is logged).
+        TypeError
+            t_end or dt_max is not a number (a str is not).
+        ValueError
+            t_end is not finite or before the current time :attr:`t`;
+            max_steps or dt_max out of range.
+        InputError
+            A field written since the last step (see :meth:`field`) holds
+            a bad value; the message names the particle and the field.
+        StateError
+            Another thread is running this simulation or writing its
+            checkpoint.
 
         Notes
         -----
@@ -341,16 +367,27 @@ class Simulation:
         interrupt between chunks; the result is the same as one call.
         Chunks also end on the output steps and times; a run stops exactly
         on each output time (the step landing there is shortened).
+
+        A simulation runs in one thread at a time: :meth:`run` or
+        :meth:`checkpoint` called from another thread while it runs raises
+        StateError.
         """
-        t_end = float(t_end)
+        with self._busy("run()"):
+            return self._run(t_end, max_steps, dt_max, output)
+
+    def _run(self, t_end, max_steps, dt_max, output):
+        t_end = _number("t_end", t_end)
         if not math.isfinite(t_end):
             raise ValueError(f"run: t_end = {t_end!r} must be finite")
+        if t_end < self.t:
+            raise ValueError(f"run: t_end = {t_end!r} is before the current time t = {self.t!r}; "
+                             "a simulation only runs forward")
         if max_steps is not None and (isinstance(max_steps, bool) or
                                       not isinstance(max_steps, (int, np.integer)) or max_steps < 1):
             raise ValueError(f"run: max_steps = {max_steps!r} must be None or an integer >= 1")
-        if dt_max is not None and not float(dt_max) > 0.0:
+        dt_cap = 0.0 if dt_max is None else _number("dt_max", dt_max)
+        if dt_max is not None and not dt_cap > 0.0:
             raise ValueError(f"run: dt_max = {dt_max!r} must be None or > 0")
-        dt_cap = 0.0 if dt_max is None else float(dt_max)
         series = self.outputs + self._series(output, "run: output")
         log = self._open_log(series)
         start = self.core.clock()

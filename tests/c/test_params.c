@@ -175,7 +175,7 @@ static void checks_name_the_member(csph_ctx *ctx) {
   const struct {
     const char *name, *rule;
     int eos;
-  } mrules[] = {{"gamma", "must be finite and > 1", CSPH_EOS_STIFFENED},
+  } mrules[] = {{"gamma", "must be in (1, 100]", CSPH_EOS_STIFFENED},
                 {"p_min", "must be a number below +inf", CSPH_EOS_LINEAR},
                 {"yield_stress", "must be >= 0", CSPH_EOS_MIE_GRUNEISEN},
                 {"s", "must be finite and >= 0", CSPH_EOS_MIE_GRUNEISEN}};
@@ -210,8 +210,10 @@ static void checks_name_the_member(csph_ctx *ctx) {
   csph_material m;
   csph_material_default(&m);
   m.gamma = 1.0;
-  EXPECT_ERR(ctx, csph_material_check(ctx, &m, &param), CSPH_ERR_ARG, "gamma = 1 must be finite and > 1");
+  EXPECT_ERR(ctx, csph_material_check(ctx, &m, &param), CSPH_ERR_ARG, "gamma = 1 must be in (1, 100]");
   CHECK(param == row_of(CSPH_PARAMS_MATERIAL, "gamma"));
+  m.gamma = 1e300; /* accepted once; the run then never ended */
+  EXPECT_ERR(ctx, csph_material_check(ctx, &m, &param), CSPH_ERR_ARG, "gamma = 1e+300 must be in (1, 100]");
   m.gamma = 1.4;
   m.p_inf = 2.0;
   EXPECT_ERR(ctx, csph_material_check(ctx, &m, &param), CSPH_ERR_ARG, "an ideal gas has p_inf = 0 (got 2)");

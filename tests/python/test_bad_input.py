@@ -257,8 +257,10 @@ def test_unknown_material():
 
 
 @pytest.mark.parametrize("make, words", [
-    (lambda: cs.IdealGas(gamma=1.0), ["gamma = 1.0", "> 1"]),
+    (lambda: cs.IdealGas(gamma=1.0), ["gamma = 1.0", "(1, 100]"]),
     (lambda: cs.IdealGas(gamma=0.5), ["gamma"]),
+    (lambda: cs.IdealGas(gamma=1e300), ["gamma = 1e+300", "(1, 100]"]),  # accepted, then a run hung
+    (lambda: cs.StiffenedGas(gamma=101.0, p_inf=1.0), ["gamma = 101.0"]),
     (lambda: cs.IdealGas(gamma=math.nan), ["gamma"]),
     (lambda: cs.IdealGas(cs_floor=-1.0), ["cs_floor"]),
     (lambda: cs.StiffenedGas(gamma=1.0, p_inf=6e8), ["StiffenedGas: gamma"]),
@@ -345,6 +347,26 @@ def test_bad_simulation_and_run_arguments():
         sim.run(1.0, max_steps=0)
     with pytest.raises(ValueError, match="dt_max"):
         sim.run(1.0, dt_max=-1.0)
+
+
+def test_run_backwards_and_strings_are_errors():
+    """run(-1) and run(t) with t before the current time were silent no-ops; strings were
+    accepted for cfl, t_end and dt_max."""
+    sim = start(scene_1d())
+    sim.run(0.01)
+    for t in (-1.0, 0.005):
+        with pytest.raises(ValueError, match=r"t_end = .* is before the current time t = 0.01"):
+            sim.run(t)
+    sim.run(0.01)  # the current time itself: nothing to do
+    assert sim.t == 0.01
+    with pytest.raises(TypeError, match="run: t_end must be a number, got '0.02'"):
+        sim.run("0.02")
+    with pytest.raises(TypeError, match="run: dt_max must be a number, got '1e-3'"):
+        sim.run(0.02, dt_max="1e-3")
+    for name in ("cfl", "dt_min", "k_h"):
+        with pytest.raises(TypeError, match=f"Scheme: {name} must be a number, got '0.3'"):
+            cs.Scheme(**{name: "0.3"})
+    assert sim.t == 0.01
 
 
 # ---------------------------------------------------------------- library status codes

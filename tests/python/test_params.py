@@ -27,7 +27,7 @@ def test_tables_are_the_structs():
     assert (k_h["kind"], k_h["rule"], k_h["automatic"], k_h["lo"], k_h["hi"]) == \
         ("real", "must be in [0.8, 3]", True, 0.8, 3.0)
     assert _core.SETTINGS["gravity"]["ncomp"] == 3 and _core.SETTINGS["cfl"]["rule"] == "must be in (0, 1]"
-    assert _core.MATERIAL_PARAMS["gamma"]["rule"] == "must be finite and > 1"
+    assert _core.MATERIAL_PARAMS["gamma"]["rule"] == "must be in (1, 100]"
     assert all(row["doc"] for row in [*_core.SETTINGS.values(), *_core.MATERIAL_PARAMS.values()])
 
 
@@ -87,7 +87,7 @@ def test_scheme_messages_add_what_is_python_s():
 
 
 @pytest.mark.parametrize("make, message", [
-    (lambda: cs.IdealGas(gamma=1.0), "IdealGas: gamma = 1.0 must be finite and > 1"),
+    (lambda: cs.IdealGas(gamma=1.0), "IdealGas: gamma = 1.0 must be in (1, 100]"),
     (lambda: cs.LinearElastic(rho0=1000.0, c0=1500.0, yield_stress=-2.5),
      "LinearElastic: yield_stress = -2.5 must be >= 0"),
     (lambda: cs.MieGruneisen(rho0=2785.0, c0=5328.0, s=1.3, gamma0=2.0, p_min=math.inf),
