@@ -269,15 +269,16 @@ cdef class Simulation:
     def field_info(self, name):
         """Description of a field: dict with name, units, doc, ncomp, shape
         ('scalar', 'vector', 'matrix', 'tensor' (symmetric 3x3, 6 components) or
-        'tensor_gradient' (6 x dim)), dtype, access ('input', 'state', 'derived', 'internal')
-        and allocated (bool)."""
+        'tensor_gradient' (6 x dim)), dtype, access ('input', 'state', 'derived', 'internal'),
+        allocated and writable (bool: whether :meth:`field` gives a writable view now)."""
         cdef c.csph_field_info info
         cdef int fid = self._lookup(name)
         _check(self.context, c.csph_sim_field_info(self.ptr, fid, &info))
         fname = (<bytes>info.name).decode()
         return dict(name=fname, units=(<bytes>info.units).decode(), doc=(<bytes>info.doc).decode(),
                     ncomp=info.ncomp, shape=SHAPES[info.shape], dtype=np.dtype(_DTYPES[info.type]),
-                    access=ACCESS[info.access], allocated=bool(info.allocated))
+                    access=ACCESS[info.access], allocated=bool(info.allocated),
+                    writable=bool(info.writable))
 
     def field(self, name):
         """A numpy view onto the current storage of a field.
@@ -288,9 +289,13 @@ cdef class Simulation:
             Shape ``(n,)`` for scalar fields, ``(ncomp, n)`` for vector,
             matrix and tensor fields (components in the library's order,
             matrices row-major); dtype float64, int32
-            or int64. The view keeps this simulation alive. Derived and
-            internal fields are read-only. Valid until :attr:`generation`
-            changes: fetch a fresh view after ``advance``, ``init``, ``resize``.
+            or int64. The view keeps this simulation alive. It is writable
+            when ``field_info(name)["writable"]``: before :meth:`init` the
+            input and state fields, after it x, v, m, e, mat, S and (h_mode
+            constant) h, which the next :meth:`advance` checks and takes
+            (the library's ``csph_field_info.writable``). Valid until
+            :attr:`generation` changes: fetch a fresh view after
+            ``advance``, ``init``, ``resize``.
         """
         cdef c.csph_field_info info
         cdef void *data = NULL
@@ -312,7 +317,7 @@ cdef class Simulation:
             view = whole[0, :n]
         else:
             view = whole[:, :n]
-        if info.access in (c.CSPH_FIELD_DERIVED, c.CSPH_FIELD_INTERNAL):
+        if not info.writable:
             view.flags.writeable = False
         return view
 

@@ -192,6 +192,7 @@ cdef extern from "csph.h" nogil:
         int type
         int access
         int allocated
+        int writable
 
     int csph_field_count()
     int csph_field_lookup(const csph_sim *sim, const char *name, int *field)

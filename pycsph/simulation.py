@@ -69,6 +69,14 @@ class Simulation:
     property again, or keep a ``.copy()``. Use the ``id`` field to follow
     particles: particle ``id = k`` is the k-th particle added to the scene.
 
+    The views of ``x``, ``v``, ``m``, ``e``, ``mat``, ``S`` and (with
+    ``h_mode="constant"``) ``h`` are writable: the next :meth:`run` checks
+    what was written as the scene's particles are checked (InputError naming
+    the particle id and the field) and takes it; a written ``e`` or ``v``
+    keeps the other and sets the total energy. The others are read-only:
+    they are derived from the evolved state (``rho``, ``p``, ``cs``, ...)
+    or identify the particles (``id``).
+
     Inside a :func:`pycsph.io.session.defaults` block the first simulation
     created takes its output, log, metadata and restart options.
     """
@@ -238,7 +246,8 @@ class Simulation:
     step = property(lambda self: self.core.clock()["step"], doc="Steps taken since the start.")
 
     def field(self, name):
-        """View of a field by name: shape (n,) for scalars, (ncomp, n) otherwise.
+        """View of a field by name: shape (n,) for scalars, (ncomp, n) otherwise;
+        writable when ``field_info(name)["writable"]`` (see the class notes).
 
         Raises
         ------
@@ -259,13 +268,15 @@ class Simulation:
 
     x = property(lambda self: self.core.field("x"), doc="Positions (m), shape (dim, n).")
     v = property(lambda self: self.core.field("v"), doc="Velocities (m/s), shape (dim, n).")
-    rho = property(lambda self: self.core.field("rho"), doc="Densities (kg/m^3), shape (n,).")
-    p = property(lambda self: self.core.field("p"), doc="Pressures (Pa), shape (n,).")
+    rho = property(lambda self: self.core.field("rho"), doc="Densities (kg/m^3), shape (n,), read-only.")
+    p = property(lambda self: self.core.field("p"), doc="Pressures (Pa), shape (n,), read-only.")
     e = property(lambda self: self.core.field("e"), doc="Specific internal energies (J/kg), shape (n,).")
     m = property(lambda self: self.core.field("m"), doc="Masses (kg), shape (n,).")
-    h = property(lambda self: self.core.field("h"), doc="Smoothing lengths (m), shape (n,).")
+    h = property(lambda self: self.core.field("h"),
+                 doc="Smoothing lengths (m), shape (n,); writable with h_mode 'constant' only.")
     cs = property(lambda self: self.core.field("cs"), doc="Sound speeds (m/s), shape (n,), read-only.")
-    id = property(lambda self: self.core.field("id"), doc="Global particle ids (input order), shape (n,).")
+    id = property(lambda self: self.core.field("id"),
+                  doc="Global particle ids (input order), shape (n,), read-only.")
     mat = property(lambda self: self.core.field("mat"), doc="Material ids, shape (n,).")
 
     def stats(self):
@@ -402,7 +413,7 @@ class Simulation:
                 s.bind(self, report.event)
                 s.start(self)
             self._advance(t_end, max_steps, dt_cap, series, report)
-        except PhysicsError as err:
+        except (PhysicsError, InputError) as err:
             reason, error = "error", err
             raise
         except KeyboardInterrupt as err:
@@ -429,8 +440,8 @@ class Simulation:
             step0, wall0 = self.step, time.perf_counter()
             try:
                 self.core.advance(t_stop, k, dt_cap)
-            except PhysicsError as err:
-                raise PhysicsError(self._locate(str(err))) from None
+            except (PhysicsError, InputError) as err:  # a guard, or a bad value written to a field
+                raise type(err)(self._locate(str(err))) from None
             taken, wall = self.step - step0, time.perf_counter() - wall0
             if taken == 0:
                 break

@@ -303,6 +303,8 @@ typedef struct csph_field_info {
   int type;           /* csph_field_type */
   int access;         /* csph_field_access */
   int allocated;      /* 1 if this simulation's scheme uses the field */
+  int writable;       /* 1 if a caller may write it now: before init the input and state fields; after
+                         init x, v, m, e, mat, S and (h_mode constant) h, checked at the next advance */
 } csph_field_info;
 
 /** Number of fields in the registry (allocated or not). */
@@ -316,6 +318,12 @@ CSPH_API int csph_sim_field_info(const csph_sim *sim, int field, csph_field_info
  * Valid until the next call that changes the generation counter (resize, init, steps that
  * reorder particles); re-fetch when csph_sim_generation changes. CSPH_ERR_STATE if the field
  * is not allocated for this scheme.
+ * After init, the fields that csph_field_info.writable marks may be written through the pointer of
+ * this call (fetched after the last advance): the next csph_sim_advance validates them as init
+ * validates its input (CSPH_ERR_INPUT naming the particle's id and the field), keeps the written
+ * internal energy e (the total energy follows e and v) and re-derives the state. The other fields are
+ * derived from the evolved state (rho, p, cs, ...) or identify particles (id): writes to them are
+ * lost or corrupt the run. The check is one pass over the particles, made only after such a call.
  */
 CSPH_API int csph_sim_field(csph_sim *sim, int field, void **data, int64_t *stride);
 /** Counter that changes whenever field pointers or particle order may have changed. */

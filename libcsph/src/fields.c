@@ -138,6 +138,16 @@ int csph_fields_allocated(const csph_sim *sim, int field) {
   return (d->need & sim->need) != 0 && (d->stage_of < 0 || (sim->need & CSPH_NEED_RK2));
 }
 
+int csph_fields_writable(const csph_sim *sim, int field) {
+  const int access = registry[field].access;
+  if (!sim->initialized) return access == CSPH_FIELD_INPUT || access == CSPH_FIELD_STATE;
+  switch (field) { /* what csph_apply_writes checks and takes; the rest is derived or identity */
+    case CSPH_F_X: case CSPH_F_V: case CSPH_F_M: case CSPH_F_E_INT: case CSPH_F_MAT: case CSPH_F_S: return 1;
+    case CSPH_F_H: return sim->cfg.h_mode == CSPH_H_CONSTANT;
+    default: return 0;
+  }
+}
+
 size_t csph_fields_elem_size(int field) {
   switch (registry[field].type) {
     case CSPH_TYPE_INT32: return sizeof(int32_t);
@@ -170,6 +180,7 @@ int csph_sim_field_info(const csph_sim *sim, int field, csph_field_info *info) {
   info->type = d->type;
   info->access = d->access;
   info->allocated = csph_fields_allocated(sim, field);
+  info->writable = csph_fields_writable(sim, field);
   return CSPH_OK;
 }
 

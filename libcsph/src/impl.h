@@ -73,6 +73,7 @@ struct csph_sim {
   void *block[CSPH_NFIELDS]; /* allocation behind field[] */
   uint64_t generation;
   int initialized;
+  int written; /* a writable field was handed out since the last advance (csph_apply_writes) */
   int64_t next_id; /* global id of the next added particle; 0: not yet known (parts.c) */
 
   struct csph_ghost *ghost;
@@ -116,6 +117,8 @@ int csph_fields_ncomp(const csph_sim *sim, int field);
 int csph_fields_type(int field);
 int csph_fields_access(int field);
 int csph_fields_allocated(const csph_sim *sim, int field);
+/* 1 if a caller may write the field now (csph_field_info.writable). */
+int csph_fields_writable(const csph_sim *sim, int field);
 size_t csph_fields_elem_size(int field);
 /* The field holding dq/dt of an evolved field q, and its RK2 stage copy; -1 if not evolved. */
 int csph_fields_rate(int field);
@@ -163,6 +166,16 @@ void csph_copy_parallel(const csph_ctx *ctx, void *dst, const void *src, size_t 
  * outputs, the volume m/rho and the impedances (integrate.c); at init and resume (every step derives
  * them with the state). Returns the first particle where they are not finite, or -1. */
 int64_t csph_state_outputs(csph_sim *sim);
+
+/* ---- validation of particle data (init.c) and of fields written after init (writes.c) */
+/* The checks of the input fields (x, v, m, mat, h and the energy given by energy_from) that init
+ * makes; resuming: particles may be outside a periodic box. CSPH_ERR_INPUT naming the particle. */
+int csph_validate_inputs(csph_sim *sim, int energy_from, int resuming);
+/* Periodic images must not wrap around twice: CSPH_ERR_INPUT if a box is shorter than twice the reach. */
+int csph_check_periodic_extent(csph_sim *sim);
+/* Before a step after a writable field was handed out: validate the fields a caller may write,
+ * take a written e (E = e + v^2/2 where e or v changed) and derive the EOS outputs from them. */
+int csph_apply_writes(csph_sim *sim);
 
 /* ---- walls (boundaries.c) */
 /* Reflect real particles that crossed a wall (position and normal velocity). */

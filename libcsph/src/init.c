@@ -24,8 +24,7 @@ static int h_given(const csph_sim *sim) {
   return given != 0;
 }
 
-/* Checks of the input fields; energy_from tells whether 'e' or 'p' carries the energy. */
-static int validate_inputs(csph_sim *sim, int energy_from, int resuming) {
+int csph_validate_inputs(csph_sim *sim, int energy_from, int resuming) {
   const int64_t n = sim->n, st = sim->stride;
   const int dim = sim->dim;
   const csph_config *cfg = &sim->cfg;
@@ -39,9 +38,13 @@ static int validate_inputs(csph_sim *sim, int energy_from, int resuming) {
       if (!isfinite(xk)) return bad_real(sim, i, "x", k, xk, "is not finite");
       if (!isfinite(v[k * st + i])) return bad_real(sim, i, "v", k, v[k * st + i], "is not finite");
       int lo = cfg->bc_lo[k], hi = cfg->bc_hi[k];
-      /* resuming: particles may have left a periodic box since the last wrap (at rebuilds) */
+      /* resuming: particles may have left a periodic box since the last wrap (at rebuilds), which
+       * brings them back by one box length */
+      const double len = cfg->box_hi[k] - cfg->box_lo[k];
       if (lo == CSPH_BC_PERIODIC && !resuming && !(xk >= cfg->box_lo[k] && xk < cfg->box_hi[k]))
         return bad_real(sim, i, "x", k, xk, "lies outside the periodic box");
+      if (lo == CSPH_BC_PERIODIC && resuming && !(xk >= cfg->box_lo[k] - len && xk < cfg->box_hi[k] + len))
+        return bad_real(sim, i, "x", k, xk, "lies more than a box length outside the periodic box");
       if (lo == CSPH_BC_WALL && !(xk > cfg->box_lo[k]))
         return bad_real(sim, i, "x", k, xk, "is not inside the lower wall");
       if (hi == CSPH_BC_WALL && !(xk < cfg->box_hi[k]))
@@ -62,8 +65,7 @@ static int validate_inputs(csph_sim *sim, int energy_from, int resuming) {
   return CSPH_OK;
 }
 
-/* Periodic images must not wrap around twice: the box must exceed twice the reach. */
-static int check_periodic_extent(csph_sim *sim) {
+int csph_check_periodic_extent(csph_sim *sim) {
   const double *h = CSPH_R(sim, H);
   double hmax = 0.0;
   for (int64_t i = 0; i < sim->n; ++i) hmax = h[i] > hmax ? h[i] : hmax;
@@ -101,13 +103,14 @@ static int resolve_sound_floors(csph_sim *sim) {
 }
 
 static int finish_setup(csph_sim *sim, int sort) {
-  CSPH_CALL(check_periodic_extent(sim));
+  CSPH_CALL(csph_check_periodic_extent(sim));
   sim->initialized = 1;
   int rc = sort ? csph_neighbors_build(sim, 1) : csph_neighbors_rebuild_lists(sim);
   if (rc == CSPH_OK) rc = csph_neighbors_check_overlap(sim);
   if (rc == CSPH_OK && csph_state_outputs(sim) >= 0)
     rc = csph_error(sim->ctx, CSPH_ERR_INPUT, "the EOS gives a non-finite pressure or sound speed");
   if (rc != CSPH_OK) sim->initialized = 0;
+  sim->written = 0;
   return rc;
 }
 
@@ -119,7 +122,7 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
   if (sim->nmat < 1) return csph_error(sim->ctx, CSPH_ERR_STATE, "no materials: call csph_sim_add_material first");
   if (energy_from != CSPH_INIT_FROM_ENERGY && energy_from != CSPH_INIT_FROM_PRESSURE)
     return csph_error(sim->ctx, CSPH_ERR_ARG, "energy_from = %d is neither energy nor pressure", energy_from);
-  CSPH_CALL(validate_inputs(sim, energy_from, 0));
+  CSPH_CALL(csph_validate_inputs(sim, energy_from, 0));
   const int64_t n = sim->n, st = sim->stride;
   const int dim = sim->dim;
   double *v = CSPH_R(sim, V), *m = CSPH_R(sim, M), *rho = CSPH_R(sim, RHO);
@@ -162,7 +165,7 @@ int csph_sim_resume(csph_sim *sim, const csph_clock *clock) {
                       clock->t, (long long)clock->step, clock->dt_prev, clock->dt_last, clock->dt_limit,
                       (long long)clock->dt_particle);
   sim->initialized = 1; /* validation reports stored global ids */
-  int rc = validate_inputs(sim, CSPH_INIT_FROM_ENERGY, 1);
+  int rc = csph_validate_inputs(sim, CSPH_INIT_FROM_ENERGY, 1);
   sim->initialized = 0;
   CSPH_CALL(rc);
   const double *xr = CSPH_R(sim, X_REF), *hr = CSPH_R(sim, H_REF);

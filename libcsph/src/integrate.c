@@ -264,6 +264,10 @@ int csph_sim_advance(csph_sim *sim, double t_end, int64_t max_steps, double dt_m
   if (!sim->initialized) return csph_error(sim->ctx, CSPH_ERR_STATE, "call csph_sim_init (or resume) before advancing");
   if (!isfinite(t_end)) return csph_error(sim->ctx, CSPH_ERR_ARG, "t_end = %g is not finite", t_end);
   if (!(dt_max >= 0.0)) return csph_error(sim->ctx, CSPH_ERR_ARG, "dt_max = %g must be >= 0", dt_max);
+  if (sim->written && sim->clock.t < t_end) { /* fields were handed out for writing: check them first */
+    CSPH_CALL(csph_apply_writes(sim));
+    sim->written = 0;
+  }
   for (int64_t taken = 0; sim->clock.t < t_end && (max_steps <= 0 || taken < max_steps); ++taken)
     CSPH_CALL(one_step(sim, t_end, dt_max));
   return CSPH_OK;

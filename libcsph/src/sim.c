@@ -119,6 +119,7 @@ int csph_sim_field(csph_sim *sim, int field, void **data, int64_t *stride) {
   }
   *data = sim->field[field];
   *stride = sim->stride;
+  if (sim->initialized && csph_fields_writable(sim, field)) sim->written = 1;
   return CSPH_OK;
 }
 

@@ -252,10 +252,11 @@ def test_views_are_fresh_and_keep_the_simulation_alive():
     sim = cs.Simulation(sod_scene(20), threads=1, progress=False)
     a, b = sim.rho, sim.rho
     assert a is not b and np.shares_memory(a, b)
-    sim.rho[0] = 0.75  # writable views of the library's storage
-    assert sim.field("rho")[0] == 0.75
-    with pytest.raises(ValueError):
-        sim.cs[0] = 1.0  # derived fields are read-only
+    sim.e[0] = 0.75  # writable views of the library's storage
+    assert sim.field("e")[0] == 0.75
+    for name in ("cs", "rho", "p", "id"):  # derived and identity fields are read-only
+        with pytest.raises(ValueError, match="read-only"):
+            sim.field(name)[0] = 1
     core = sim.core
     view = sim.x
     del sim, core
