@@ -20,16 +20,19 @@ void csph_grid_make(const csph_ctx *ctx, csph_grid *g, const double *x, int64_t 
     lo[k] = l;
     hi[k] = h;
   }
-  /* keep the number of cells below about 2 per point, whatever the extent */
+  /* keep the number of cells below about 2 per point, whatever the extent; counted in doubles,
+   * which hold the counts of any extent that csph_neighbors_check_resolution admits (int64 overflowed) */
   for (;;) {
-    g->ncell = 1;
-    for (int k = 0; k < 3; ++k) {
-      g->lo[k] = lo[k];
-      g->nc[k] = k < dim ? (int64_t)((hi[k] - lo[k]) / cell) + 1 : 1;
-      g->ncell *= g->nc[k];
-    }
-    if (g->ncell <= 2 * count + 8) break;
+    double cells = 1.0;
+    for (int k = 0; k < dim; ++k) cells *= floor((hi[k] - lo[k]) / cell) + 1.0;
+    if (cells <= (double)(2 * count + 8)) break;
     cell *= 1.5;
+  }
+  g->ncell = 1;
+  for (int k = 0; k < 3; ++k) {
+    g->lo[k] = lo[k];
+    g->nc[k] = k < dim ? (int64_t)((hi[k] - lo[k]) / cell) + 1 : 1;
+    g->ncell *= g->nc[k];
   }
   g->cell = cell;
 }

@@ -168,9 +168,9 @@ void csph_copy_parallel(const csph_ctx *ctx, void *dst, const void *src, size_t 
 int64_t csph_state_outputs(csph_sim *sim);
 
 /* ---- validation of particle data (init.c) and of fields written after init (writes.c) */
-/* The checks of the input fields (x, v, m, mat, h and the energy given by energy_from) that init
- * makes; resuming: particles may be outside a periodic box. CSPH_ERR_INPUT naming the particle. */
-int csph_validate_inputs(csph_sim *sim, int energy_from, int resuming);
+/* CSPH_ERR_INPUT "particle <id>: field 'name'[comp] = value rule" (comp < 0: a scalar); the id is
+ * the global one once the simulation is initialised, the index before. */
+int csph_bad_real(csph_sim *sim, int64_t i, const char *field, int comp, double value, const char *rule);
 /* Periodic images must not wrap around twice: CSPH_ERR_INPUT if a box is shorter than twice the reach. */
 int csph_check_periodic_extent(csph_sim *sim);
 /* Before a step after a writable field was handed out: validate the fields a caller may write,
@@ -188,6 +188,13 @@ int csph_neighbors_refresh(csph_sim *sim, int allow_sort, double lookahead);
 int csph_neighbors_build(csph_sim *sim, int sort);
 /* Lists (and ghosts) from the stored reference positions x_ref, h_ref, without reordering. */
 int csph_neighbors_rebuild_lists(csph_sim *sim);
+/* Positions must resolve the smoothing length: |x_k| < 2^32 h keeps the spacing of doubles there
+ * below 2^-20 h (1e-6 h). Beyond it a particle's steps round away, and the cell grid of the
+ * neighbour search cannot cover the scene (a particle at x = 1e18, or one flying off at 1e150 m/s,
+ * made the cell count overflow). status (CSPH_ERR_INPUT at init, CSPH_ERR_PHYSICS in a step, whose
+ * number and time the message then gives) names the first particle beyond, its axis and h. */
+#define CSPH_POSITION_RANGE 4294967296.0 /* 2^32 */
+int csph_neighbors_check_resolution(csph_sim *sim, int status);
 /* CSPH_ERR_INPUT if two particles (or a particle and its mirror) coincide. */
 int csph_neighbors_check_overlap(csph_sim *sim);
 /* First real particle of part t of `parts` contiguous parts with about equal pair-loop work,

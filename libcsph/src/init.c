@@ -7,7 +7,7 @@
 #include "comm.h"
 #include "impl.h"
 
-static int bad_real(csph_sim *sim, int64_t i, const char *field, int comp, double value, const char *rule) {
+int csph_bad_real(csph_sim *sim, int64_t i, const char *field, int comp, double value, const char *rule) {
   const int64_t *id = CSPH_I64(sim, ID);
   long long pid = sim->initialized ? (long long)id[i] : (long long)i; /* ids are assigned by init */
   if (comp >= 0)
@@ -24,7 +24,8 @@ static int h_given(const csph_sim *sim) {
   return given != 0;
 }
 
-int csph_validate_inputs(csph_sim *sim, int energy_from, int resuming) {
+/* Checks of the input fields; energy_from tells whether 'e' or 'p' carries the energy. */
+static int validate_inputs(csph_sim *sim, int energy_from, int resuming) {
   const int64_t n = sim->n, st = sim->stride;
   const int dim = sim->dim;
   const csph_config *cfg = &sim->cfg;
@@ -35,32 +36,32 @@ int csph_validate_inputs(csph_sim *sim, int energy_from, int resuming) {
   for (int64_t i = 0; i < n; ++i) {
     for (int k = 0; k < dim; ++k) {
       double xk = x[k * st + i];
-      if (!isfinite(xk)) return bad_real(sim, i, "x", k, xk, "is not finite");
-      if (!isfinite(v[k * st + i])) return bad_real(sim, i, "v", k, v[k * st + i], "is not finite");
+      if (!isfinite(xk)) return csph_bad_real(sim, i, "x", k, xk, "is not finite");
+      if (!isfinite(v[k * st + i])) return csph_bad_real(sim, i, "v", k, v[k * st + i], "is not finite");
       int lo = cfg->bc_lo[k], hi = cfg->bc_hi[k];
       /* resuming: particles may have left a periodic box since the last wrap (at rebuilds), which
        * brings them back by one box length */
       const double len = cfg->box_hi[k] - cfg->box_lo[k];
       if (lo == CSPH_BC_PERIODIC && !resuming && !(xk >= cfg->box_lo[k] && xk < cfg->box_hi[k]))
-        return bad_real(sim, i, "x", k, xk, "lies outside the periodic box");
+        return csph_bad_real(sim, i, "x", k, xk, "lies outside the periodic box");
       if (lo == CSPH_BC_PERIODIC && resuming && !(xk >= cfg->box_lo[k] - len && xk < cfg->box_hi[k] + len))
-        return bad_real(sim, i, "x", k, xk, "lies more than a box length outside the periodic box");
+        return csph_bad_real(sim, i, "x", k, xk, "lies more than a box length outside the periodic box");
       if (lo == CSPH_BC_WALL && !(xk > cfg->box_lo[k]))
-        return bad_real(sim, i, "x", k, xk, "is not inside the lower wall");
+        return csph_bad_real(sim, i, "x", k, xk, "is not inside the lower wall");
       if (hi == CSPH_BC_WALL && !(xk < cfg->box_hi[k]))
-        return bad_real(sim, i, "x", k, xk, "is not inside the upper wall");
+        return csph_bad_real(sim, i, "x", k, xk, "is not inside the upper wall");
     }
-    if (!(m[i] > 0.0) || !isfinite(m[i])) return bad_real(sim, i, "m", -1, m[i], "must be positive and finite");
+    if (!(m[i] > 0.0) || !isfinite(m[i])) return csph_bad_real(sim, i, "m", -1, m[i], "must be positive and finite");
     if (mat[i] < 0 || mat[i] >= sim->nmat) {
       const int64_t *id = CSPH_I64(sim, ID);
       return csph_error(sim->ctx, CSPH_ERR_INPUT, "particle %lld: field 'mat' = %d is not a registered material (%d exist)",
                         (long long)(sim->initialized ? id[i] : i), mat[i], sim->nmat);
     }
     if (with_h && (!(h[i] > 0.0) || !isfinite(h[i])))
-      return bad_real(sim, i, "h", -1, h[i], "must be positive and finite (or leave every h at 0 to derive it)");
+      return csph_bad_real(sim, i, "h", -1, h[i], "must be positive and finite (or leave every h at 0 to derive it)");
     const double given = energy_from == CSPH_INIT_FROM_PRESSURE ? p[i] : e[i];
     const char *field, *rule = csph_eos_state_problem(&sim->mats[mat[i]], energy_from, rho[i], given, &field);
-    if (rule) return bad_real(sim, i, field, -1, strcmp(field, "rho") ? given : rho[i], rule);
+    if (rule) return csph_bad_real(sim, i, field, -1, strcmp(field, "rho") ? given : rho[i], rule);
   }
   return CSPH_OK;
 }
@@ -105,7 +106,8 @@ static int resolve_sound_floors(csph_sim *sim) {
 static int finish_setup(csph_sim *sim, int sort) {
   CSPH_CALL(csph_check_periodic_extent(sim));
   sim->initialized = 1;
-  int rc = sort ? csph_neighbors_build(sim, 1) : csph_neighbors_rebuild_lists(sim);
+  int rc = csph_neighbors_check_resolution(sim, CSPH_ERR_INPUT);
+  if (rc == CSPH_OK) rc = sort ? csph_neighbors_build(sim, 1) : csph_neighbors_rebuild_lists(sim);
   if (rc == CSPH_OK) rc = csph_neighbors_check_overlap(sim);
   if (rc == CSPH_OK && csph_state_outputs(sim) >= 0)
     rc = csph_error(sim->ctx, CSPH_ERR_INPUT, "the EOS gives a non-finite pressure or sound speed");
@@ -122,7 +124,7 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
   if (sim->nmat < 1) return csph_error(sim->ctx, CSPH_ERR_STATE, "no materials: call csph_sim_add_material first");
   if (energy_from != CSPH_INIT_FROM_ENERGY && energy_from != CSPH_INIT_FROM_PRESSURE)
     return csph_error(sim->ctx, CSPH_ERR_ARG, "energy_from = %d is neither energy nor pressure", energy_from);
-  CSPH_CALL(csph_validate_inputs(sim, energy_from, 0));
+  CSPH_CALL(validate_inputs(sim, energy_from, 0));
   const int64_t n = sim->n, st = sim->stride;
   const int dim = sim->dim;
   double *v = CSPH_R(sim, V), *m = CSPH_R(sim, M), *rho = CSPH_R(sim, RHO);
@@ -165,14 +167,14 @@ int csph_sim_resume(csph_sim *sim, const csph_clock *clock) {
                       clock->t, (long long)clock->step, clock->dt_prev, clock->dt_last, clock->dt_limit,
                       (long long)clock->dt_particle);
   sim->initialized = 1; /* validation reports stored global ids */
-  int rc = csph_validate_inputs(sim, CSPH_INIT_FROM_ENERGY, 1);
+  int rc = validate_inputs(sim, CSPH_INIT_FROM_ENERGY, 1);
   sim->initialized = 0;
   CSPH_CALL(rc);
   const double *xr = CSPH_R(sim, X_REF), *hr = CSPH_R(sim, H_REF);
   for (int64_t i = 0; i < sim->n; ++i) {
     for (int k = 0; k < sim->dim; ++k)
-      if (!isfinite(xr[k * sim->stride + i])) return bad_real(sim, i, "x_ref", k, xr[k * sim->stride + i], "is not finite");
-    if (!(hr[i] > 0.0) || !isfinite(hr[i])) return bad_real(sim, i, "h_ref", -1, hr[i], "must be positive and finite");
+      if (!isfinite(xr[k * sim->stride + i])) return csph_bad_real(sim, i, "x_ref", k, xr[k * sim->stride + i], "is not finite");
+    if (!(hr[i] > 0.0) || !isfinite(hr[i])) return csph_bad_real(sim, i, "h_ref", -1, hr[i], "must be positive and finite");
   }
   CSPH_CALL(finish_setup(sim, 0));
   sim->clock = *clock;

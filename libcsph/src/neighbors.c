@@ -1,5 +1,6 @@
 /* neighbors.c - cell lists, spatial reordering and Verlet lists with a skin (METHOD 13). */
 #include <math.h>
+#include <stdio.h>
 
 #include "grid.h"
 #include "comm.h"
@@ -35,8 +36,32 @@ int csph_neighbors_build(csph_sim *sim, int sort) {
   return csph_neighbors_rebuild_lists(sim);
 }
 
+int csph_neighbors_check_resolution(csph_sim *sim, int status) {
+  const int64_t n = sim->n, st = sim->stride;
+  const double *x = CSPH_R(sim, X), *h = CSPH_R(sim, H);
+  int64_t bad = n;
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, n)) reduction(min : bad)
+  for (int64_t i = 0; i < n; ++i)
+    for (int k = 0; k < sim->dim; ++k)
+      if (!(fabs(x[k * st + i]) < CSPH_POSITION_RANGE * h[i])) bad = i < bad ? i : bad;
+  if (bad == n) return CSPH_OK;
+  int k = 0;
+  while (k + 1 < sim->dim && fabs(x[k * st + bad]) < CSPH_POSITION_RANGE * h[bad]) ++k;
+  const double xk = x[k * st + bad];
+  char when[64] = "";
+  if (status == CSPH_ERR_PHYSICS)
+    snprintf(when, sizeof(when), "step %lld, t = %.9g: ", (long long)sim->clock.step, sim->clock.t);
+  return csph_error(sim->ctx, status,
+                    "%sparticle %lld: field 'x'[%d] = %.17g is too far out for its smoothing length h = %g "
+                    "(|x| must stay below 2^32 h = %g, beyond which doubles are more than 2^-20 h apart)",
+                    when, (long long)CSPH_I64(sim, ID)[bad], k, xk, h[bad], CSPH_POSITION_RANGE * h[bad]);
+}
+
 int csph_neighbors_refresh(csph_sim *sim, int allow_sort, double lookahead) {
-  if (sim->lists_stale) return csph_neighbors_build(sim, allow_sort);
+  if (sim->lists_stale) {
+    CSPH_CALL(csph_neighbors_check_resolution(sim, CSPH_ERR_PHYSICS));
+    return csph_neighbors_build(sim, allow_sort);
+  }
   const int64_t n = sim->n, st = sim->stride;
   const int dim = sim->dim;
   const double *x = CSPH_R(sim, X), *xr = CSPH_R(sim, X_REF), *h = CSPH_R(sim, H), *hr = CSPH_R(sim, H_REF);
@@ -61,8 +86,9 @@ int csph_neighbors_refresh(csph_sim *sim, int allow_sort, double lookahead) {
     worst = used > worst ? used : worst;
   }
   csph_comm_reduce(sim, &worst, 1, CSPH_COMM_MAX); /* every rank rebuilds, the halo with the lists */
-  if (worst >= 0.5 * sim->cfg.skin) return csph_neighbors_build(sim, allow_sort);
-  return CSPH_OK;
+  if (worst < 0.5 * sim->cfg.skin) return CSPH_OK;
+  CSPH_CALL(csph_neighbors_check_resolution(sim, CSPH_ERR_PHYSICS));
+  return csph_neighbors_build(sim, allow_sort);
 }
 
 int csph_neighbors_check_overlap(csph_sim *sim) {

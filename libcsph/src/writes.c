@@ -1,49 +1,81 @@
 /* writes.c - fields written by the caller after init (csph_sim_field, csph_field_info.writable):
- * checked and taken before the next step, in one pass made only when such a field was handed out. */
+ * checked and taken before the next step, in one pass made only when such a field was handed out.
+ * The checks accept every state a run itself reaches (a particle on a wall, outside a periodic box
+ * since the last wrap, an internal energy below the EOS range where p is clamped): only what a caller
+ * wrote can fail them. */
 #include <math.h>
 
+#include "eos.h"
 #include "impl.h"
 
-/* Deviatoric stress components must be finite (the radial return bounds them at the next step). */
-static int check_stress(csph_sim *sim) {
-  if (!sim->field[CSPH_F_S]) return CSPH_OK;
+/* x and v finite; x within the walls, and within one box length of a periodic box (the wrap at a
+ * rebuild moves a particle by one length). */
+static int check_motion(csph_sim *sim, int64_t i) {
+  const csph_config *cfg = &sim->cfg;
   const int64_t st = sim->stride;
-  const double *S = CSPH_R(sim, S);
-  const int64_t *id = CSPH_I64(sim, ID);
-  for (int64_t i = 0; i < sim->n; ++i)
-    for (int c = 0; c < 6; ++c)
-      if (!isfinite(S[c * st + i]))
-        return csph_error(sim->ctx, CSPH_ERR_INPUT, "particle %lld: field 'S'[%d] = %.17g is not finite",
-                          (long long)id[i], c, S[c * st + i]);
+  const double *x = CSPH_R(sim, X), *v = CSPH_R(sim, V);
+  for (int k = 0; k < sim->dim; ++k) {
+    const double xk = x[k * st + i], lo = cfg->box_lo[k], hi = cfg->box_hi[k];
+    if (!isfinite(xk)) return csph_bad_real(sim, i, "x", k, xk, "is not finite");
+    if (!isfinite(v[k * st + i])) return csph_bad_real(sim, i, "v", k, v[k * st + i], "is not finite");
+    if (cfg->bc_lo[k] == CSPH_BC_PERIODIC && !(xk >= lo - (hi - lo) && xk < hi + (hi - lo)))
+      return csph_bad_real(sim, i, "x", k, xk, "lies more than a box length outside the periodic box");
+    if (cfg->bc_lo[k] == CSPH_BC_WALL && !(xk >= lo)) return csph_bad_real(sim, i, "x", k, xk, "is below the lower wall");
+    if (cfg->bc_hi[k] == CSPH_BC_WALL && !(xk <= hi)) return csph_bad_real(sim, i, "x", k, xk, "is above the upper wall");
+  }
   return CSPH_OK;
 }
 
-/* The written internal energy e is the caller's: E = e + v^2/2 where e differs from E - v^2/2 by
- * more than the rounding of that difference (4 ulp of |E| + v^2/2, so that an unchanged particle
- * keeps its E bit for bit), i.e. where e or v was written. */
-static void take_energy(csph_sim *sim) {
-  const int64_t n = sim->n, st = sim->stride;
-  const int dim = sim->dim;
-  const double *v = CSPH_R(sim, V), *e = CSPH_R(sim, E_INT);
-  double *E = CSPH_R(sim, E_TOT);
-#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, n))
-  for (int64_t i = 0; i < n; ++i) {
-    double v2 = 0.0;
-    for (int k = 0; k < dim; ++k) v2 += v[k * st + i] * v[k * st + i];
-    const double kinetic = 0.5 * v2;
-    if (fabs(e[i] - (E[i] - kinetic)) > 4.0 * 2.220446049250313e-16 * (fabs(E[i]) + kinetic)) E[i] = e[i] + kinetic;
+/* m, mat, h (given: h_mode constant) and S of particle i. */
+static int check_particle(csph_sim *sim, int64_t i) {
+  const double *m = CSPH_R(sim, M), *h = CSPH_R(sim, H);
+  const int32_t *mat = CSPH_I32(sim, MAT);
+  if (!(m[i] > 0.0) || !isfinite(m[i])) return csph_bad_real(sim, i, "m", -1, m[i], "must be positive and finite");
+  if (mat[i] < 0 || mat[i] >= sim->nmat)
+    return csph_error(sim->ctx, CSPH_ERR_INPUT, "particle %lld: field 'mat' = %d is not a registered material (%d exist)",
+                      (long long)CSPH_I64(sim, ID)[i], mat[i], sim->nmat);
+  if (!(h[i] > 0.0) || !isfinite(h[i])) return csph_bad_real(sim, i, "h", -1, h[i], "must be positive and finite");
+  if (sim->field[CSPH_F_S]) {
+    const double *S = CSPH_R(sim, S);
+    for (int c = 0; c < 6; ++c)
+      if (!isfinite(S[c * sim->stride + i])) return csph_bad_real(sim, i, "S", c, S[c * sim->stride + i], "is not finite");
   }
+  return CSPH_OK;
+}
+
+/* 1 if e or v of particle i was written: e differs from E - v^2/2 by more than the rounding of that
+ * difference (4 ulp of |E| + v^2/2; a NaN differs), so that an untouched particle counts as unchanged. */
+static int energy_written(const csph_sim *sim, int64_t i, double *kinetic) {
+  const int64_t st = sim->stride;
+  const double *v = CSPH_R(sim, V), *e = CSPH_R(sim, E_INT), *E = CSPH_R(sim, E_TOT);
+  double v2 = 0.0;
+  for (int k = 0; k < sim->dim; ++k) v2 += v[k * st + i] * v[k * st + i];
+  *kinetic = 0.5 * v2;
+  return !(fabs(e[i] - (E[i] - *kinetic)) <= 4.0 * 2.220446049250313e-16 * (fabs(E[i]) + *kinetic));
 }
 
 int csph_apply_writes(csph_sim *sim) {
-  CSPH_CALL(csph_validate_inputs(sim, CSPH_INIT_FROM_ENERGY, 1)); /* resuming: since the last wrap */
-  CSPH_CALL(check_stress(sim));
+  const double *rho = CSPH_R(sim, RHO), *e = CSPH_R(sim, E_INT);
+  const int32_t *mat = CSPH_I32(sim, MAT);
+  double *E = CSPH_R(sim, E_TOT);
+  for (int64_t i = 0; i < sim->n; ++i) {
+    CSPH_CALL(check_motion(sim, i));
+    CSPH_CALL(check_particle(sim, i));
+  }
+  for (int64_t i = 0; i < sim->n; ++i) { /* after the material ids are known to be valid */
+    double kinetic;
+    if (!energy_written(sim, i, &kinetic)) continue;
+    const char *field, *rule = csph_eos_state_problem(&sim->mats[mat[i]], CSPH_INIT_FROM_ENERGY, rho[i], e[i], &field);
+    if (rule) return csph_bad_real(sim, i, field, -1, e[i], rule);
+    E[i] = e[i] + kinetic; /* the written e is kept, and with a written v the kinetic energy */
+  }
   if (sim->cfg.h_mode == CSPH_H_CONSTANT) CSPH_CALL(csph_check_periodic_extent(sim));
-  take_energy(sim);
-  /* the outputs of m, rho, e and mat, as init derives them (the state itself is not re-derived: that
+  /* the EOS outputs of m, rho, e and mat as init derives them; the state is not re-derived (that
    * would round e = E - v^2/2 anew and change an untouched run; h follows m at the step's end) */
   const int64_t bad = csph_state_outputs(sim);
   if (bad < 0) return CSPH_OK;
-  return csph_error(sim->ctx, CSPH_ERR_INPUT, "particle %lld: the EOS gives a non-finite pressure or sound speed "
-                    "from the fields written before this step", (long long)CSPH_I64(sim, ID)[bad]);
+  return csph_error(sim->ctx, CSPH_ERR_INPUT,
+                    "particle %lld: the EOS gives a non-finite pressure or sound speed from the fields written "
+                    "before this step",
+                    (long long)CSPH_I64(sim, ID)[bad]);
 }

@@ -6,15 +6,15 @@
 #include "errors.h"
 #include "scenes.h"
 
-enum { WALLS = 0, PERIODIC = 1, FROM_E = 2, GIVE_H = 4 };
+enum { WALLS = 0, PERIODIC = 1, FROM_E = 2, GIVE_H = 4, FREE = 8 };
 
-/* N^dim gas particles on the cell centres of [0, 1]^dim (walls or periodic on every axis),
+/* N^dim gas particles on the cell centres of [0, 1]^dim (walls, periodic or free on every axis),
  * rho = 1, p = 1 (or e = 2.5), h = 0 (derived) or 1.5 dx; not initialised. */
 static csph_sim *base_sim(csph_ctx *ctx, int dim, int flags, int N) {
   csph_config cfg;
   OK(ctx, csph_config_default(&cfg, dim));
   for (int k = 0; k < dim; ++k) {
-    cfg.bc_lo[k] = cfg.bc_hi[k] = (flags & PERIODIC) ? CSPH_BC_PERIODIC : CSPH_BC_WALL;
+    cfg.bc_lo[k] = cfg.bc_hi[k] = (flags & PERIODIC) ? CSPH_BC_PERIODIC : (flags & FREE) ? CSPH_BC_FREE : CSPH_BC_WALL;
     cfg.box_hi[k] = 1.0;
   }
   csph_sim *sim = test_sim_of(ctx, &cfg, NULL);
@@ -104,9 +104,68 @@ static void check_bad_value(csph_ctx *ctx, const bad_value *c) {
   csph_sim_destroy(&sim);
 }
 
+/* ---------------------------------------------------------------- fields written after init */
+static void check_written_fields(csph_ctx *ctx) {
+  int64_t st;
+  /* a bad value written through csph_sim_field is named at the next advance, which takes no step */
+  const struct {
+    const char *field;
+    int comp;
+    double value;
+    const char *words;
+  } cases[] = {{"mat", -1, -1000000, "particle 3: field 'mat' = -1000000 is not a registered material"},
+               {"mat", -1, 1, "particle 3: field 'mat' = 1 is not a registered material (1 exist)"},
+               {"e", -1, NAN, "particle 3: field 'e' = nan is not finite"},
+               {"m", -1, 0.0, "particle 3: field 'm' = 0 must be positive"},
+               {"x", 0, 1.5, "particle 3: field 'x'[0] = 1.5 is above the upper wall"},
+               {"v", 0, INFINITY, "particle 3: field 'v'[0] = inf is not finite"}};
+  for (size_t c = 0; c < sizeof(cases) / sizeof(cases[0]); ++c) {
+    csph_sim *sim = base_sim(ctx, 1, WALLS, 8);
+    OK(ctx, init_of(sim, WALLS));
+    const int64_t *id = test_field(ctx, sim, "id", NULL);
+    int64_t i = 0;
+    while (id[i] != 3) ++i;
+    void *f = test_field(ctx, sim, cases[c].field, &st);
+    if (!strcmp(cases[c].field, "mat")) ((int32_t *)f)[i] = (int32_t)cases[c].value;
+    else ((double *)f)[(cases[c].comp < 0 ? 0 : cases[c].comp) * st + i] = cases[c].value;
+    printf("%s of particle 3 written after init:\n", cases[c].field);
+    EXPECT_ERR(ctx, csph_sim_advance(sim, 1.0, 1, 0.0), CSPH_ERR_INPUT, cases[c].words);
+    csph_clock clock;
+    OK(ctx, csph_sim_get_clock(sim, &clock));
+    CHECK(clock.step == 0);
+    csph_sim_destroy(&sim);
+  }
+  /* which fields are writable: the inputs before init; after it not the derived density and
+   * pressure, nor the ids; h only with h_mode constant */
+  csph_sim *sim = base_sim(ctx, 1, WALLS, 8);
+  const char *names[] = {"x", "v", "m", "e", "mat", "rho", "p", "id", "h", "E", "cs"};
+  const int before[] = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0}, after[] = {1, 1, 1, 1, 1, 0, 0, 0, 0, 0, 0};
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass) OK(ctx, init_of(sim, WALLS));
+    for (size_t k = 0; k < sizeof(names) / sizeof(names[0]); ++k) {
+      int f;
+      csph_field_info info;
+      OK(ctx, csph_field_lookup(sim, names[k], &f));
+      OK(ctx, csph_sim_field_info(sim, f, &info));
+      CHECK(info.writable == (pass ? after : before)[k]);
+    }
+  }
+  csph_sim_destroy(&sim);
+}
+
 /* ---------------------------------------------------------------- scenes wrong as a whole */
 static void check_bad_scenes(csph_ctx *ctx) {
   int64_t st;
+  /* a particle so far out that doubles there do not resolve its smoothing length (at 1e18 it was
+   * "out of memory for neighbour lists (2.6e15 entries)" for 8 particles) */
+  {
+    csph_sim *sim = base_sim(ctx, 1, FREE, 8);
+    double *x = test_field(ctx, sim, "x", &st);
+    x[5] = 1e18;
+    EXPECT_ERR(ctx, init_of(sim, FREE), CSPH_ERR_INPUT, "particle 5: field 'x'[0] = 1e+18 is too far out",
+               "smoothing length h = 0.18125", "2^32 h");
+    csph_sim_destroy(&sim);
+  }
   /* unknown material ids */
   const int ids[2] = {1, -1};
   for (int k = 0; k < 2; ++k) {
@@ -297,6 +356,7 @@ int main(void) {
   OK(ctx, csph_ctx_create(&ctx));
   for (size_t i = 0; i < sizeof(bad_values) / sizeof(bad_values[0]); ++i) check_bad_value(ctx, &bad_values[i]);
   check_bad_scenes(ctx);
+  check_written_fields(ctx);
   check_bad_materials(ctx);
   check_bad_settings(ctx);
   csph_ctx_destroy(&ctx);

@@ -66,7 +66,7 @@ def test_bad_written_value_is_named_at_the_next_run(field, value, comp, match):
 def test_written_position_outside_a_wall():
     sim = sl.start(walls())
     sim.x[0, index_of(sim, 7)] = 1.5
-    with pytest.raises(cs.InputError, match=r"particle 7: field 'x'\[0\] = 1.5 is not inside the upper wall"):
+    with pytest.raises(cs.InputError, match=r"particle 7: field 'x'\[0\] = 1.5 is above the upper wall"):
         sim.run(0.01)
 
 
