@@ -171,6 +171,12 @@ int64_t csph_state_outputs(csph_sim *sim);
 /* CSPH_ERR_INPUT "particle <id>: field 'name'[comp] = value rule" (comp < 0: a scalar); the id is
  * the global one once the simulation is initialised, the index before. */
 int csph_bad_real(csph_sim *sim, int64_t i, const char *field, int comp, double value, const char *rule);
+/* Magnitudes of the particle data where a product or quotient of two stays finite (scales.c): m,
+ * rho, h and h^(d+1) within [2^-511, 2^511], p, e and v below 2^511 (checked before the sound floors
+ * are resolved); the EOS outputs finite, cs and the impedance Z below 2^511 (once the particles are
+ * sorted). CSPH_ERR_INPUT naming the particle and the field (of p and e the given one first). */
+int csph_check_input_scales(csph_sim *sim, int energy_from);
+int csph_check_output_scales(csph_sim *sim);
 /* Periodic images must not wrap around twice: CSPH_ERR_INPUT if a box is shorter than twice the reach. */
 int csph_check_periodic_extent(csph_sim *sim);
 /* Before a step after a writable field was handed out: validate the fields a caller may write,

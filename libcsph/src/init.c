@@ -109,8 +109,7 @@ static int finish_setup(csph_sim *sim, int sort) {
   int rc = csph_neighbors_check_resolution(sim, CSPH_ERR_INPUT);
   if (rc == CSPH_OK) rc = sort ? csph_neighbors_build(sim, 1) : csph_neighbors_rebuild_lists(sim);
   if (rc == CSPH_OK) rc = csph_neighbors_check_overlap(sim);
-  if (rc == CSPH_OK && csph_state_outputs(sim) >= 0)
-    rc = csph_error(sim->ctx, CSPH_ERR_INPUT, "the EOS gives a non-finite pressure or sound speed");
+  if (rc == CSPH_OK) rc = csph_check_output_scales(sim);
   if (rc != CSPH_OK) sim->initialized = 0;
   sim->written = 0;
   return rc;
@@ -145,6 +144,7 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
     E[i] = e[i] + 0.5 * v2;
     if (!with_h) h[i] = csph_smoothing_length(sim->cfg.k_h, m[i] / rho[i], dim); /* METHOD 2.3 */
   }
+  CSPH_CALL(csph_check_input_scales(sim, energy_from));
   CSPH_CALL(resolve_sound_floors(sim));
   CSPH_CALL(finish_setup(sim, 1));
   const csph_clock start = {0.0, 0, 0.0, 1, 0.0, CSPH_DT_CFL, -1}; /* t, step, dt_prev, rebuilds (the first build), no step yet */

@@ -86,6 +86,14 @@ static const bad_value bad_values[] = {
     {3, WALLS, "x", 2, 20, 1.0, "is not inside the upper wall"},
     {3, WALLS, "v", 2, 21, NAN, "is not finite"},
     {3, PERIODIC, "x", 2, 22, -0.5, "lies outside the periodic box"},
+    /* tiny and huge values: named at their particle, not at a neighbour whose rates they made NaN */
+    {1, WALLS | GIVE_H, "h", -1, 4, 1e-300, "is outside [1.49e-154, 6.7e+153]"},
+    {3, WALLS | GIVE_H, "h", -1, 4, 1e-60, "(h^4 = 1e-240) is outside [1.49e-154"},
+    {1, WALLS, "m", -1, 5, 1e-320, "is outside [1.49e-154"},
+    {1, WALLS, "rho", -1, 1, 1e-320, "is outside [1.49e-154"},
+    {1, WALLS, "p", -1, 6, 1e300, "is above 6.7e+153"},
+    {1, WALLS | FROM_E, "e", -1, 0, 1e200, "is above 6.7e+153"},
+    {2, WALLS, "v", 1, 11, -1e160, "is above 6.7e+153"},
 };
 
 static void check_bad_value(csph_ctx *ctx, const bad_value *c) {
