@@ -216,6 +216,14 @@ cdef class Simulation:
         """Set the number of particles (before :meth:`init`); fields are zeroed."""
         _check(self.context, c.csph_sim_resize(self.ptr, n))
 
+    def memory_estimate(self, int64_t n):
+        """Bytes that n particles will take once initialised (fields, neighbour lists of a uniform
+        lattice, cells, scratch), before anything is allocated: ``csph_sim_memory_estimate``.
+        Add the materials first."""
+        cdef int64_t nbytes = 0
+        _check(self.context, c.csph_sim_memory_estimate(self.ptr, n, &nbytes))
+        return nbytes
+
     @property
     def n(self):
         """Number of real particles."""

@@ -165,6 +165,7 @@ cdef extern from "csph.h" nogil:
     int csph_sim_get_material(const csph_sim *sim, int id, csph_material *mat)
 
     int csph_sim_resize(csph_sim *sim, int64_t n)
+    int csph_sim_memory_estimate(const csph_sim *sim, int64_t n, int64_t *bytes)
     int csph_sim_count(const csph_sim *sim, int64_t *n)
 
     enum csph_field_type:

@@ -16,7 +16,7 @@ py.extension_module('_core', '_core.pyx',
 
 py.install_sources(
   '__init__.py', 'errors.py', 'materials.py', 'material_library.py', 'scheme.py', 'lattice.py', 'scene.py',
-  'simulation.py', 'progress.py', 'busy.py',
+  'simulation.py', 'progress.py', 'busy.py', 'memory.py',
   subdir : 'pycsph')
 
 # Modules of the package that are developed separately (command line, cases); installed when present.

@@ -10,7 +10,7 @@ import time
 
 import numpy as np
 
-from . import _core
+from . import _core, memory
 from .busy import BusyGuard
 from .errors import InputError, PhysicsError
 from .io import session
@@ -117,11 +117,15 @@ class Simulation:
 
     def _init_core(self, scene):
         """The library simulation of the scene, initialised: its settings, materials and
-        particles (the library checks them all)."""
-        data = scene.particles()
+        particles (the library checks them all). MemoryError before anything large is
+        allocated if the library's estimate and the scene's arrays exceed the free memory."""
         self.core = _core.Simulation(self._context, scene.dim, scene.settings())
         for mat in self.materials:
             self.core.add_material(mat.params())
+        n = scene.n
+        if n > 0:  # the library's storage, and the scene's arrays joined for it (x, v, m, rho, energy, h, mat)
+            memory.check_fits(self.core.memory_estimate(n) + n * 8 * (2 * scene.dim + 5), n)
+        data = scene.particles()
         self.core.resize(data["x"].shape[0])
         names = ["x", "v", "m", "rho", "mat", "p" if data["from_pressure"] else "e"]
         if data["h"] is not None:

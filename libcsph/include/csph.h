@@ -271,6 +271,13 @@ CSPH_API int csph_sim_get_material(const csph_sim *sim, int id, csph_material *m
 /** Set the number of particles (allocates the fields the scheme and the registered materials
  * need, contents zeroed: materials with strength must be added before). Only before init. */
 CSPH_API int csph_sim_resize(csph_sim *sim, int64_t n);
+/** Estimate of the bytes n particles will take once initialised, for a check before
+ * csph_sim_resize (add the materials first: they decide the fields): the fields with their
+ * headroom, the neighbour lists of a uniform lattice at the scheme's k_h and skin, the cell lists
+ * and scratch. Compressed or disordered scenes have longer lists; measured within 30 % of the
+ * resident size of uniform scenes (docs/robustness.md). CSPH_ERR_ARG for n outside the count
+ * range of csph_sim_resize. */
+CSPH_API int csph_sim_memory_estimate(const csph_sim *sim, int64_t n, int64_t *bytes);
 /** Number of real (owned) particles. */
 CSPH_API int csph_sim_count(const csph_sim *sim, int64_t *n);
 

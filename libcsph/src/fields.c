@@ -188,6 +188,18 @@ int csph_sim_field_info(const csph_sim *sim, int field, csph_field_info *info) {
  * 4 KiB page (PERFORMANCE.md: 4 KiB aliasing of same-offset SoA rows costs up to 2.2x). */
 static int64_t row_stride(int64_t cap) { return ((cap + 7) / 8) * 8 + 40; }
 
+/* The allocation of field f for rows of length stride: the rows and the room to align them. */
+static size_t block_bytes(const csph_sim *sim, int f, int64_t stride) {
+  return (size_t)csph_fields_ncomp(sim, f) * (size_t)stride * csph_fields_elem_size(f) + 64 + 32 * 128;
+}
+
+int64_t csph_fields_bytes(const csph_sim *sim, int64_t cap) {
+  int64_t total = 0;
+  for (int f = 0; f < CSPH_NFIELDS; ++f)
+    if (csph_fields_allocated(sim, f)) total += (int64_t)block_bytes(sim, f, row_stride(cap < 1 ? 1 : cap));
+  return total;
+}
+
 static void *align_block(void *block, int field) {
   uintptr_t p = ((uintptr_t)block + 63u) & ~(uintptr_t)63u;
   return (void *)(p + (uintptr_t)((field * 7) % 32) * 128u);
@@ -202,8 +214,7 @@ int csph_fields_reserve(csph_sim *sim, int64_t cap, int64_t keep) {
     if (!csph_fields_allocated(sim, f)) continue;
     size_t es = csph_fields_elem_size(f);
     int nc = csph_fields_ncomp(sim, f);
-    size_t bytes = (size_t)nc * (size_t)stride * es;
-    nblock[f] = calloc(1, bytes + 64 + 32 * 128);
+    nblock[f] = calloc(1, block_bytes(sim, f, stride));
     if (!nblock[f]) {
       for (int g = 0; g < f; ++g) free(nblock[g]);
       return csph_error(sim->ctx, CSPH_ERR_NOMEM, "out of memory for %lld particles (field '%s')",

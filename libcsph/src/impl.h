@@ -132,6 +132,8 @@ unsigned csph_fields_mirror(const csph_sim *sim, int field, int comp);
 /* The first real particle with a non-finite value in a field checked at `check` (CSPH_CHECK_*),
  * or -1; *field and *comp are the first such field (registry order) and component there. */
 int64_t csph_fields_first_bad(const csph_sim *sim, int check, int *field, int *comp);
+/* Bytes that csph_fields_reserve allocates for cap particles of sim's scheme (sim->need). */
+int64_t csph_fields_bytes(const csph_sim *sim, int64_t cap);
 /* (Re)allocate every needed field to hold cap particles, keeping the first keep ones. */
 int csph_fields_reserve(csph_sim *sim, int64_t cap, int64_t keep);
 void csph_fields_free(csph_sim *sim);
