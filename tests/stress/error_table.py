@@ -101,12 +101,65 @@ def particle_cases():
         scene._groups[0].material = 3
         start(scene)
 
+    def free_row(field, index, value):
+        scene = cs.Scene(dim=1)
+        x = (np.arange(16) + 0.5) / 16
+        data = dict(x=x, v=np.zeros(16), m=1.0 / 16, rho=1.0, p=1.0)
+        data[field] = np.array(data[field], dtype=float) if field in ("x", "v") else data[field]
+        data[field][index] = value
+        scene.add_particles(cs.IdealGas(name="air"), **data)
+        return scene
+
+    def far_particle():
+        start(free_row("x", 7, 1e18))
+
+    def flying_particle():
+        cs.Simulation(free_row("v", 5, 1e150), threads=1, progress=False).run(0.01)
+
+    for field, index, value, kw in [("h", 4, 1e-300, dict(give_h=True)), ("m", 5, 1e-320, {}),
+                                    ("rho", 1, 1e-320, {}), ("p", 6, 1e300, {})]:
+        cases.append((f"{field} of particle {index} = {value!r} (1D, walls [0, 1])",
+                      lambda f=field, i=index, v=value, k=kw: start(row_scene(f, i, v, **k))))
+    cases += [("particle 7 at x = 1e18 (1D, free)", far_particle),
+              ("particle 5 at v = 1e150 (1D, free), run(0.01)", flying_particle)]
     cases += [("particles 2 and 3 at the same place", overlap),
               ("a particle at x = 0 of a periodic box [0, 1) (valid input)", origin),
               ("h = 0.25 in a periodic box of length 1", short_box),
               ("p = 0 everywhere in an ideal gas (no sound speed)", silent_gas),
               ("material id 3 with one material in the scene", unknown_material)]
     return cases
+
+
+def written_cases():
+    """Fields written between runs (checked at the next run) and the read-only views."""
+    def written(field, value, comp=None):
+        def make():
+            sim = cs.Simulation(row_scene(), threads=1, progress=False)
+            i = int(np.flatnonzero(sim.id == 3)[0])
+            view = sim.field(field)
+            if comp is None:
+                view[i] = value
+            else:
+                view[comp, i] = value
+            sim.run(0.01)
+        return make
+
+    cases = [(f"sim.{f}{'' if c is None else f'[{c}]'} of particle 3 = {v!r} after init, then run",
+              written(f, v, c))
+             for f, v, c in [("mat", -1000000, None), ("mat", 1, None), ("e", math.nan, None),
+                             ("m", 0.0, None), ("x", 1.5, 0), ("v", math.inf, 0)]]
+    cases += [(f"sim.{f}[:] = 2 after init", lambda f=f: cs.Simulation(row_scene(), threads=1, progress=False)
+               .field(f).__setitem__(slice(None), 2)) for f in ("rho", "p", "id")]
+
+    def backwards():
+        sim = cs.Simulation(row_scene(), threads=1, progress=False)
+        sim.run(0.01)
+        sim.run(-1.0)
+
+    def text_time():
+        cs.Simulation(row_scene(), threads=1, progress=False).run("0.02")
+
+    return cases + [("run(-1) at t = 0.01", backwards), ("run('0.02')", text_time)]
 
 
 def parameter_cases():
@@ -118,6 +171,8 @@ def parameter_cases():
         ("StiffenedGas(gamma=4.4, p_inf=-1)", lambda: cs.StiffenedGas(gamma=4.4, p_inf=-1.0)),
         ("StiffenedGas(gamma=4.4, p_inf=6e8, p_min=nan)", lambda: cs.StiffenedGas(gamma=4.4, p_inf=6e8, p_min=nan)),
         ("IdealGas(cs_floor=-1)", lambda: cs.IdealGas(cs_floor=-1.0)),
+        ("IdealGas(gamma=1e300)", lambda: cs.IdealGas(gamma=1e300)),
+        ("Scheme(cfl='0.3')", lambda: cs.Scheme(cfl="0.3")),
         ("Scheme(cfl=1.5)", lambda: cs.Scheme(cfl=1.5)),
         ("Scheme(cfl=0)", lambda: cs.Scheme(cfl=0.0)),
         ("Scheme(k_h=0.5)", lambda: cs.Scheme(k_h=0.5)),
@@ -139,7 +194,7 @@ def escape(text):
 def main():
     print("| bad input | raises | message |")
     print("| --- | --- | --- |")
-    for label, make in particle_cases() + parameter_cases():
+    for label, make in particle_cases() + written_cases() + parameter_cases():
         kind, text = message(make)
         print(f"| {escape(label)} | {kind} | `{escape(text)}` |")
 
