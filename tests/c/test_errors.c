@@ -117,6 +117,14 @@ static void simulation_handles(csph_ctx *ctx) {
   EXPECT_ERR(ctx, csph_sim_resize(sim, 0), CSPH_ERR_ARG, "particle count 0");
   EXPECT_ERR(ctx, csph_sim_resize(sim, -5), CSPH_ERR_ARG, "particle count -5");
   EXPECT_ERR(ctx, csph_sim_resize(sim, INT64_MAX), CSPH_ERR_ARG, "particle count 9223372036854775807");
+  int64_t bytes = -1, bytes2 = -1;
+  EXPECT_ERR(NULL, csph_sim_memory_estimate(NULL, 8, &bytes), CSPH_ERR_ARG, "");
+  EXPECT_ERR(ctx, csph_sim_memory_estimate(sim, 8, NULL), CSPH_ERR_ARG, "NULL bytes");
+  EXPECT_ERR(ctx, csph_sim_memory_estimate(sim, 0, &bytes), CSPH_ERR_ARG, "particle count 0");
+  EXPECT_ERR(ctx, csph_sim_memory_estimate(sim, INT64_MAX, &bytes), CSPH_ERR_ARG, "particle count 9223372036854775807");
+  OK(ctx, csph_sim_memory_estimate(sim, 1000, &bytes));
+  OK(ctx, csph_sim_memory_estimate(sim, 2000, &bytes2));
+  CHECK(bytes > 1000 * 100 && bytes2 > bytes); /* ~40 field rows of 8 bytes and the lists per particle */
   EXPECT_ERR(NULL, csph_sim_count(NULL, &n), CSPH_ERR_ARG, "");
   EXPECT_ERR(ctx, csph_sim_count(sim, NULL), CSPH_ERR_ARG, "NULL count");
   EXPECT_ERR(ctx, csph_sim_field(sim, CSPH_F_X, &data, &st), CSPH_ERR_STATE, "'x'", "resize");

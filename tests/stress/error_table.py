@@ -81,7 +81,8 @@ def particle_cases():
     def origin():
         scene = cs.Scene(dim=1)
         scene.set_boundary(0, "periodic", "periodic", bounds=(0.0, 1.0))
-        scene.add_particles(cs.IdealGas(name="air"), x=np.arange(N) / N, m=1.0 / N, rho=1.0, p=1.0)
+        n = 2 * N  # the box must exceed twice the list reach (2 + skin) h
+        scene.add_particles(cs.IdealGas(name="air"), x=np.arange(n) / n, m=1.0 / n, rho=1.0, p=1.0)
         start(scene)
 
     def short_box():
