@@ -3,7 +3,11 @@ operating system reports, checked before anything is allocated (a scene too larg
 was killed by the OS half-way through)."""
 
 import os
-import resource
+
+try:
+    import resource
+except ImportError:  # not on Windows: no address-space limit to read
+    resource = None
 
 __all__ = ["available", "check_fits"]
 
@@ -25,6 +29,8 @@ def _meminfo_available():
 def _address_space_left():
     """What the soft address-space limit (ulimit -v, RLIMIT_AS) leaves of this process's virtual
     size (bytes), or None if there is no limit or no /proc."""
+    if resource is None:
+        return None
     soft, _ = resource.getrlimit(resource.RLIMIT_AS)
     if soft == resource.RLIM_INFINITY:
         return None
