@@ -123,7 +123,7 @@ class Simulation:
         for mat in self.materials:
             self.core.add_material(mat.params())
         n = scene.n
-        if n > 0:  # the library's storage, and the scene's arrays joined for it (x, v, m, rho, energy, h, mat)
+        if n > 0:  # the library's storage and the scene's arrays joined for it: x, v, m, rho, e or p, h, mat
             memory.check_fits(self.core.memory_estimate(n) + n * 8 * (2 * scene.dim + 5), n)
         data = scene.particles()
         self.core.resize(data["x"].shape[0])
@@ -312,7 +312,8 @@ class Simulation:
             everything started at rest, by ``sum m c_s`` if also E0 <= 0 (a
             compressed solid at p = 0 has e < 0); ``energy``:
             ``(E + W) - (E0 + W0)`` divided by ``|E0|``, with E = sum m E
-            (kinetic + internal) and W the potential energy of gravity. Both are NaN where the scale is zero.
+            (kinetic + internal) and W the potential energy of gravity. Both
+            are NaN where the scale is zero.
             Walls and gravity exchange momentum with the outside, so the
             momentum drift measures conservation only without them.
         """

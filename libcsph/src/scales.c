@@ -29,8 +29,8 @@ static int out_of_range(csph_sim *sim, int64_t i, const char *field, int comp, d
 
 static int above_range(csph_sim *sim, int64_t i, const char *field, int comp, double value, const char *what) {
   char rule[200];
-  snprintf(rule, sizeof(rule), "%sis above %.3g, beyond which the pair loops' product of two particle quantities overflows",
-           what, SCALE_HI);
+  snprintf(rule, sizeof(rule),
+           "%sis above %.3g, beyond which the pair loops' product of two particle quantities overflows", what, SCALE_HI);
   return csph_bad_real(sim, i, field, comp, value, rule);
 }
 

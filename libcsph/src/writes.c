@@ -20,8 +20,10 @@ static int check_motion(csph_sim *sim, int64_t i) {
     if (!isfinite(v[k * st + i])) return csph_bad_real(sim, i, "v", k, v[k * st + i], "is not finite");
     if (cfg->bc_lo[k] == CSPH_BC_PERIODIC && !(xk >= lo - (hi - lo) && xk < hi + (hi - lo)))
       return csph_bad_real(sim, i, "x", k, xk, "lies more than a box length outside the periodic box");
-    if (cfg->bc_lo[k] == CSPH_BC_WALL && !(xk >= lo)) return csph_bad_real(sim, i, "x", k, xk, "is below the lower wall");
-    if (cfg->bc_hi[k] == CSPH_BC_WALL && !(xk <= hi)) return csph_bad_real(sim, i, "x", k, xk, "is above the upper wall");
+    if (cfg->bc_lo[k] == CSPH_BC_WALL && !(xk >= lo))
+      return csph_bad_real(sim, i, "x", k, xk, "is below the lower wall");
+    if (cfg->bc_hi[k] == CSPH_BC_WALL && !(xk <= hi))
+      return csph_bad_real(sim, i, "x", k, xk, "is above the upper wall");
   }
   return CSPH_OK;
 }
@@ -37,8 +39,10 @@ static int check_particle(csph_sim *sim, int64_t i) {
   if (!(h[i] > 0.0) || !isfinite(h[i])) return csph_bad_real(sim, i, "h", -1, h[i], "must be positive and finite");
   if (sim->field[CSPH_F_S]) {
     const double *S = CSPH_R(sim, S);
-    for (int c = 0; c < 6; ++c)
-      if (!isfinite(S[c * sim->stride + i])) return csph_bad_real(sim, i, "S", c, S[c * sim->stride + i], "is not finite");
+    for (int c = 0; c < 6; ++c) {
+      const double s = S[c * sim->stride + i];
+      if (!isfinite(s)) return csph_bad_real(sim, i, "S", c, s, "is not finite");
+    }
   }
   return CSPH_OK;
 }
