@@ -60,3 +60,24 @@ def test_one_thread_after_another_is_fine():
         worker.start()
         worker.join()
     assert sim.t == T / 2
+
+
+def test_binding_refuses_a_second_call_while_the_library_steps():
+    """The binding's own guard, for code that drives pycsph._core directly: while one thread is in
+    advance (without the GIL), field() and advance() from another raise StateError."""
+    sim = sl.start(scene())
+    core = sim.core
+    worker = threading.Thread(target=core.advance, args=(T, 0, 0.0))
+    worker.start()
+    refused = []
+    while worker.is_alive() and len(refused) < 2:
+        for call in (lambda: core.field("x"), lambda: core.advance(T, 1, 0.0)):  # never past T
+            try:
+                call()
+            except cs.StateError as err:
+                refused.append(str(err))
+        time.sleep(0.001)
+    worker.join()
+    assert any("field 'x' requested while advance runs in another thread" in r for r in refused), refused
+    assert any("advance called while advance runs in another thread" in r for r in refused), refused
+    assert core.clock()["t"] == T
