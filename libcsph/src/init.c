@@ -178,5 +178,6 @@ int csph_sim_resume(csph_sim *sim, const csph_clock *clock) {
   }
   CSPH_CALL(finish_setup(sim, 0));
   sim->clock = *clock;
+  sim->written = 1; /* a checkpoint of fields written after the last step: taken where the run would */
   return CSPH_OK;
 }

@@ -138,3 +138,19 @@ def test_ids_are_read_only():
     with pytest.raises(ValueError, match="read-only"):
         sim.id[:] = 0
     assert sorted(sim.id) == list(range(N))
+
+
+def test_checkpoint_of_written_fields_restarts_as_the_run_continues(tmp_path):
+    """A checkpoint taken after a write and before the next run holds the written e with the old
+    total energy; the restarted run takes the write at its first step, as the original does."""
+    sim = sl.start(box())
+    sim.run(0.01)
+    sim.e[index_of(sim, 4)] *= 1.5
+    sim.v[0, index_of(sim, 9)] += 0.05
+    path = sim.checkpoint(tmp_path / "written.h5")
+    again = cs.Simulation.restart(path, threads=1, progress=False)
+    for s in (sim, again):
+        s.run(1e30, max_steps=10)
+    assert sim.step == again.step
+    for name in ("x", "v", "e", "E"):
+        assert np.array_equal(sim.field(name), again.field(name)), name
