@@ -154,6 +154,16 @@ cdef class Simulation:
     cdef c.csph_sim *ptr
     cdef readonly Context context
     cdef readonly int dim
+    cdef const char *busy  # the call running without the GIL, or NULL
+
+    cdef int _enter(self, const char *what) except -1:
+        """Mark the simulation busy with what for a call that releases the GIL; StateError if
+        another thread's call is under way (the library is not reentrant on one simulation)."""
+        if self.busy != NULL:
+            raise StateError(f"libcsph simulation: {what.decode()} called while "
+                             f"{self.busy.decode()} runs in another thread")
+        self.busy = what
+        return 0
 
     def __cinit__(self, Context context not None, int dim, dict settings=None):
         cdef c.csph_config cfg
@@ -205,6 +215,14 @@ cdef class Simulation:
     def resize(self, int64_t n):
         """Set the number of particles (before :meth:`init`); fields are zeroed."""
         _check(self.context, c.csph_sim_resize(self.ptr, n))
+
+    def memory_estimate(self, int64_t n):
+        """Bytes that n particles will take once initialised (fields, neighbour lists of a uniform
+        lattice, cells, scratch), before anything is allocated: ``csph_sim_memory_estimate``.
+        Add the materials first."""
+        cdef int64_t nbytes = 0
+        _check(self.context, c.csph_sim_memory_estimate(self.ptr, n, &nbytes))
+        return nbytes
 
     @property
     def n(self):
@@ -259,15 +277,16 @@ cdef class Simulation:
     def field_info(self, name):
         """Description of a field: dict with name, units, doc, ncomp, shape
         ('scalar', 'vector', 'matrix', 'tensor' (symmetric 3x3, 6 components) or
-        'tensor_gradient' (6 x dim)), dtype, access ('input', 'state', 'derived', 'internal')
-        and allocated (bool)."""
+        'tensor_gradient' (6 x dim)), dtype, access ('input', 'state', 'derived', 'internal'),
+        allocated and writable (bool: whether :meth:`field` gives a writable view now)."""
         cdef c.csph_field_info info
         cdef int fid = self._lookup(name)
         _check(self.context, c.csph_sim_field_info(self.ptr, fid, &info))
         fname = (<bytes>info.name).decode()
         return dict(name=fname, units=(<bytes>info.units).decode(), doc=(<bytes>info.doc).decode(),
                     ncomp=info.ncomp, shape=SHAPES[info.shape], dtype=np.dtype(_DTYPES[info.type]),
-                    access=ACCESS[info.access], allocated=bool(info.allocated))
+                    access=ACCESS[info.access], allocated=bool(info.allocated),
+                    writable=bool(info.writable))
 
     def field(self, name):
         """A numpy view onto the current storage of a field.
@@ -278,9 +297,13 @@ cdef class Simulation:
             Shape ``(n,)`` for scalar fields, ``(ncomp, n)`` for vector,
             matrix and tensor fields (components in the library's order,
             matrices row-major); dtype float64, int32
-            or int64. The view keeps this simulation alive. Derived and
-            internal fields are read-only. Valid until :attr:`generation`
-            changes: fetch a fresh view after ``advance``, ``init``, ``resize``.
+            or int64. The view keeps this simulation alive. It is writable
+            when ``field_info(name)["writable"]``: before :meth:`init` the
+            input and state fields, after it x, v, m, e, mat, S and (h_mode
+            constant) h, which the next :meth:`advance` checks and takes
+            (the library's ``csph_field_info.writable``). Valid until
+            :attr:`generation` changes: fetch a fresh view after
+            ``advance``, ``init``, ``resize``.
         """
         cdef c.csph_field_info info
         cdef void *data = NULL
@@ -288,6 +311,9 @@ cdef class Simulation:
         cdef int64_t n = 0
         cdef cnp.npy_intp dims[2]
         cdef int fid = self._lookup(name)
+        if self.busy != NULL:
+            raise StateError(f"libcsph simulation: field {name!r} requested while {self.busy.decode()} "
+                             "runs in another thread (its storage may move)")
         _check(self.context, c.csph_sim_field_info(self.ptr, fid, &info))
         _check(self.context, c.csph_sim_field(self.ptr, fid, &data, &stride))
         _check(self.context, c.csph_sim_count(self.ptr, &n))
@@ -299,7 +325,7 @@ cdef class Simulation:
             view = whole[0, :n]
         else:
             view = whole[:, :n]
-        if info.access in (c.CSPH_FIELD_DERIVED, c.CSPH_FIELD_INTERNAL):
+        if not info.writable:
             view.flags.writeable = False
         return view
 
@@ -320,8 +346,10 @@ cdef class Simulation:
         """
         cdef int rc
         cdef int mode = c.CSPH_INIT_FROM_PRESSURE if from_pressure else c.CSPH_INIT_FROM_ENERGY
+        self._enter(b"init")
         with nogil:
             rc = c.csph_sim_init(self.ptr, mode)
+        self.busy = NULL
         _check(self.context, rc)
 
     def advance(self, double t_end, int64_t max_steps=0, double dt_max=0.0):
@@ -334,8 +362,10 @@ cdef class Simulation:
             A run-time guard tripped; the state is left at the last good step.
         """
         cdef int rc
+        self._enter(b"advance")
         with nogil:
             rc = c.csph_sim_advance(self.ptr, t_end, max_steps, dt_max)
+        self.busy = NULL
         _check(self.context, rc)
 
     def set_velocity(self, int material, v):
@@ -357,8 +387,10 @@ cdef class Simulation:
         prescribed particles out."""
         cdef c.csph_stats s
         cdef int rc
+        self._enter(b"stats")
         with nogil:
             rc = c.csph_sim_stats(self.ptr, &s)
+        self.busy = NULL
         _check(self.context, rc)
         return dict(t=s.t, step=s.step, dt=s.dt, dt_limit=DT_LIMITS.get(s.dt_limit, "unknown"),
                     dt_particle=s.dt_particle, rebuilds=s.rebuilds, pairs=s.pairs, ghosts=s.ghosts,
@@ -391,6 +423,8 @@ cdef class Simulation:
         clk.dt_limit = int(clock.get("dt_limit", c.CSPH_DT_CFL))
         clk.dt_particle = int(clock.get("dt_particle", -1))
         clk.work = float(clock.get("work", 0.0))
+        self._enter(b"resume")
         with nogil:
             rc = c.csph_sim_resume(self.ptr, &clk)
+        self.busy = NULL
         _check(self.context, rc)

@@ -2,6 +2,7 @@
 
 import dataclasses
 import math
+import numbers
 import pathlib
 import re
 import sys
@@ -9,7 +10,8 @@ import time
 
 import numpy as np
 
-from . import _core
+from . import _core, memory
+from .busy import BusyGuard
 from .errors import InputError, PhysicsError
 from .io import session
 from .progress import RunReport, check_mode
@@ -18,6 +20,13 @@ from .scene import Scene
 __all__ = ["Simulation"]
 
 _CHUNK_SECONDS = 0.25  # wall time of one advance call, hence of one progress update
+
+
+def _number(name, value):
+    """value of run's argument name as a float; TypeError for a non-number (a str included)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"run: {name} must be a number, got {value!r}")
+    return float(value)
 
 
 class Simulation:
@@ -60,6 +69,14 @@ class Simulation:
     property again, or keep a ``.copy()``. Use the ``id`` field to follow
     particles: particle ``id = k`` is the k-th particle added to the scene.
 
+    The views of ``x``, ``v``, ``m``, ``e``, ``mat``, ``S`` and (with
+    ``h_mode="constant"``) ``h`` are writable: the next :meth:`run` checks
+    what was written as the scene's particles are checked (InputError naming
+    the particle id and the field) and takes it; a written ``e`` or ``v``
+    keeps the other and sets the total energy. The others are read-only:
+    they are derived from the evolved state (``rho``, ``p``, ``cs``, ...)
+    or identify the particles (``id``).
+
     Inside a :func:`pycsph.io.session.defaults` block the first simulation
     created takes its output, log, metadata and restart options.
     """
@@ -93,18 +110,24 @@ class Simulation:
         self._initial = self.stats()
         v = self.v
         self._momentum_scale = float(np.sum(self.m * np.sqrt(np.sum(v * v, axis=0))))
-        if self._momentum_scale == 0.0:
-            self._momentum_scale = math.sqrt(2.0 * self._initial["mass"] * self._initial["energy"])
+        if self._momentum_scale == 0.0:  # at rest: from the energy, or (E0 <= 0) the sound speed
+            energy = self._initial["energy"]
+            self._momentum_scale = (math.sqrt(2.0 * self._initial["mass"] * energy) if energy > 0.0
+                                    else float(np.sum(self.m * self.cs)))
 
     def _init_core(self, scene):
         """The library simulation of the scene, initialised: its settings, materials and
-        particles (the library checks them all)."""
+        particles (the library checks them all). MemoryError before anything large is
+        allocated if the library's estimate and the scene's arrays exceed the free memory."""
         from .io.restart import initial_state_digests
-        data = scene.particles()
-        self._initial_state = initial_state_digests(data)  # checked by a restart given a scene
         self.core = _core.Simulation(self._context, scene.dim, scene.settings())
         for mat in self.materials:
             self.core.add_material(mat.params())
+        n = scene.n
+        if n > 0:  # the library's storage and the scene's arrays joined for it: x, v, m, rho, e or p, h, mat
+            memory.check_fits(self.core.memory_estimate(n) + n * 8 * (2 * scene.dim + 5), n)
+        data = scene.particles()
+        self._initial_state = initial_state_digests(data)  # checked by a restart given a scene
         self.core.resize(data["x"].shape[0])
         names = ["x", "v", "m", "rho", "mat", "p" if data["from_pressure"] else "e"]
         if data["h"] is not None:
@@ -129,6 +152,7 @@ class Simulation:
         self.metadata = dict(metadata or {})
         self.restarted_from = None
         self._active = ()  # the output series of the run going on
+        self._busy = BusyGuard("Simulation")
         self._context = _core.Context()
         self._context.threads = 0 if threads is None else int(threads)
 
@@ -202,14 +226,16 @@ class Simulation:
         continues bit for bit (see :mod:`pycsph.io.checkpoint`).
 
         The file is written under a temporary name and renamed, so it is
-        complete or absent. Returns its Path.
+        complete or absent. Returns its Path. StateError if another thread
+        is running the simulation (the state would be torn).
         """
         from .io.checkpoint import write_checkpoint
         path = pathlib.Path(path)
-        state = {"initial": self._initial, "momentum_scale": self._momentum_scale,
-                 "initial_state": self._initial_state,
-                 "outputs": [s.describe(relative_to=path.parent) for s in self._active or self.outputs]}
-        return pathlib.Path(write_checkpoint(self, path, python_state=state))
+        with self._busy("checkpoint()"):
+            state = {"initial": self._initial, "momentum_scale": self._momentum_scale,
+                     "initial_state": self._initial_state,
+                     "outputs": [s.describe(relative_to=path.parent) for s in self._active or self.outputs]}
+            return pathlib.Path(write_checkpoint(self, path, python_state=state))
 
     def _locate(self, message):
         """The library's message, with the scene group of the particle it names."""
@@ -228,7 +254,8 @@ class Simulation:
     step = property(lambda self: self.core.clock()["step"], doc="Steps taken since the start.")
 
     def field(self, name):
-        """View of a field by name: shape (n,) for scalars, (ncomp, n) otherwise.
+        """View of a field by name: shape (n,) for scalars, (ncomp, n) otherwise;
+        writable when ``field_info(name)["writable"]`` (see the class notes).
 
         Raises
         ------
@@ -249,13 +276,15 @@ class Simulation:
 
     x = property(lambda self: self.core.field("x"), doc="Positions (m), shape (dim, n).")
     v = property(lambda self: self.core.field("v"), doc="Velocities (m/s), shape (dim, n).")
-    rho = property(lambda self: self.core.field("rho"), doc="Densities (kg/m^3), shape (n,).")
-    p = property(lambda self: self.core.field("p"), doc="Pressures (Pa), shape (n,).")
+    rho = property(lambda self: self.core.field("rho"), doc="Densities (kg/m^3), shape (n,), read-only.")
+    p = property(lambda self: self.core.field("p"), doc="Pressures (Pa), shape (n,), read-only.")
     e = property(lambda self: self.core.field("e"), doc="Specific internal energies (J/kg), shape (n,).")
     m = property(lambda self: self.core.field("m"), doc="Masses (kg), shape (n,).")
-    h = property(lambda self: self.core.field("h"), doc="Smoothing lengths (m), shape (n,).")
+    h = property(lambda self: self.core.field("h"),
+                 doc="Smoothing lengths (m), shape (n,); writable with h_mode 'constant' only.")
     cs = property(lambda self: self.core.field("cs"), doc="Sound speeds (m/s), shape (n,), read-only.")
-    id = property(lambda self: self.core.field("id"), doc="Global particle ids (input order), shape (n,).")
+    id = property(lambda self: self.core.field("id"),
+                  doc="Global particle ids (input order), shape (n,), read-only.")
     mat = property(lambda self: self.core.field("mat"), doc="Material ids, shape (n,).")
 
     def set_velocity(self, material, v):
@@ -316,13 +345,14 @@ class Simulation:
         dict
             ``momentum``: ``|P - P0|`` divided by ``sum m|v|`` at the start,
             or by ``sqrt(2 M E0)`` (M total mass, E0 initial energy) if
-            everything started at rest; ``energy``: ``(E + W - A) - (E0 + W0)``
-            divided by ``E0``, with E = sum m E (kinetic + internal), W the
-            potential energy of gravity and A the work of the prescribed
-            particles (``stats()["work"]``). Both are NaN where the scale is
-            zero. Walls, prescribed particles and gravity exchange momentum
-            with the outside, so the momentum drift measures conservation only
-            without them.
+            everything started at rest, by ``sum m c_s`` if also E0 <= 0 (a
+            compressed solid at p = 0 has e < 0); ``energy``:
+            ``(E + W - A) - (E0 + W0)`` divided by ``|E0|``, with E = sum m E
+            (kinetic + internal), W the potential energy of gravity and A the
+            work of the prescribed particles (``stats()["work"]``). Both are
+            NaN where the scale is zero. Walls, prescribed particles and
+            gravity exchange momentum with the outside, so the momentum drift
+            measures conservation only without them.
         """
         s = self.stats() if stats is None else stats
         s0 = self._initial
@@ -331,7 +361,7 @@ class Simulation:
         scale_e = s0["energy"]
         de = (s["energy"] + s["potential"] - s["work"]) - (s0["energy"] + s0["potential"] - s0.get("work", 0.0))
         return dict(momentum=float(np.sqrt(np.sum(dp * dp))) / scale_p if scale_p > 0 else math.nan,
-                    energy=de / scale_e if scale_e != 0 else math.nan)
+                    energy=de / abs(scale_e) if scale_e != 0 else math.nan)
 
     # ------------------------------------------------------------ running
     def _open_log(self, series):
@@ -371,6 +401,17 @@ class Simulation:
         PhysicsError
             A run-time guard tripped; the state is the last good step
             (written by outputs with ``at_end``, and the error is logged).
+        TypeError
+            t_end or dt_max is not a number (a str is not).
+        ValueError
+            t_end is not finite or before the current time :attr:`t`;
+            max_steps or dt_max out of range.
+        InputError
+            A field written since the last step (see :meth:`field`) holds
+            a bad value; the message names the particle and the field.
+        StateError
+            Another thread is running this simulation or writing its
+            checkpoint.
 
         Notes
         -----
@@ -379,16 +420,27 @@ class Simulation:
         interrupt between chunks; the result is the same as one call.
         Chunks also end on the output steps and times; a run stops exactly
         on each output time (the step landing there is shortened).
+
+        A simulation runs in one thread at a time: :meth:`run` or
+        :meth:`checkpoint` called from another thread while it runs raises
+        StateError.
         """
-        t_end = float(t_end)
+        with self._busy("run()"):
+            return self._run(t_end, max_steps, dt_max, output)
+
+    def _run(self, t_end, max_steps, dt_max, output):
+        t_end = _number("t_end", t_end)
         if not math.isfinite(t_end):
             raise ValueError(f"run: t_end = {t_end!r} must be finite")
+        if t_end < self.t:
+            raise ValueError(f"run: t_end = {t_end!r} is before the current time t = {self.t!r}; "
+                             "a simulation only runs forward")
         if max_steps is not None and (isinstance(max_steps, bool) or
                                       not isinstance(max_steps, (int, np.integer)) or max_steps < 1):
             raise ValueError(f"run: max_steps = {max_steps!r} must be None or an integer >= 1")
-        if dt_max is not None and not float(dt_max) > 0.0:
+        dt_cap = 0.0 if dt_max is None else _number("dt_max", dt_max)
+        if dt_max is not None and not dt_cap > 0.0:
             raise ValueError(f"run: dt_max = {dt_max!r} must be None or > 0")
-        dt_cap = 0.0 if dt_max is None else float(dt_max)
         series = self.outputs + self._series(output, "run: output")
         log = self._open_log(series)
         start = self.core.clock()
@@ -403,7 +455,7 @@ class Simulation:
                 s.bind(self, report.event)
                 s.start(self)
             self._advance(t_end, max_steps, dt_cap, series, report)
-        except PhysicsError as err:
+        except (PhysicsError, InputError) as err:
             reason, error = "error", err
             raise
         except KeyboardInterrupt as err:
@@ -430,8 +482,8 @@ class Simulation:
             step0, wall0 = self.step, time.perf_counter()
             try:
                 self.core.advance(t_stop, k, dt_cap)
-            except PhysicsError as err:
-                raise PhysicsError(self._locate(str(err))) from None
+            except (PhysicsError, InputError) as err:  # a guard, or a bad value written to a field
+                raise type(err)(self._locate(str(err))) from None
             taken, wall = self.step - step0, time.perf_counter() - wall0
             if taken == 0:
                 break

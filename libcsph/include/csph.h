@@ -301,6 +301,13 @@ CSPH_API int csph_sim_get_material(const csph_sim *sim, int id, csph_material *m
 /** Set the number of particles (allocates the fields the scheme and the registered materials
  * need, contents zeroed: materials with strength must be added before). Only before init. */
 CSPH_API int csph_sim_resize(csph_sim *sim, int64_t n);
+/** Estimate of the bytes n particles will take once initialised, for a check before
+ * csph_sim_resize (add the materials first: they decide the fields): the fields with their
+ * headroom, the neighbour lists of a uniform lattice at the scheme's k_h and skin, the cell lists
+ * and scratch. Compressed or disordered scenes have longer lists; measured within 30 % of the
+ * resident size of uniform scenes (docs/robustness.md). CSPH_ERR_ARG for n outside the count
+ * range of csph_sim_resize. */
+CSPH_API int csph_sim_memory_estimate(const csph_sim *sim, int64_t n, int64_t *bytes);
 /** Number of real (owned) particles. */
 CSPH_API int csph_sim_count(const csph_sim *sim, int64_t *n);
 
@@ -333,6 +340,8 @@ typedef struct csph_field_info {
   int type;           /* csph_field_type */
   int access;         /* csph_field_access */
   int allocated;      /* 1 if this simulation's scheme uses the field */
+  int writable;       /* 1 if a caller may write it now: before init the input and state fields; after
+                         init x, v, m, e, mat, S and (h_mode constant) h, checked at the next advance */
 } csph_field_info;
 
 /** Number of fields in the registry (allocated or not). */
@@ -346,6 +355,12 @@ CSPH_API int csph_sim_field_info(const csph_sim *sim, int field, csph_field_info
  * Valid until the next call that changes the generation counter (resize, init, steps that
  * reorder particles); re-fetch when csph_sim_generation changes. CSPH_ERR_STATE if the field
  * is not allocated for this scheme.
+ * After init, the fields that csph_field_info.writable marks may be written through the pointer of
+ * this call (fetched after the last advance): the next csph_sim_advance validates them as init
+ * validates its input (CSPH_ERR_INPUT naming the particle's id and the field), keeps the written
+ * internal energy e (the total energy follows e and v) and re-derives the state. The other fields are
+ * derived from the evolved state (rho, p, cs, ...) or identify particles (id): writes to them are
+ * lost or corrupt the run. The check is one pass over the particles, made only after such a call.
  */
 CSPH_API int csph_sim_field(csph_sim *sim, int field, void **data, int64_t *stride);
 /** Counter that changes whenever field pointers or particle order may have changed. */

@@ -138,6 +138,16 @@ int csph_fields_allocated(const csph_sim *sim, int field) {
   return (d->need & sim->need) != 0 && (d->stage_of < 0 || (sim->need & CSPH_NEED_RK2));
 }
 
+int csph_fields_writable(const csph_sim *sim, int field) {
+  const int access = registry[field].access;
+  if (!sim->initialized) return access == CSPH_FIELD_INPUT || access == CSPH_FIELD_STATE;
+  switch (field) { /* what csph_apply_writes checks and takes; the rest is derived or identity */
+    case CSPH_F_X: case CSPH_F_V: case CSPH_F_M: case CSPH_F_E_INT: case CSPH_F_MAT: case CSPH_F_S: return 1;
+    case CSPH_F_H: return sim->cfg.h_mode == CSPH_H_CONSTANT;
+    default: return 0;
+  }
+}
+
 size_t csph_fields_elem_size(int field) {
   switch (registry[field].type) {
     case CSPH_TYPE_INT32: return sizeof(int32_t);
@@ -170,12 +180,25 @@ int csph_sim_field_info(const csph_sim *sim, int field, csph_field_info *info) {
   info->type = d->type;
   info->access = d->access;
   info->allocated = csph_fields_allocated(sim, field);
+  info->writable = csph_fields_writable(sim, field);
   return CSPH_OK;
 }
 
 /* Row length: padded so that component rows and fields start at different offsets within a
  * 4 KiB page (PERFORMANCE.md: 4 KiB aliasing of same-offset SoA rows costs up to 2.2x). */
 static int64_t row_stride(int64_t cap) { return ((cap + 7) / 8) * 8 + 40; }
+
+/* The allocation of field f for rows of length stride: the rows and the room to align them. */
+static size_t block_bytes(const csph_sim *sim, int f, int64_t stride) {
+  return (size_t)csph_fields_ncomp(sim, f) * (size_t)stride * csph_fields_elem_size(f) + 64 + 32 * 128;
+}
+
+int64_t csph_fields_bytes(const csph_sim *sim, int64_t cap) {
+  int64_t total = 0;
+  for (int f = 0; f < CSPH_NFIELDS; ++f)
+    if (csph_fields_allocated(sim, f)) total += (int64_t)block_bytes(sim, f, row_stride(cap < 1 ? 1 : cap));
+  return total;
+}
 
 static void *align_block(void *block, int field) {
   uintptr_t p = ((uintptr_t)block + 63u) & ~(uintptr_t)63u;
@@ -191,8 +214,7 @@ int csph_fields_reserve(csph_sim *sim, int64_t cap, int64_t keep) {
     if (!csph_fields_allocated(sim, f)) continue;
     size_t es = csph_fields_elem_size(f);
     int nc = csph_fields_ncomp(sim, f);
-    size_t bytes = (size_t)nc * (size_t)stride * es;
-    nblock[f] = calloc(1, bytes + 64 + 32 * 128);
+    nblock[f] = calloc(1, block_bytes(sim, f, stride));
     if (!nblock[f]) {
       for (int g = 0; g < f; ++g) free(nblock[g]);
       return csph_error(sim->ctx, CSPH_ERR_NOMEM, "out of memory for %lld particles (field '%s')",

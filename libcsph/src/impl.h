@@ -74,6 +74,7 @@ struct csph_sim {
   void *block[CSPH_NFIELDS]; /* allocation behind field[] */
   uint64_t generation;
   int initialized;
+  int written; /* a writable field was handed out since the last advance (csph_apply_writes) */
   int64_t next_id; /* global id of the next added particle; 0: not yet known (parts.c) */
 
   struct csph_ghost *ghost;
@@ -117,6 +118,8 @@ int csph_fields_ncomp(const csph_sim *sim, int field);
 int csph_fields_type(int field);
 int csph_fields_access(int field);
 int csph_fields_allocated(const csph_sim *sim, int field);
+/* 1 if a caller may write the field now (csph_field_info.writable). */
+int csph_fields_writable(const csph_sim *sim, int field);
 size_t csph_fields_elem_size(int field);
 /* The field holding dq/dt of an evolved field q, and its RK2 stage copy; -1 if not evolved. */
 int csph_fields_rate(int field);
@@ -130,6 +133,8 @@ unsigned csph_fields_mirror(const csph_sim *sim, int field, int comp);
 /* The first real particle with a non-finite value in a field checked at `check` (CSPH_CHECK_*),
  * or -1; *field and *comp are the first such field (registry order) and component there. */
 int64_t csph_fields_first_bad(const csph_sim *sim, int check, int *field, int *comp);
+/* Bytes that csph_fields_reserve allocates for cap particles of sim's scheme (sim->need). */
+int64_t csph_fields_bytes(const csph_sim *sim, int64_t cap);
 /* (Re)allocate every needed field to hold cap particles, keeping the first keep ones. */
 int csph_fields_reserve(csph_sim *sim, int64_t cap, int64_t keep);
 void csph_fields_free(csph_sim *sim);
@@ -165,6 +170,22 @@ void csph_copy_parallel(const csph_ctx *ctx, void *dst, const void *src, size_t 
  * them with the state). Returns the first particle where they are not finite, or -1. */
 int64_t csph_state_outputs(csph_sim *sim);
 
+/* ---- validation of particle data (init.c) and of fields written after init (writes.c) */
+/* CSPH_ERR_INPUT "particle <id>: field 'name'[comp] = value rule" (comp < 0: a scalar); the id is
+ * the global one once the simulation is initialised, the index before. */
+int csph_bad_real(csph_sim *sim, int64_t i, const char *field, int comp, double value, const char *rule);
+/* Magnitudes of the particle data where a product or quotient of two stays finite (scales.c): m,
+ * rho, h and h^(d+1) within [2^-511, 2^511], p, e and v below 2^511 (checked before the sound floors
+ * are resolved); the EOS outputs finite, cs and the impedance Z below 2^511 (once the particles are
+ * sorted). CSPH_ERR_INPUT naming the particle and the field (of p and e the given one first). */
+int csph_check_input_scales(csph_sim *sim, int energy_from);
+int csph_check_output_scales(csph_sim *sim);
+/* Periodic images must not wrap around twice: CSPH_ERR_INPUT if a box is shorter than twice the reach. */
+int csph_check_periodic_extent(csph_sim *sim);
+/* Before a step after a writable field was handed out: validate the fields a caller may write,
+ * take a written e (E = e + v^2/2 where e or v changed) and derive the EOS outputs from them. */
+int csph_apply_writes(csph_sim *sim);
+
 /* ---- walls (boundaries.c) */
 /* Reflect real particles that crossed a wall (position and normal velocity). */
 void csph_boundary_reflect(csph_sim *sim);
@@ -181,6 +202,13 @@ int csph_neighbors_refresh(csph_sim *sim, int allow_sort, double lookahead);
 int csph_neighbors_build(csph_sim *sim, int sort);
 /* Lists (and ghosts) from the stored reference positions x_ref, h_ref, without reordering. */
 int csph_neighbors_rebuild_lists(csph_sim *sim);
+/* Positions must resolve the smoothing length: |x_k| < 2^32 h keeps the spacing of doubles there
+ * below 2^-20 h (1e-6 h). Beyond it a particle's steps round away, and the cell grid of the
+ * neighbour search cannot cover the scene (a particle at x = 1e18, or one flying off at 1e150 m/s,
+ * made the cell count overflow). status (CSPH_ERR_INPUT at init, CSPH_ERR_PHYSICS in a step, whose
+ * number and time the message then gives) names the first particle beyond, its axis and h. */
+#define CSPH_POSITION_RANGE 4294967296.0 /* 2^32 */
+int csph_neighbors_check_resolution(csph_sim *sim, int status);
 /* CSPH_ERR_INPUT if two particles (or a particle and its mirror) coincide. */
 int csph_neighbors_check_overlap(csph_sim *sim);
 /* First real particle of part t of `parts` contiguous parts with about equal pair-loop work,

@@ -7,7 +7,7 @@
 #include "comm.h"
 #include "impl.h"
 
-static int bad_real(csph_sim *sim, int64_t i, const char *field, int comp, double value, const char *rule) {
+int csph_bad_real(csph_sim *sim, int64_t i, const char *field, int comp, double value, const char *rule) {
   const int64_t *id = CSPH_I64(sim, ID);
   long long pid = sim->initialized ? (long long)id[i] : (long long)i; /* ids are assigned by init */
   if (comp >= 0)
@@ -36,34 +36,37 @@ static int validate_inputs(csph_sim *sim, int energy_from, int resuming) {
   for (int64_t i = 0; i < n; ++i) {
     for (int k = 0; k < dim; ++k) {
       double xk = x[k * st + i];
-      if (!isfinite(xk)) return bad_real(sim, i, "x", k, xk, "is not finite");
-      if (!isfinite(v[k * st + i])) return bad_real(sim, i, "v", k, v[k * st + i], "is not finite");
+      if (!isfinite(xk)) return csph_bad_real(sim, i, "x", k, xk, "is not finite");
+      if (!isfinite(v[k * st + i])) return csph_bad_real(sim, i, "v", k, v[k * st + i], "is not finite");
       int lo = cfg->bc_lo[k], hi = cfg->bc_hi[k];
-      /* resuming: particles may have left a periodic box since the last wrap (at rebuilds) */
+      /* resuming: particles may have left a periodic box since the last wrap (at rebuilds), which
+       * brings them back by one box length */
+      const double len = cfg->box_hi[k] - cfg->box_lo[k];
       if (lo == CSPH_BC_PERIODIC && !resuming && !(xk >= cfg->box_lo[k] && xk < cfg->box_hi[k]))
-        return bad_real(sim, i, "x", k, xk, "lies outside the periodic box");
+        return csph_bad_real(sim, i, "x", k, xk, "lies outside the periodic box");
+      if (lo == CSPH_BC_PERIODIC && resuming && !(xk >= cfg->box_lo[k] - len && xk < cfg->box_hi[k] + len))
+        return csph_bad_real(sim, i, "x", k, xk, "lies more than a box length outside the periodic box");
       if (lo == CSPH_BC_WALL && !(xk > cfg->box_lo[k]))
-        return bad_real(sim, i, "x", k, xk, "is not inside the lower wall");
+        return csph_bad_real(sim, i, "x", k, xk, "is not inside the lower wall");
       if (hi == CSPH_BC_WALL && !(xk < cfg->box_hi[k]))
-        return bad_real(sim, i, "x", k, xk, "is not inside the upper wall");
+        return csph_bad_real(sim, i, "x", k, xk, "is not inside the upper wall");
     }
-    if (!(m[i] > 0.0) || !isfinite(m[i])) return bad_real(sim, i, "m", -1, m[i], "must be positive and finite");
+    if (!(m[i] > 0.0) || !isfinite(m[i])) return csph_bad_real(sim, i, "m", -1, m[i], "must be positive and finite");
     if (mat[i] < 0 || mat[i] >= sim->nmat) {
       const int64_t *id = CSPH_I64(sim, ID);
       return csph_error(sim->ctx, CSPH_ERR_INPUT, "particle %lld: field 'mat' = %d is not a registered material (%d exist)",
                         (long long)(sim->initialized ? id[i] : i), mat[i], sim->nmat);
     }
     if (with_h && (!(h[i] > 0.0) || !isfinite(h[i])))
-      return bad_real(sim, i, "h", -1, h[i], "must be positive and finite (or leave every h at 0 to derive it)");
+      return csph_bad_real(sim, i, "h", -1, h[i], "must be positive and finite (or leave every h at 0 to derive it)");
     const double given = energy_from == CSPH_INIT_FROM_PRESSURE ? p[i] : e[i];
     const char *field, *rule = csph_eos_state_problem(&sim->mats[mat[i]], energy_from, rho[i], given, &field);
-    if (rule) return bad_real(sim, i, field, -1, strcmp(field, "rho") ? given : rho[i], rule);
+    if (rule) return csph_bad_real(sim, i, field, -1, strcmp(field, "rho") ? given : rho[i], rule);
   }
   return CSPH_OK;
 }
 
-/* Periodic images must not wrap around twice: the box must exceed twice the reach. */
-static int check_periodic_extent(csph_sim *sim) {
+int csph_check_periodic_extent(csph_sim *sim) {
   const double *h = CSPH_R(sim, H);
   double hmax = 0.0;
   for (int64_t i = 0; i < sim->n; ++i) hmax = h[i] > hmax ? h[i] : hmax;
@@ -101,13 +104,14 @@ static int resolve_sound_floors(csph_sim *sim) {
 }
 
 static int finish_setup(csph_sim *sim, int sort) {
-  CSPH_CALL(check_periodic_extent(sim));
+  CSPH_CALL(csph_check_periodic_extent(sim));
   sim->initialized = 1;
-  int rc = sort ? csph_neighbors_build(sim, 1) : csph_neighbors_rebuild_lists(sim);
+  int rc = csph_neighbors_check_resolution(sim, CSPH_ERR_INPUT);
+  if (rc == CSPH_OK) rc = sort ? csph_neighbors_build(sim, 1) : csph_neighbors_rebuild_lists(sim);
   if (rc == CSPH_OK) rc = csph_neighbors_check_overlap(sim);
-  if (rc == CSPH_OK && csph_state_outputs(sim) >= 0)
-    rc = csph_error(sim->ctx, CSPH_ERR_INPUT, "the EOS gives a non-finite pressure or sound speed");
+  if (rc == CSPH_OK) rc = csph_check_output_scales(sim);
   if (rc != CSPH_OK) sim->initialized = 0;
+  sim->written = 0;
   return rc;
 }
 
@@ -140,6 +144,7 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
     E[i] = e[i] + 0.5 * v2;
     if (!with_h) h[i] = csph_smoothing_length(sim->cfg.k_h, m[i] / rho[i], dim); /* METHOD 2.3 */
   }
+  CSPH_CALL(csph_check_input_scales(sim, energy_from));
   CSPH_CALL(resolve_sound_floors(sim));
   CSPH_CALL(finish_setup(sim, 1));
   /* t, step, dt_prev, rebuilds (the first build), no step yet, no work of prescribed particles */
@@ -169,10 +174,11 @@ int csph_sim_resume(csph_sim *sim, const csph_clock *clock) {
   const double *xr = CSPH_R(sim, X_REF), *hr = CSPH_R(sim, H_REF);
   for (int64_t i = 0; i < sim->n; ++i) {
     for (int k = 0; k < sim->dim; ++k)
-      if (!isfinite(xr[k * sim->stride + i])) return bad_real(sim, i, "x_ref", k, xr[k * sim->stride + i], "is not finite");
-    if (!(hr[i] > 0.0) || !isfinite(hr[i])) return bad_real(sim, i, "h_ref", -1, hr[i], "must be positive and finite");
+      if (!isfinite(xr[k * sim->stride + i])) return csph_bad_real(sim, i, "x_ref", k, xr[k * sim->stride + i], "is not finite");
+    if (!(hr[i] > 0.0) || !isfinite(hr[i])) return csph_bad_real(sim, i, "h_ref", -1, hr[i], "must be positive and finite");
   }
   CSPH_CALL(finish_setup(sim, 0));
   sim->clock = *clock;
+  sim->written = 1; /* a checkpoint of fields written after the last step: taken where the run would */
   return CSPH_OK;
 }
