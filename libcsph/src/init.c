@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "boundaries.h"
 #include "eos.h"
 #include "comm.h"
 #include "impl.h"
@@ -46,9 +47,9 @@ static int validate_inputs(csph_sim *sim, int energy_from, int resuming) {
         return csph_bad_real(sim, i, "x", k, xk, "lies outside the periodic box");
       if (lo == CSPH_BC_PERIODIC && resuming && !(xk >= cfg->box_lo[k] - len && xk < cfg->box_hi[k] + len))
         return csph_bad_real(sim, i, "x", k, xk, "lies more than a box length outside the periodic box");
-      if (lo == CSPH_BC_WALL && !(xk > cfg->box_lo[k]))
+      if (csph_boundary_mirrors(lo) && !(xk > cfg->box_lo[k]))
         return csph_bad_real(sim, i, "x", k, xk, "is not inside the lower wall");
-      if (hi == CSPH_BC_WALL && !(xk < cfg->box_hi[k]))
+      if (csph_boundary_mirrors(hi) && !(xk < cfg->box_hi[k]))
         return csph_bad_real(sim, i, "x", k, xk, "is not inside the upper wall");
     }
     if (!(m[i] > 0.0) || !isfinite(m[i])) return csph_bad_real(sim, i, "m", -1, m[i], "must be positive and finite");

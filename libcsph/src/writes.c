@@ -5,6 +5,7 @@
  * wrote can fail them. */
 #include <math.h>
 
+#include "boundaries.h"
 #include "eos.h"
 #include "impl.h"
 
@@ -20,9 +21,9 @@ static int check_motion(csph_sim *sim, int64_t i) {
     if (!isfinite(v[k * st + i])) return csph_bad_real(sim, i, "v", k, v[k * st + i], "is not finite");
     if (cfg->bc_lo[k] == CSPH_BC_PERIODIC && !(xk >= lo - (hi - lo) && xk < hi + (hi - lo)))
       return csph_bad_real(sim, i, "x", k, xk, "lies more than a box length outside the periodic box");
-    if (cfg->bc_lo[k] == CSPH_BC_WALL && !(xk >= lo))
+    if (csph_boundary_mirrors(cfg->bc_lo[k]) && !(xk >= lo))
       return csph_bad_real(sim, i, "x", k, xk, "is below the lower wall");
-    if (cfg->bc_hi[k] == CSPH_BC_WALL && !(xk <= hi))
+    if (csph_boundary_mirrors(cfg->bc_hi[k]) && !(xk <= hi))
       return csph_bad_real(sim, i, "x", k, xk, "is above the upper wall");
   }
   return CSPH_OK;

@@ -174,3 +174,25 @@ def test_the_work_has_the_same_bits_on_any_thread_count():
     for sim in runs:
         sim.run(0.05)
     assert runs[0].stats() == runs[1].stats() and runs[0].stats()["work"] > 0.0
+
+
+@pytest.mark.parametrize("kind", ["symmetry", "rigid"])
+def test_a_particle_outside_a_wall_is_refused_by_name(kind):
+    """Both mirror walls bound the domain: a particle beyond one is refused at the start, and one
+    written there before the next step is refused too, each naming the particle and the field."""
+    gas = cs.IdealGas()
+    scene = cs.Scene(dim=1)
+    scene.set_boundary(0, kind, kind, bounds=(0.0, 1.0))
+    x = (np.arange(10) + 0.5) / 10
+    x[3] = 1.5
+    scene.add_particles(gas, x=x.reshape(-1, 1), m=0.1, rho=1.0, p=1.0)
+    with pytest.raises(cs.InputError, match=r"particle 3: field 'x'\[0\] = 1.5 is not inside the upper wall"):
+        cs.Simulation(scene, progress=False)
+    x[3] = 0.35
+    scene = cs.Scene(dim=1)
+    scene.set_boundary(0, kind, kind, bounds=(0.0, 1.0))
+    scene.add_particles(gas, x=x.reshape(-1, 1), m=0.1, rho=1.0, p=1.0)
+    sim = cs.Simulation(scene, progress=False)
+    sim.x[0, 5] = -0.5
+    with pytest.raises(cs.InputError, match=r"particle 5: field 'x'\[0\] = -0.5 is below the lower wall"):
+        sim.run(0.01)
