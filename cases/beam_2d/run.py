@@ -1,0 +1,189 @@
+"""Free-free elastic beam in its first bending mode, 2D plane strain: period, energy loss and bending moment (METHOD sec. 1.3, 3.3, 5.4; issue 16).
+
+A steel-like beam (E = 200 GPa, nu = 0.3, rho0 = 7850 kg/m^3, cs.LinearElastic without
+yield), length L = 0.1 m and thickness H = 0.01 m (L/H = 10), free everywhere, starts
+undeformed with the velocity field of its first bending mode (the finite-element mode of
+pycsph.analytic.beam, rigid motion removed) at a tip amplitude of H/100. Exact (linear
+elasticity): it swings at the mode's period for ever, with its mechanical energy (kinetic +
+stored elastic) constant. n particles through the thickness, 10 n along. Usage: python run.py
+[--n 6] [--scheme tkc-muscl] [--periods 2] [--limiter vanleer] [--artificial-stress 1]
+[--out FILE.png]; python run.py --table prints the README table.
+"""
+
+import dataclasses
+import functools
+import math
+import sys
+
+import numpy as np
+
+import pycsph as cs
+from pycsph import cases
+from pycsph.analytic import beam
+
+RHO0, YOUNG, POISSON = 7850.0, 200.0e9, 0.3
+G = YOUNG / (2.0 * (1.0 + POISSON))
+K = YOUNG / (3.0 * (1.0 - 2.0 * POISSON))  # plane strain keeps the 3D bulk modulus
+LENGTH, THICKNESS = 0.1, 0.01
+AMPLITUDE = 0.01 * THICKNESS                # tip deflection of the mode
+STEEL = cs.LinearElastic(rho0=RHO0, c0=math.sqrt(K / RHO0), shear_modulus=G, name="steel")
+SAMPLES_PER_PERIOD = 40
+FE_ELEMENTS = 40                            # along the half length of the reference's quarter
+
+
+@functools.lru_cache(maxsize=None)
+def reference():
+    """The finite-element mode (converged to 1e-5 in omega, tests/python/test_analytic_beam.py)."""
+    return beam.fe_mode(LENGTH, THICKNESS, YOUNG, POISSON, RHO0, nx=FE_ELEMENTS)
+
+
+def lattice(n):
+    """Particle positions (N, 2) of a 10 n x n lattice filling the beam centred at the origin."""
+    x, spacing = cs.lattice.cell_centres((-0.5 * LENGTH, -0.5 * THICKNESS),
+                                         (0.5 * LENGTH, 0.5 * THICKNESS), THICKNESS / n)
+    return x, float(np.prod(spacing))
+
+
+def mode_shape(x, m):
+    """The reference mode at positions x (N, 2) with the rigid motions the particle masses m
+    see in it removed (so the beam carries no momentum or angular momentum)."""
+    phi = reference().displacement(x)
+    rigid = [np.c_[np.ones(len(x)), np.zeros(len(x))], np.c_[np.zeros(len(x)), np.ones(len(x))],
+             np.c_[-x[:, 1], x[:, 0]]]
+    for r in rigid:  # M-orthogonal on the symmetric lattice, so one pass removes all three
+        phi = phi - np.sum(m[:, None] * phi * r) / np.sum(m[:, None] * r * r) * r
+    return phi
+
+
+def scene(n, scheme="tkc-muscl", limiter=None, artificial_stress=0.0):
+    """The beam at rest in its undeformed shape with the mode's velocity omega A phi."""
+    sc = cs.Scene(dim=2, scheme=cases.scheme(scheme, limiter=limiter,
+                                             artificial_stress=artificial_stress))
+    x, area = lattice(n)
+    m = np.full(len(x), RHO0 * area)
+    v = reference().omega * AMPLITUDE * mode_shape(x, m)
+    sc.add_particles(STEEL, x=x, m=m, rho=RHO0, e=0.0, v=v)
+    return sc
+
+
+def elastic_energy(sim):
+    """Stored elastic energy sum V (p^2/(2K) + S:S/(4G)) (per unit depth)."""
+    s = sim.field("S")
+    ss = s[0] ** 2 + s[1] ** 2 + s[2] ** 2 + 2.0 * (s[3] ** 2 + s[4] ** 2 + s[5] ** 2)
+    return float(np.sum(sim.m / sim.rho * (sim.p ** 2 / (2.0 * K) + ss / (4.0 * G))))
+
+
+def midspan_moment(sim, x0, dx):
+    """Bending moment -sum sigma_xx y dy over the two particle columns nearest x = 0 (their
+    mean: the moment at the midspan section to O(dx^2))."""
+    centre = np.abs(x0[:, 0]) < dx
+    sxx = sim.field("S")[0][centre] - sim.p[centre]
+    return float(-np.sum(sxx * sim.x[1][centre]) * dx / 2.0)
+
+
+def crossings(t, q):
+    """Times where q changes sign, linearly interpolated."""
+    k = np.flatnonzero(np.sign(q[:-1]) * np.sign(q[1:]) < 0)
+    return t[k] - q[k] * (t[k + 1] - t[k]) / (q[k + 1] - q[k])
+
+
+@dataclasses.dataclass
+class BeamRun(cases.CaseRun):
+    """A finished beam run; history rows are (t/T, q/A, mechanical energy/E0, M/M_ref), with q
+    the modal coordinate of the displacement and M_ref the reference's midspan moment at the
+    tip amplitude A."""
+
+    history: np.ndarray
+
+    title = "free-free elastic beam, first bending mode"
+    tag = "beam_2d"
+
+    def setup(self):
+        return (f", {self.n} particles through the thickness, {self.sim.n} particles, "
+                f"{self.metrics['periods run']:g} reference periods")
+
+    def findings(self):
+        m = self.metrics
+        return [
+            f"period {m['period']:.5g} s against the FE reference {m['period ref']:.5g} s "
+            f"(Timoshenko {m['period timoshenko']:.5g} s): error {m['period error']:+.2%}",
+            f"mechanical energy lost per period {m['loss per period']:.2%}; at the end "
+            f"{m['energy end']:.2%} of the initial",
+            f"first peak: tip amplitude {m['amplitude peak']:.3f} A, midspan moment "
+            f"{m['moment peak']:.3f} of the reference's at A",
+            self.drift_line(),
+        ]
+
+    def plot(self, path):
+        """Modal coordinate, mechanical energy and midspan moment against t/T (PNG)."""
+        from pycsph.plot import figure as _figure, save as _save
+        fig, axes = _figure(1, 1, 9.0, 4.0)
+        ax = axes[0, 0]
+        h = self.history
+        ax.plot(h[:, 0], h[:, 1], label="q / A")
+        ax.plot(h[:, 0], h[:, 2], label="mechanical energy / E0")
+        ax.plot(h[:, 0], h[:, 3], label="midspan moment / M_ref")
+        ax.plot(h[:, 0], np.sin(2.0 * math.pi * h[:, 0]), "k:", lw=0.8, label="exact q / A")
+        ax.set_xlabel("t / T (FE reference)")
+        ax.legend(fontsize="small")
+        fig.suptitle(f"{self.title}, {self.scheme}, {self.n} particles through the thickness")
+        return _save(fig, path)
+
+
+def analyse(history, period_ref):
+    """Period (mean spacing of the zero crossings of q, two per period), energy loss per
+    period (least squares line through log E), first peaks. history rows as in BeamRun but t
+    in seconds."""
+    t, q, energy, moment = history.T
+    zeros = np.r_[0.0, crossings(t[1:], q[1:])]  # q(0) = 0 by construction
+    period = 2.0 * (zeros[-1] - zeros[0]) / (len(zeros) - 1) if len(zeros) > 1 else math.nan
+    slope = np.polyfit(t / period_ref, np.log(energy), 1)[0]
+    first = t <= 0.5 * period_ref
+    return dict(period=period, **{"loss per period": float(-np.expm1(slope))},
+                **{"amplitude peak": float(np.max(q[first])),
+                   "moment peak": float(np.max(np.abs(moment[first])))})
+
+
+def run(n=6, scheme="tkc-muscl", t_end=None, threads=None, progress=False, periods=2.0,
+        limiter=None, artificial_stress=0.0):
+    """Run the beam with n particles through the thickness for `periods` reference periods
+    (or to t_end); returns a :class:`BeamRun`."""
+    ref = reference()
+    t_end = periods * ref.period if t_end is None else float(t_end)
+    sim = cs.Simulation(scene(n, scheme, limiter, artificial_stress), threads=threads,
+                        progress=progress)
+    x0 = sim.x.T.copy()
+    m = sim.m.copy()
+    phi = mode_shape(x0, m)
+    norm = np.sum(m[:, None] * phi * phi)
+    dx = THICKNESS / n
+    m_ref = ref.moment(0.0) * AMPLITUDE
+    e0 = sim.stats()["kinetic"]
+
+    def row():
+        q = np.sum(m[:, None] * (sim.x.T - x0) * phi) / norm
+        mech = sim.stats()["kinetic"] + elastic_energy(sim)
+        history.append([sim.t, q / AMPLITUDE, mech / e0, midspan_moment(sim, x0, dx) / m_ref])
+
+    history = []
+    row()
+    samples = max(1, int(round(SAMPLES_PER_PERIOD * t_end / ref.period)))
+    timing = cases.sampled_run(sim, t_end, samples, row)
+    history = np.array(history)
+    metrics = analyse(history, ref.period)
+    metrics.update({"period ref": ref.period, "period error": metrics["period"] / ref.period - 1.0,
+                    "period timoshenko": 2.0 * math.pi / beam.timoshenko(
+                        LENGTH, THICKNESS, YOUNG, POISSON, RHO0),
+                    "energy end": float(history[-1, 2]), "periods run": t_end / ref.period})
+    drift = sim.drift()
+    errors = {"period error": metrics["period error"], "energy drift": drift["energy"]}
+    variant = ([limiter] if limiter else []) + \
+        ([f"artificial stress {artificial_stress:g}"] if artificial_stress else [])
+    label = scheme + (f" ({', '.join(variant)})" if variant else "")
+    history[:, 0] /= ref.period
+    return BeamRun(n, label, sim, timing, errors, metrics, history)
+
+
+if __name__ == "__main__":
+    from pycsph.cli import script_main
+    sys.exit(script_main(sys.modules[__name__]))
