@@ -33,7 +33,7 @@ FE_ELEMENTS = 40                            # along the half length of the refer
 
 @functools.lru_cache(maxsize=None)
 def reference():
-    """The finite-element mode (converged to 1e-5 in omega, tests/python/test_analytic_beam.py)."""
+    """The finite-element mode (omega converged to 1e-7, tests/python/test_analytic_beam.py)."""
     return beam.fe_mode(LENGTH, THICKNESS, YOUNG, POISSON, RHO0, nx=FE_ELEMENTS)
 
 

@@ -5,8 +5,9 @@ riemann:       exact Riemann solver for the 1D Euler equations (ideal/stiffened 
 radial:        high-resolution finite-volume reference for radially symmetric flow.
 elastoplastic: exact wave structure of a symmetric elastoplastic impact (Mie-Grueneisen, von Mises).
 elastic:       small-amplitude elastic waves.
+beam:          first bending mode of a free-free beam in plane strain (FE, Timoshenko, Euler-Bernoulli).
 """
 
-from . import elastic, elastoplastic, radial, riemann
+from . import beam, elastic, elastoplastic, radial, riemann
 
-__all__ = ["elastic", "elastoplastic", "radial", "riemann"]
+__all__ = ["beam", "elastic", "elastoplastic", "radial", "riemann"]

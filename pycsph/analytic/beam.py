@@ -237,7 +237,7 @@ class BeamMode:
         return float(-np.sum(w * half * sig * y))
 
 
-def fe_mode(length, thickness, young, poisson, rho, nx, ny=None, model="quarter", tol=1e-13,
+def fe_mode(length, thickness, young, poisson, rho, nx, ny=None, model="quarter", tol=1e-12,
             max_iter=200):
     """First free-free bending mode by plane-strain finite elements (module docstring).
 
