@@ -6,8 +6,8 @@ undeformed with the velocity field of its first bending mode (the finite-element
 pycsph.analytic.beam, rigid motion removed) at a tip amplitude of H/100. Exact (linear
 elasticity): it swings at the mode's period for ever, with its mechanical energy (kinetic +
 stored elastic) constant. n particles through the thickness, 10 n along. Usage: python run.py
-[--n 6] [--scheme tkc-muscl] [--periods 2] [--limiter vanleer] [--artificial-stress 1]
-[--out FILE.png]; python run.py --table prints the README table.
+[--n 6] [--scheme tkc-muscl] [--t-end 5.71e-4 (three periods; default two)] [--limiter vanleer]
+[--artificial-stress 1] [--out FILE.png]; python run.py --table prints the README table.
 """
 
 import dataclasses
@@ -184,6 +184,24 @@ def run(n=6, scheme="tkc-muscl", t_end=None, threads=None, progress=False, perio
     return BeamRun(n, label, sim, timing, errors, metrics, history)
 
 
+# the README table: (limiter, artificial stress) at each resolution, three periods
+VARIANTS = ((None, 0.0), ("vanleer", 0.0), (None, 1.0), ("vanleer", 1.0))
+
+
+def table(resolutions=(6, 10, 16), periods=3.0, threads=1):
+    """Print the README table (about half an hour on one core)."""
+    print("| scheme | n | period error | loss per period | energy at 3 T | q peak | moment peak | "
+          "run time (s) |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|")
+    for n in resolutions:
+        for limiter, eps in VARIANTS:
+            r = run(n, threads=threads, periods=periods, limiter=limiter, artificial_stress=eps)
+            m = r.metrics
+            print(f"| {r.scheme} | {n} | {m['period error']:+.1%} | {m['loss per period']:.1%} | "
+                  f"{m['energy end']:.1%} | {m['amplitude peak']:.3f} | {m['moment peak']:.3f} | "
+                  f"{r.timing.wall:.0f} |", flush=True)
+
+
 if __name__ == "__main__":
     from pycsph.cli import script_main
-    sys.exit(script_main(sys.modules[__name__]))
+    sys.exit(script_main(sys.modules[__name__], commands={"table": table}))
