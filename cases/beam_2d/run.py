@@ -131,17 +131,18 @@ class BeamRun(cases.CaseRun):
 
 
 def analyse(history, period_ref):
-    """Period (mean spacing of the zero crossings of q, two per period), energy loss per
-    period (least squares line through log E), first peaks. history rows as in BeamRun but t
-    in seconds."""
+    """The measured numbers of a history with rows (t in s, q/A, mechanical energy/E0,
+    M/M_ref): the period (twice the mean spacing of the zero crossings of q, t = 0 included:
+    q starts at 0), the energy lost per reference period (from a least-squares line through
+    log E against t/T) and the first peaks of q/A and |M|/M_ref (t <= T/2)."""
     t, q, energy, moment = history.T
-    zeros = np.r_[0.0, crossings(t[1:], q[1:])]  # q(0) = 0 by construction
+    zeros = np.r_[0.0, crossings(t[1:], q[1:])]
     period = 2.0 * (zeros[-1] - zeros[0]) / (len(zeros) - 1) if len(zeros) > 1 else math.nan
     slope = np.polyfit(t / period_ref, np.log(energy), 1)[0]
     first = t <= 0.5 * period_ref
-    return dict(period=period, **{"loss per period": float(-np.expm1(slope))},
-                **{"amplitude peak": float(np.max(q[first])),
-                   "moment peak": float(np.max(np.abs(moment[first])))})
+    return {"period": period, "loss per period": float(-np.expm1(slope)),
+            "amplitude peak": float(np.max(q[first])),
+            "moment peak": float(np.max(np.abs(moment[first])))}
 
 
 def run(n=6, scheme="tkc-muscl", t_end=None, threads=None, progress=False, periods=2.0,
