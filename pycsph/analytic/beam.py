@@ -16,8 +16,8 @@ length L and thickness H (unit depth, plane strain), free at both ends:
   The eigenvalue error of quadratic elements falls as h^4 (``fe_mode(...).omega`` under
   refinement, tests/python/test_analytic_beam.py).
 
-Dense linear algebra (numpy only): the quarter model with 8 elements through the half thickness
-has about 5500 unknowns and takes a few seconds.
+Dense linear algebra (numpy only): the quarter model with 40 x 4 elements (converged to 6e-7 in
+omega) has 1458 unknowns and takes a second; 80 x 8 has 5474, about 15 s and 1.4 GB.
 """
 
 from dataclasses import dataclass
