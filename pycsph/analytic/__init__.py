@@ -6,8 +6,9 @@ noh:           the planar Noh problem (gas streaming into a wall) and the Rankin
 radial:        high-resolution finite-volume reference for radially symmetric flow.
 elastoplastic: exact wave structure of a symmetric elastoplastic impact (Mie-Grueneisen, von Mises).
 elastic:       small-amplitude elastic waves.
+beam:          first bending mode of a free-free beam in plane strain (FE, Timoshenko, Euler-Bernoulli).
 """
 
-from . import elastic, elastoplastic, noh, radial, riemann
+from . import beam, elastic, elastoplastic, noh, radial, riemann
 
-__all__ = ["elastic", "elastoplastic", "noh", "radial", "riemann"]
+__all__ = ["beam", "elastic", "elastoplastic", "noh", "radial", "riemann"]
