@@ -51,7 +51,7 @@ csph_sources = files(
 # pair body has more small loops than gcc unrolls by default; without complete unrolling the lane
 # loop is not vectorised ("two or more consecutive inner loops"), so the unrolling limits are
 # raised (gcc only; other compilers drop the flags).
-flux_sources = files('src/flux_1d.c', 'src/flux_2d.c', 'src/flux_3d.c')
+flux_sources = files('src/flux_1d.c', 'src/flux_2d.c', 'src/flux_3d.c', 'src/flux_rz.c')
 # The term masks that get a compiled pair loop and gradient pre-pass, generated at build time
 # from the one rule of src/terms.h (csph_terms_compiled) by a program built for the build machine.
 gen_variants = executable('csph_gen_variants', 'src/gen_variants.c', native : true, install : false)
@@ -77,7 +77,7 @@ csph_deps = [m_dep, omp_dep]
 flux_lib_1d = static_library('csph_flux_1d', flux_sources[0], config_h, variants_h,
   include_directories : csph_inc, c_args : csph_c_args + flux_flags, dependencies : csph_deps,
   gnu_symbol_visibility : 'hidden', pic : true, install : false)
-flux_lib = static_library('csph_flux', flux_sources[1], flux_sources[2], config_h, variants_h,
+flux_lib = static_library('csph_flux', flux_sources[1], flux_sources[2], flux_sources[3], config_h, variants_h,
   link_whole : flux_lib_1d,
   include_directories : csph_inc, c_args : csph_c_args + flux_flags + flux_multi_d_flags, dependencies : csph_deps,
   gnu_symbol_visibility : 'hidden', pic : true, install : false)

@@ -63,9 +63,13 @@ def term_names(int terms):
     return (<bytes>buf).decode()
 
 
+#: The library's value of the axisymmetric (r, z) geometry (the others are their dimension).
+GEOMETRY_RZ = c.CSPH_GEOM_RZ
+
+
 def pair_variants(int geometry):
-    """Number of compiled pair-loop variants of this build for a geometry (1, 2, 3; 0 for one
-    without loops)."""
+    """Number of compiled pair-loop variants of this build for a geometry (1, 2, 3, 4 for r-z;
+    0 for one without loops)."""
     cdef int count = 0
     c.csph_pair_variants(geometry, &count)
     return count
@@ -136,7 +140,8 @@ cdef class Simulation:
     context : Context
         Error state and threads; kept alive by the simulation.
     dim : int
-        Dimension, 1, 2 or 3.
+        The geometry: its dimension 1, 2 or 3, or 4 (``GEOMETRY_RZ``) for the
+        axisymmetric (r, z) one, whose ``dim`` attribute is then 2.
     settings : dict, optional
         Overrides of the library defaults, keys of ``SETTINGS``: a choice by the name
         of its value (``SETTINGS[key]["choices"]``), a real by a number, a per-axis
@@ -159,8 +164,8 @@ cdef class Simulation:
         cdef c.csph_config cfg
         self.context = context
         if c.csph_config_default(&cfg, dim) != c.CSPH_OK:
-            raise ValueError(f"dim = {dim}: the dimension must be 1, 2 or 3")
-        self.dim = dim
+            raise ValueError(f"dim = {dim}: the dimension must be 1, 2 or 3 (4: axisymmetric r-z)")
+        self.dim = 2 if dim == c.CSPH_GEOM_RZ else dim
         _apply(context, &cfg, False, settings or {})
         _check(context, c.csph_sim_create(context.ptr, &cfg, &self.ptr))
 

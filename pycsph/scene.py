@@ -105,22 +105,38 @@ class Scene:
     Parameters
     ----------
     dim : int
-        Dimension, 1, 2 or 3.
+        Dimension, 1, 2 or 3 (Cartesian); may be left out with ``geometry="rz"``.
     scheme : Scheme, optional
         Numerical settings; default ``Scheme()``.
+    geometry : {"cartesian", "rz"}
+        ``"rz"``: axisymmetric, coordinates (r, z) of the meridional half-plane
+        r >= 0 (dim 2; docs/theory/axisymmetric.md). Each particle is a ring: its
+        mass ``m`` is the full ring's, 2 pi r rho times its area in the
+        (r, z) plane, and :meth:`add_block` gives the lattice particles those
+        masses. Axis 0 (r) starts at the axis r = 0, a mirror boundary; the
+        other boundaries are set as in Cartesian scenes. The r-z geometry
+        has gas and stiffened gas only for now (no strength, no heat conduction).
 
     Attributes
     ----------
     dim : int
+    geometry : str
     scheme : Scheme
     """
 
-    def __init__(self, dim, scheme=None):
+    def __init__(self, dim=None, scheme=None, geometry="cartesian"):
+        if geometry not in ("cartesian", "rz"):
+            raise ValueError(f"Scene: geometry = {geometry!r} must be 'cartesian' or 'rz'")
+        if geometry == "rz" and dim is None:
+            dim = 2
         if isinstance(dim, bool) or not isinstance(dim, (int, np.integer)) or dim not in (1, 2, 3):
             raise ValueError(f"Scene: dim = {dim!r} must be 1, 2 or 3")
+        if geometry == "rz" and dim != 2:
+            raise ValueError(f"Scene: the r-z geometry has 2 coordinates (r, z), not dim = {dim}")
         if scheme is not None and not isinstance(scheme, Scheme):
             raise TypeError(f"Scene: scheme must be a pycsph.Scheme, got {type(scheme).__name__}")
         self.dim = int(dim)
+        self.geometry = geometry
         self.scheme = scheme if scheme is not None else Scheme()
         self._materials = []
         self._groups = []
@@ -128,6 +144,13 @@ class Scene:
         self._bc = [("free", "free") for _ in range(self.dim)]
         self._bounds = [None] * self.dim
         self._gravity = (0.0,) * self.dim
+        if geometry == "rz":  # the axis r = 0: mirror ghosts (METHOD 7.5)
+            self._bc[0] = ("symmetry", "free")
+
+    @property
+    def geometry_code(self):
+        """The library's geometry: the dimension, or ``_core.GEOMETRY_RZ``."""
+        return _core.GEOMETRY_RZ if self.geometry == "rz" else self.dim
 
     # ------------------------------------------------------------ materials
     @property
@@ -198,10 +221,12 @@ class Scene:
             default at rest.
         dx : float or sequence of float
             Equal spacing: the lattice spacing (m); particle masses are
-            ``rho * prod(spacing)``.
+            ``rho * prod(spacing)``, in r-z the ring masses
+            ``2 pi r rho * prod(spacing)`` (METHOD 7.1).
         mass : float
             Equal mass: the particle mass (kg), spacing ``(mass/rho)^(1/dim)``;
-            needs a constant rho. Give exactly one of dx and mass.
+            needs a constant rho. Give exactly one of dx and mass (in r-z,
+            dx: ring masses are not equal).
         shape : callable, optional
             Mask ``shape(x) -> bool array (n,)`` keeping only the particles
             where it is true, e.g. a disc cut out of the box. Each particle
@@ -238,6 +263,11 @@ class Scene:
                 raise InputError(f"{where}: {name} must have {dim} values, got shape {arr.shape}")
         if (dx is None) == (mass is None):
             raise ValueError(f"{where}: give exactly one of dx= (equal spacing) and mass= (equal mass)")
+        if self.geometry == "rz" and mass is not None:
+            raise ValueError(f"{where}: mass= (equal mass) does not exist in r-z, where a ring's mass "
+                             "grows with r; give dx=")
+        if self.geometry == "rz" and not lo_a[0] >= 0.0:
+            raise InputError(f"{where}: lo[0] = r = {lo_a[0]!r} must be >= 0 in r-z (the axis is r = 0)")
         if mass is not None:
             if callable(rho):
                 raise ValueError(f"{where}: mass= needs a constant rho (a varying density with "
@@ -265,6 +295,8 @@ class Scene:
                 raise InputError(f"{where}: no particle of the lattice lies inside shape")
         rho_a = _scalar_field(where, "rho", rho, x)
         m = rho_a * float(np.prod(spacing))
+        if self.geometry == "rz":
+            m = m * (2.0 * np.pi * x[:, 0])  # ring masses (METHOD 7.1)
         if shape is not None:
             m = m * self._clipped_block(where, shape, lo_a, hi_a, spacing, keep, exact_mass)
         return self._add(where, material, x, m, rho_a, p, e, v, None)
@@ -294,7 +326,8 @@ class Scene:
         x : array_like, shape (n, dim)
             Positions (m); shape (n,) is accepted in 1D.
         m, rho : float or array_like (n,)
-            Masses (kg) and densities (kg/m^3).
+            Masses (kg) and densities (kg/m^3); in r-z the full ring masses
+            2 pi r rho A (A the particle's area in the (r, z) plane).
         p, e : float or array_like (n,)
             Pressure (Pa) or specific internal energy (J/kg): exactly one.
         v : array_like, shape (n, dim) or (dim,), optional
@@ -359,9 +392,20 @@ class Scene:
             Position of the lower and upper end (m); needed by walls and
             periodic axes. Particles must lie strictly inside walls and in
             ``[lo, hi)`` on periodic axes.
+
+        Notes
+        -----
+        In r-z, the lower end of axis 0 is always the axis r = 0 (lo "axis", or
+        left at "free"); bounds, if given, start at 0.
         """
         if isinstance(axis, bool) or not isinstance(axis, (int, np.integer)) or not 0 <= axis < self.dim:
             raise ValueError(f"set_boundary: axis = {axis!r} must be an integer in [0, {self.dim})")
+        on_axis = self.geometry == "rz" and axis == 0
+        if on_axis:
+            if lo not in ("free", "axis"):
+                raise ValueError(f"set_boundary: in r-z the lower end of axis 0 is the axis r = 0 "
+                                 f"(lo='axis'), not {lo!r}")
+            lo = "free"  # checked as a free end, then made the axis below
         lo, hi = (_BOUNDARY_ALIASES.get(kind, kind) if isinstance(kind, str) else kind for kind in (lo, hi))
         for end, kind in (("lo", lo), ("hi", hi)):
             if kind not in _core.BOUNDARIES:
@@ -379,6 +423,11 @@ class Scene:
         elif lo != "free" or hi != "free":
             raise ValueError(f"set_boundary: axis {axis} has a {lo if lo != 'free' else hi} "
                              "boundary, so bounds=(lo, hi) are needed")
+        if on_axis:
+            if bounds is not None and bounds[0] != 0.0:
+                raise ValueError(f"set_boundary: in r-z axis 0 starts at the axis: bounds = {bounds!r} "
+                                 "must start at 0")
+            lo = "symmetry"
         self._bc[axis] = (lo, hi)
         self._bounds[axis] = bounds
 

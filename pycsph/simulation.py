@@ -102,7 +102,7 @@ class Simulation:
         from .io.restart import initial_state_digests
         data = scene.particles()
         self._initial_state = initial_state_digests(data)  # checked by a restart given a scene
-        self.core = _core.Simulation(self._context, scene.dim, scene.settings())
+        self.core = _core.Simulation(self._context, scene.geometry_code, scene.settings())
         for mat in self.materials:
             self.core.add_material(mat.params())
         self.core.resize(data["x"].shape[0])

@@ -1,4 +1,4 @@
-/* flux_common.h - what the per-geometry loop files (flux_1d.c, flux_2d.c, flux_3d.c) share. */
+/* flux_common.h - what the per-geometry loop files (flux_1d.c, flux_2d.c, flux_3d.c, flux_rz.c) share. */
 #ifndef CSPH_FLUX_COMMON_H
 #define CSPH_FLUX_COMMON_H
 
@@ -100,5 +100,8 @@ CSPH_GEOMETRY_LOOPS(1)
 CSPH_GEOMETRY_LOOPS(2)
 CSPH_GEOMETRY_LOOPS(3)
 #undef CSPH_GEOMETRY_LOOPS
+/* the axisymmetric geometry: its own pair loops, the 2D gradient pre-pass (flux_rz.c) */
+extern const csph_pair_loop csph_flux_table_rz[CSPH_T_ALL + 1];
+void csph_flux_generic_rz(csph_sim *sim, int terms);
 
 #endif /* CSPH_FLUX_COMMON_H */

@@ -22,15 +22,17 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
   fv->list = sim->nb_list;
 }
 
-/* The loops of each geometry, by its csph_geometry value; slot 4 is reserved for the
- * axisymmetric (r-z) geometry, which has no loops yet. */
+/* The loops of each geometry, by its csph_geometry value; the axisymmetric one (slot 4) has its
+ * own pair loops and the 2D gradient pre-pass. */
 typedef struct {
   const csph_pair_loop *flux, *gradient;
   csph_pair_loop flux_generic, gradient_generic;
 } geometry_loops;
 
 #define CSPH_LOOPS(g) {csph_flux_table_##g, csph_gradient_table_##g, csph_flux_generic_##g, csph_gradient_generic_##g}
-static const geometry_loops loops[5] = {{0}, CSPH_LOOPS(1), CSPH_LOOPS(2), CSPH_LOOPS(3), {0}};
+static const geometry_loops loops[5] = {
+    {0}, CSPH_LOOPS(1), CSPH_LOOPS(2), CSPH_LOOPS(3),
+    {csph_flux_table_rz, csph_gradient_table_2, csph_flux_generic_rz, csph_gradient_generic_2}};
 #undef CSPH_LOOPS
 
 static const geometry_loops *loops_of(int geometry) {

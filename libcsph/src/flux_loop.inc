@@ -12,15 +12,27 @@
  * The physics is in value-only pieces (the headers in pair/): the contact solver, the reconstruction, the
  * kernel correction and one function per optional term. This file gathers the values they need
  * from the particle arrays and adds up what they return; per pair:
- *   pair_geometry   d_ab, r_ab, n_ab, F_ab and the weight w = 2 V_b F_ab (METHOD 2.2, 3.5)
+ *   pair_geometry   d_ab, r_ab, n_ab, F_ab and the weight w = 2 V_b F_ab (METHOD 2.2, 3.5), in r-z
+ *                   w = 2 omega_ab F_ab with the harmonic-mean omega_ab = A_b r_c / r_a (METHOD 7.2)
  *   normal_states   the normal velocities and pressures fed to the solver, MUSCL-limited (4.3)
  *   contact         normal_contact (plain fluid), c2_pressure_contact (fluid with TKC) or
  *                   elastic_contact (strength): U*, T* by the acoustic solver (3.3, 5.2-5.3)
  *   optional terms  open interfaces, artificial stress, heat conduction
- *   accumulate      continuity, momentum, energy, contact velocity gradient (3.5, 3.6, 5.3)
+ *   accumulate      continuity, momentum, energy, contact velocity gradient (3.5, 3.6, 5.3); in r-z
+ *                   the hoop sources of continuity and radial momentum (7.2, hoop_sources)
  *   signal speed    for the time step (10.3)
  */
+#ifndef CSPH_RZ
+#define CSPH_RZ 0 /* 1: the axisymmetric (r-z) geometry (flux_rz.c) */
+#endif
+#if CSPH_RZ
+#define G rz /* the geometry's name in the exported tables; r-z reuses the 2D gradient pre-pass */
+#define CSPH_LOOP_VARIANTS CSPH_FLUX_VARIANTS_RZ
+#else
+#define G CSPH_DIM
+#define CSPH_LOOP_VARIANTS CSPH_FLUX_VARIANTS
 #include "gradient_loop.inc"
+#endif
 #include "pair/artificial_stress.h"
 #include "pair/conduction.h"
 #include "pair/contact.h"
@@ -35,6 +47,7 @@
 typedef struct {
   double x[D], v[D], C[D * D], gv[D * D], gp[D], S[D * D], gS[6 * D], R[D * D];
   double rho, inv_rho, p, e, c, Z, Zt, h;
+  double inv_r; /* r-z: 1/r_a with the floor of csph_rz_area (METHOD 7.5), else 0 */
   int64_t id;
   int32_t mat;
 } PART;
@@ -42,6 +55,7 @@ typedef struct {
 /* One pair (a, b) in a's frame: the normal n points from a to b. */
 typedef struct {
   double d[D], n[D], q, F, w;   /* d = x_b - x_a, q = r/h_ab, F = F_ab, w = 2 V_b F_ab */
+  double w_geo;                 /* r-z: w - 2 A_b F_ab, the part of w from r_c / r_a (hoop_sources) */
   double Z_b, ua, ub;           /* ua, ub: particle velocities along n */
   double uar, ubr, par, pbr;    /* the normal velocities and pressures fed to the solver */
   double half, dva[D], dvb[D], du_a, du_b, dp_a, dp_b; /* MUSCL: 1/2 or 0, increments over d */
@@ -79,6 +93,9 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(load_particle_, D)(const csph_flu
   A->Z = fv->Z[a];
   A->Zt = (T & CSPH_T_STRENGTH) ? fv->Zt[a] : 0.0;
   A->h = fv->h[a];
+  /* r-z: 1/r_a = 2 pi rho_a A_a / m_a, the radius the area was computed with (csph_rz_area), so
+   * that m_a omega_ab / rho_a = 2 pi A_a A_b r_c is symmetric (METHOD 7.3) */
+  A->inv_r = CSPH_RZ ? CSPH_TWO_PI * A->rho * fv->vol[a] / fv->m[a] : 0.0;
   A->id = fv->id[a];
   A->mat = fv->mat[a];
 }
@@ -110,6 +127,16 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(pair_geometry_, D)(const csph_flu
   }
   P->Z_b = fv->Z[b];
   P->w = 2.0 * fv->vol[b] * P->F;
+  P->w_geo = 0.0;
+  if (CSPH_RZ) {
+    /* 2 omega_ab F = (A_b + A_b r_b / r_a) F (METHOD 7.2), r_b = m_b / (2 pi rho_b A_b) the ring
+     * radius of b's area: a ghost's is its owner's (|r| at the axis, METHOD 7.5; the owner's radius,
+     * not 2 R - r, at a symmetry plane r = R), so m_a omega_ab / rho_a = (m_a A_b / rho_a +
+     * m_b A_a / rho_b) / 2 is symmetric for ghost pairs too and axial momentum is kept (METHOD 7.3) */
+    const double w_rz = P->F * (fv->vol[b] + fv->m[b] / (CSPH_TWO_PI * fv->rho[b]) * A->inv_r);
+    P->w_geo = w_rz - P->w;
+    P->w = w_rz;
+  }
 }
 
 /* The normal velocities and pressures fed to the solver: the particle values or, with MUSCL,
@@ -168,10 +195,10 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_contact_, D)(const PART *A
  * amplitudes. U* and T* in a's frame. */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(c2_pressure_contact_, D)(const csph_flux_view *fv, const PART *A,
                                                                       int32_t b, const PAIR *P, double *Ustar,
-                                                                      double *Tstar) {
+                                                                      double *Tstar, double *nt) {
   const int64_t st = fv->st;
   const int s = P->swap;
-  double Cb[D * D], nt[D], mu = 0.0;
+  double Cb[D * D], mu = 0.0;
   for (int k = 0; k < D * D; ++k) Cb[k] = fv->kgc[k * st + b];
   csph_c2_normal(D, A->C, Cb, P->n, nt);
   for (int i = 0; i < D; ++i) mu += nt[i] * P->n[i];
@@ -279,6 +306,20 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
   }
 }
 
+/* r-z: the hoop sources of particle a (METHOD 7.2, abstract (11)-(12)), for gas (sigma_tt = -p):
+ * d eps/dt += U^r_a k_a, the hoop strain rate U^r / r, and dU^r/dt += p_a k_a / rho_a, the hoop
+ * force -sigma_tt / (rho r) e_r, with 1/r_a discretised in both as k_a = sum_b (w_ab - 2 A_b F_ab)
+ * n~^r_ab, the r_c / r_a part of the pair weights: a uniform pressure's pair sum and its hoop force
+ * cancel to round-off at every particle, the axis included, and the same k_a in both equations
+ * keeps the linear acoustics neutral (with 1/r_a in one and k_a in the other a state at rest
+ * grows from round-off). k_a = L^rr_a / r_a in a full support away from the axis, less on the
+ * first two columns (docs/theory/axisymmetric.md). The energy equation has no hoop source. */
+static inline CSPH_ALWAYS_INLINE void CSPH_CAT(hoop_sources_, D)(const csph_flux_view *fv, int64_t a, const PART *A,
+                                                               double k_a) {
+  fv->deps[a] += A->v[0] * k_a;
+  fv->dv[a] += A->p * k_a * A->inv_rho;
+}
+
 /* The pair sums of one real particle a (METHOD 3.9), T a compile-time constant in every variant. */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flux_view *fv, const int64_t a, const int T) {
   PART A;
@@ -287,7 +328,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
   const double *cw = CSPH_CAT(wave_speed_, D)(fv, T);
   /* lane sums: neighbour j of the list adds into lane j mod CSPH_LANES (lanes.h) */
   double acc_eps[CSPH_LANES] = {0}, acc_E[CSPH_LANES] = {0}, acc_v[D][CSPH_LANES] = {{0}};
-  double Ga[D * D][CSPH_LANES] = {{0}}, vmax[CSPH_LANES];
+  double Ga[D * D][CSPH_LANES] = {{0}}, vmax[CSPH_LANES], acc_hoop[CSPH_LANES] = {0};
   for (int l = 0; l < CSPH_LANES; ++l) vmax[l] = A.c;
   const int64_t j_end = fv->start[a + 1];
   for (int64_t j0 = fv->start[a]; j0 < j_end; j0 += CSPH_LANES)
@@ -299,11 +340,14 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
       P.swap = fv->id[b] < A.id;
       double Ustar[D] = {0}, Tstar[D], nt[D] = {0}, us = 0.0, tsn = 0.0;
       if (T & CSPH_T_STRENGTH) CSPH_CAT(elastic_contact_, D)(fv, &A, b, &P, T, Ustar, Tstar, nt, &tsn);
-      else if (T & CSPH_T_TKC) CSPH_CAT(c2_pressure_contact_, D)(fv, &A, b, &P, Ustar, Tstar);
+      else if (T & CSPH_T_TKC) CSPH_CAT(c2_pressure_contact_, D)(fv, &A, b, &P, Ustar, Tstar, nt);
       else {
         CSPH_CAT(normal_contact_, D)(&A, &P, &us, &tsn);
         for (int k = 0; k < D; ++k) Tstar[k] = tsn * P.n[k];
       }
+      /* r-z: the radial direction of a unit pressure's traction (n, or the C2 normal with TKC),
+       * weighted by the r_c / r_a part of the pair weight (hoop_sources) */
+      if (CSPH_RZ) acc_hoop[l] += P.w_geo * ((T & CSPH_T_TKC) ? nt[0] : P.n[0]);
       /* open interface: a tensile contact between two materials, or with an image in a rigid
        * wall, exchanges nothing, as across a free surface; tsn is the same number on both visits,
        * so the pair stays conservative (docs/theory/contact.md, docs/boundaries.md) */
@@ -355,6 +399,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
   fv->dE[a] = csph_lane_sum(acc_E);
   fv->vsig[a] = csph_lane_max(vmax);
   for (int k = 0; k < D; ++k) fv->dv[k * fv->st + a] = csph_lane_sum(acc_v[k]);
+  if (CSPH_RZ) CSPH_CAT(hoop_sources_, D)(fv, a, &A, csph_lane_sum(acc_hoop));
 }
 
 /* One compiled loop per term mask of CSPH_FLUX_VARIANTS (csph_variants.h, generated from the
@@ -369,11 +414,11 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
     (void)unused;                                                                                          \
     CSPH_BLOCK_LOOP(CSPH_CAT(flux_range_##t##_, D), 0)                                                     \
   }
-CSPH_FLUX_VARIANTS(CSPH_VARIANT)
+CSPH_LOOP_VARIANTS(CSPH_VARIANT)
 #undef CSPH_VARIANT
 
 #define CSPH_V(t) [t] = CSPH_CAT(flux_variant_##t##_, D),
-const csph_pair_loop CSPH_CAT(csph_flux_table_, D)[CSPH_T_ALL + 1] = {CSPH_FLUX_VARIANTS(CSPH_V)};
+const csph_pair_loop CSPH_CAT(csph_flux_table_, G)[CSPH_T_ALL + 1] = {CSPH_LOOP_VARIANTS(CSPH_V)};
 #undef CSPH_V
 
 /* The same body with the mask as a run-time value: the reference every variant must match, and
@@ -381,8 +426,10 @@ const csph_pair_loop CSPH_CAT(csph_flux_table_, D)[CSPH_T_ALL + 1] = {CSPH_FLUX_
 CSPH_CLONES static void CSPH_CAT(flux_range_generic_, D)(const csph_flux_view *fv, int64_t lo, int64_t hi, int terms) {
   for (int64_t a = lo; a < hi; ++a) CSPH_CAT(flux_particle_, D)(fv, a, terms);
 }
-void CSPH_CAT(csph_flux_generic_, D)(csph_sim *sim, int terms) CSPH_BLOCK_LOOP(CSPH_CAT(flux_range_generic_, D), terms)
+void CSPH_CAT(csph_flux_generic_, G)(csph_sim *sim, int terms) CSPH_BLOCK_LOOP(CSPH_CAT(flux_range_generic_, D), terms)
 
 #undef PART
 #undef PAIR
+#undef CSPH_LOOP_VARIANTS
+#undef G
 #undef D

@@ -1,6 +1,7 @@
 /* gen_variants.c - build-time generator of csph_variants.h: the lists of term masks that get a
  * compiled pair loop and a compiled gradient pre-pass, from the rules of terms.h, as X-macros
- * CSPH_FLUX_VARIANTS(X) and CSPH_GRADIENT_VARIANTS(X). Run by meson (libcsph/meson.build). */
+ * CSPH_FLUX_VARIANTS(X), CSPH_FLUX_VARIANTS_RZ(X) (the r-z pair loops; r-z uses the 2D
+ * gradient pre-pass) and CSPH_GRADIENT_VARIANTS(X). Run by meson (libcsph/meson.build). */
 #include <stdio.h>
 
 #include "terms.h"
@@ -11,6 +12,9 @@ int main(void) {
   printf("#define CSPH_FLUX_VARIANTS(X)");
   for (int m = 0; m <= CSPH_T_ALL; ++m)
     if (csph_terms_compiled(m)) printf(" X(%d)", m);
+  printf("\n#define CSPH_FLUX_VARIANTS_RZ(X)");
+  for (int m = 0; m <= CSPH_T_ALL; ++m)
+    if (csph_terms_compiled_rz(m)) printf(" X(%d)", m);
   printf("\n#define CSPH_GRADIENT_VARIANTS(X)");
   for (int m = 0; m <= CSPH_T_ALL; ++m) {
     const int g = csph_terms_gradient(m);

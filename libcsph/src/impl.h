@@ -154,6 +154,21 @@ static inline double csph_smoothing_length(double k_h, double volume, int dim) {
   return k_h * (dim == 1 ? volume : (dim == 2 ? sqrt(volume) : cbrt(volume)));
 }
 
+/* ---- geometry */
+/* The number of coordinates of a geometry: 1, 2, 3, and 2 for the axisymmetric (r, z) one. */
+static inline int csph_geometry_dim(int geometry) { return geometry == CSPH_GEOM_RZ ? 2 : geometry; }
+
+/* The axisymmetric measure of a particle (METHOD 7.1, 7.5): its meridional area
+ * A = m / (2 pi r rho), m the full ring mass, with r floored at CSPH_RZ_R_MIN h so that a particle
+ * on the axis has a finite area (METHOD 7.5 item 2). The pair loop takes 1/r of a particle back
+ * from A (flux_loop.inc), so the floor is the same number in the area and in the weights. */
+#define CSPH_RZ_R_MIN 0.25
+#define CSPH_TWO_PI 6.283185307179586
+static inline double csph_rz_area(double m, double rho, double r, double h) {
+  const double r_abs = fabs(r), r_min = CSPH_RZ_R_MIN * h;
+  return m / (CSPH_TWO_PI * rho * (r_abs > r_min ? r_abs : r_min));
+}
+
 /* ---- memory (memory.c) */
 int csph_grow(csph_ctx *ctx, void **p, int64_t *cap, int64_t need, size_t elem, const char *what);
 void csph_copy_parallel(const csph_ctx *ctx, void *dst, const void *src, size_t bytes);

@@ -43,7 +43,9 @@ static int validate_inputs(csph_sim *sim, int energy_from, int resuming) {
       if (lo == CSPH_BC_PERIODIC && !resuming && !(xk >= cfg->box_lo[k] && xk < cfg->box_hi[k]))
         return bad_real(sim, i, "x", k, xk, "lies outside the periodic box");
       if (lo == CSPH_BC_WALL && !(xk > cfg->box_lo[k]))
-        return bad_real(sim, i, "x", k, xk, "is not inside the lower wall");
+        return bad_real(sim, i, "x", k, xk,
+                        cfg->geometry == CSPH_GEOM_RZ && k == 0 ? "is not off the axis (r must be > 0 in r-z)"
+                                                                : "is not inside the lower wall");
       if (hi == CSPH_BC_WALL && !(xk < cfg->box_hi[k]))
         return bad_real(sim, i, "x", k, xk, "is not inside the upper wall");
     }
@@ -123,6 +125,7 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
   const int64_t n = sim->n, st = sim->stride;
   const int dim = sim->dim;
   double *v = CSPH_R(sim, V), *m = CSPH_R(sim, M), *rho = CSPH_R(sim, RHO);
+  const double *x = CSPH_R(sim, X); /* row 0: r in the axisymmetric geometry */
   double *e = CSPH_R(sim, E_INT), *p = CSPH_R(sim, P), *h = CSPH_R(sim, H);
   double *rho0 = CSPH_R(sim, RHO0), *eps = CSPH_R(sim, EPS), *E = CSPH_R(sim, E_TOT);
   int64_t *id = CSPH_I64(sim, ID);
@@ -138,7 +141,10 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
     double v2 = 0.0;
     for (int k = 0; k < dim; ++k) v2 += v[k * st + i] * v[k * st + i];
     E[i] = e[i] + 0.5 * v2;
-    if (!with_h) h[i] = csph_smoothing_length(sim->cfg.k_h, m[i] / rho[i], dim); /* METHOD 2.3 */
+    if (!with_h) { /* METHOD 2.3; in r-z from the area m/(2 pi r rho) (METHOD 7.1), r > 0 at init */
+      const double measure = sim->cfg.geometry == CSPH_GEOM_RZ ? csph_rz_area(m[i], rho[i], x[i], 0.0) : m[i] / rho[i];
+      h[i] = csph_smoothing_length(sim->cfg.k_h, measure, dim);
+    }
   }
   CSPH_CALL(resolve_sound_floors(sim));
   CSPH_CALL(finish_setup(sim, 1));

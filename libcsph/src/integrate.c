@@ -8,25 +8,30 @@
 #include "impl.h"
 
 /* Where the outputs of a state go (csph_state_outputs, derive_state): the EOS outputs (the shear
- * wave speed and impedance only with strength), the volume and the impedances. */
+ * wave speed and impedance only with strength), the volume and the impedances; in the
+ * axisymmetric geometry the radii and smoothing lengths its areas need (r and h, else NULL). */
 typedef struct {
   double *p, *cs, *cl, *ct, *vol, *z, *zt;
+  const double *r, *h;
 } state_outputs;
 
 static state_outputs outputs_of(csph_sim *sim) {
-  state_outputs o = {CSPH_R(sim, P), CSPH_R(sim, CS), CSPH_R(sim, CL), CSPH_R(sim, CT),
-                     CSPH_R(sim, VOL), CSPH_R(sim, Z), CSPH_R(sim, ZT)};
+  const int rz = sim->cfg.geometry == CSPH_GEOM_RZ;
+  state_outputs o = {CSPH_R(sim, P),   CSPH_R(sim, CS), CSPH_R(sim, CL),          CSPH_R(sim, CT),
+                     CSPH_R(sim, VOL), CSPH_R(sim, Z),  CSPH_R(sim, ZT),          rz ? CSPH_R(sim, X) : NULL,
+                     rz ? CSPH_R(sim, H) : NULL};
   return o;
 }
 
 /* Particle i's outputs from its mass, density and internal energy: p, c_s, C^l and C^t (METHOD
- * 1.6, csph_eos_store), the volume m/rho that weights its pairs (METHOD 3.5) and the impedances
+ * 1.6, csph_eos_store), the volume m/rho that weights its pairs (METHOD 3.5; in r-z the area
+ * m/(2 pi r rho), METHOD 7.1, csph_rz_area) and the impedances
  * rho C of the contact solver (METHOD 3.3): per particle, so that no pair computes them. Returns
  * 0 where the EOS outputs are not finite. */
 static inline int store_outputs(const csph_material *mt, const state_outputs *o, int64_t i, double m, double rho,
                                 double e) {
   const int ok = csph_eos_store(mt, rho, e, i, o->p, o->cs, o->cl, o->ct);
-  o->vol[i] = m / rho;
+  o->vol[i] = o->r ? csph_rz_area(m, rho, o->r[i], o->h[i]) : m / rho;
   o->z[i] = rho * (o->cl ? o->cl[i] : o->cs[i]);
   if (o->zt) o->zt[i] = rho * o->ct[i];
   return ok;

@@ -16,8 +16,8 @@ int csph_sim_create(csph_ctx *ctx, const csph_config *cfg, csph_sim **out) {
   sim->ctx = ctx;
   sim->cfg = *cfg;
   if (sim->cfg.cfl == 0.0) sim->cfg.cfl = cfg->integrator == CSPH_INT_EULER ? 0.3 : 0.5;
-  if (sim->cfg.k_h == 0.0) sim->cfg.k_h = cfg->geometry == 1 ? 1.45 : (cfg->geometry == 2 ? 1.55 : 1.3);
-  sim->dim = cfg->geometry;
+  sim->dim = csph_geometry_dim(cfg->geometry);
+  if (sim->cfg.k_h == 0.0) sim->cfg.k_h = sim->dim == 1 ? 1.45 : (sim->dim == 2 ? 1.55 : 1.3);
   sim->terms = terms;
   sim->need = csph_fields_need(sim);
   sim->clock.dt_particle = -1;

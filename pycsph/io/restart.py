@@ -58,7 +58,7 @@ def resume_core(context, state, path):
                       f"({meta.get('build_info')}; this one is {_core.build_info()}): the run "
                       "continues, but not necessarily bit for bit as it would have in that build",
                       CheckpointWarning, stacklevel=4)
-    core = _core.Simulation(context, int(meta["dim"]), _settings(meta))
+    core = _core.Simulation(context, int(meta["settings"].get("dim", meta["dim"])), _settings(meta))  # the geometry
     for record in meta["materials"]:
         core.add_material(record["library"])
     core.resize(int(meta["n"]))
@@ -101,7 +101,7 @@ def check_scene(scene, meta, path):
     if scene.dim != int(meta["dim"]):
         problems.append(f"dimension {scene.dim} in the scene, {meta['dim']} in the checkpoint")
     else:
-        probe = _core.Simulation(_core.Context(), scene.dim, scene.settings()).config()
+        probe = _core.Simulation(_core.Context(), scene.geometry_code, scene.settings()).config()
         stored = meta["settings"]
         for key, value in probe.items():
             if _plain(value) != _plain(stored.get(key)):

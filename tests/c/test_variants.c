@@ -1,4 +1,5 @@
-/* Every compiled pair-loop variant (one per geometry and term mask of csph_terms_compiled, terms.h)
+/* Every compiled pair-loop variant (one per geometry and term mask of csph_terms_compiled, terms.h;
+ * for r-z csph_terms_compiled_rz)
  * gives bitwise the same rates as the generic loop with the mask as a run-time value.
  *
  * Scene: a random-state periodic box (jittered lattice, random rho, p, v) of two materials, a
@@ -86,6 +87,44 @@ static csph_sim *two_material_box(csph_ctx *ctx, int dim, int wendland, int n, u
   return sim;
 }
 
+/* The r-z counterpart: a jittered gas box on [0, 1]^2 in (r, z), the axis at r = 0 (its mirror
+ * ghosts), a symmetry plane at r = 1, periodic in z, with ring masses and a random state, under
+ * TKC + MUSCL so that the pre-pass fields exist. */
+static csph_sim *rz_gas_box(csph_ctx *ctx, int n, uint64_t seed) {
+  csph_config cfg;
+  OK(ctx, csph_config_default(&cfg, CSPH_GEOM_RZ));
+  cfg.reconstruction = CSPH_RECON_MUSCL;
+  cfg.correction = CSPH_CORR_TKC;
+  cfg.bc_hi[0] = CSPH_BC_SYMMETRY;
+  cfg.bc_lo[1] = cfg.bc_hi[1] = CSPH_BC_PERIODIC;
+  cfg.box_hi[0] = cfg.box_hi[1] = 1.0;
+  csph_sim *sim;
+  OK(ctx, csph_sim_create(ctx, &cfg, &sim));
+  csph_material gas;
+  csph_material_default(&gas);
+  int id;
+  OK(ctx, csph_sim_add_material(sim, &gas, &id));
+  int64_t st;
+  OK(ctx, csph_sim_resize(sim, (int64_t)n * n));
+  double *x = test_field(ctx, sim, "x", &st), *v = test_field(ctx, sim, "v", NULL);
+  double *m = test_field(ctx, sim, "m", NULL), *rho = test_field(ctx, sim, "rho", NULL);
+  double *p = test_field(ctx, sim, "p", NULL);
+  const double dx = 1.0 / n;
+  for (int64_t i = 0; i < (int64_t)n * n; ++i) {
+    for (int k = 0; k < 2; ++k) {
+      x[k * st + i] = ((double)(k ? i / n : i % n) + 0.5 + 0.4 * (test_rand(&seed) - 0.5)) * dx;
+      v[k * st + i] = 0.6 * (test_rand(&seed) - 0.5);
+    }
+    rho[i] = 0.8 + 0.4 * test_rand(&seed);
+    p[i] = 0.5 + test_rand(&seed);
+    m[i] = 6.283185307179586 * x[i] * rho[i] * dx * dx;
+  }
+  OK(ctx, csph_sim_init(sim, CSPH_INIT_FROM_PRESSURE));
+  OK(ctx, csph_sim_advance(sim, 1e30, 1, 0.0));
+  OK(ctx, csph_rhs(sim));
+  return sim;
+}
+
 /* 1 if the artificial stress R_art of some particle is non-zero (the ARTSTRESS variants have work). */
 static int has_artificial_stress(const csph_sim *sim) {
   const double *R = sim->field[CSPH_F_R_ART];
@@ -166,10 +205,41 @@ int main(void) {
     }
     for (int w = 0; w < 2; ++w) csph_sim_destroy(&sims[w]);
   }
-  /* no loops for an unknown geometry, nor yet for the reserved r-z slot (4) */
+  /* r-z: its compiled gas variants (csph_terms_compiled_rz), the others generic */
+  csph_sim *rz = rz_gas_box(ctx, 16, 991u);
+  for (int mask = 0; mask <= CSPH_T_ALL; ++mask) {
+    int compiled = -1;
+    csph_pair_loop fn = csph_flux_loop(CSPH_GEOM_RZ, mask, &compiled);
+    CHECK(fn != NULL);
+    CHECK(compiled == csph_terms_compiled_rz(mask));
+    if (!compiled) continue;
+    expected++;
+    output out[4] = {{CSPH_F_DEPS, 1}, {CSPH_F_DV, 2}, {CSPH_F_DE, 1}, {CSPH_F_VSIG, 1}};
+    const size_t len = (size_t)rz->n * 5;
+    double *a = malloc(len * sizeof(double)), *b = malloc(len * sizeof(double));
+    if (!a || !b) return 1;
+    fn(rz, mask);
+    take_outputs(rz, out, 4, a);
+    csph_flux_generic(rz, mask);
+    take_outputs(rz, out, 4, b);
+    double largest = 0.0, worst = 0.0;
+    for (size_t i = 0; i < len; ++i) {
+      largest = fmax(largest, fabs(a[i]));
+      worst = fmax(worst, fabs(a[i] - b[i]));
+    }
+    const int same = bitwise ? memcmp(a, b, len * sizeof(double)) == 0 : worst <= 64.0 * DBL_EPSILON * largest;
+    if (!same) fprintf(stderr, "r-z mask %2d: variant and generic differ by %g\n", mask, worst);
+    CHECK(same);
+    CHECK(largest > 0.0 && isfinite(largest));
+    compared += same;
+    free(a);
+    free(b);
+  }
+  CHECK(csph_gradient_loop(CSPH_GEOM_RZ, CSPH_T_TKC, NULL) == csph_gradient_loop(2, CSPH_T_TKC, NULL));
+  csph_sim_destroy(&rz);
+  /* no loops for an unknown geometry */
   CHECK(csph_flux_loop(0, 0, NULL) == NULL);
-  CHECK(csph_flux_loop(4, 0, NULL) == NULL);
-  CHECK(csph_gradient_loop(4, CSPH_T_TKC, NULL) == NULL);
+  CHECK(csph_flux_loop(5, 0, NULL) == NULL);
   printf("%d of %d compiled variants match the generic loop %s\n", compared, expected,
          bitwise ? "bitwise" : "to 64 ulps (native build)");
   csph_ctx_destroy(&ctx);

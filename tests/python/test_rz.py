@@ -1,0 +1,99 @@
+"""The axisymmetric (r-z) geometry for gas (METHOD 7, docs/theory/axisymmetric.md).
+
+- Closed box: total axial momentum sum m U^z and total energy sum m E (ring masses) drift less
+  than 1e-12 relative over 200 steps from a random state (METHOD 7.3), for first-order CSPH and
+  TKC-MUSCL; the radial momentum is not conserved (the hoop force is a source).
+- A uniform gas at rest next to the axis: the pair sum of a uniform pressure and the hoop force
+  cancel to round-off at every particle (the axis mirror included), so the state stays at rest
+  to round-off; the 1/r_a hoop force of METHOD 7.2 would push the first column at once.
+- Scene API: ring masses, the axis as the lower end of r, what r-z refuses.
+"""
+
+import numpy as np
+import pytest
+
+import pycsph as cs
+from pycsph import cases
+
+N = 16
+
+
+def rz_box(scheme, state="random", seed=3, n=N):
+    """The gas box [0, 1]^2 in (r, z): the axis at r = 0, a symmetry plane at r = 1, periodic in z."""
+    rng = np.random.default_rng(seed)
+    scene = cs.Scene(geometry="rz", scheme=cases.scheme(scheme))
+    if state == "random":
+        cells = np.stack(np.meshgrid(np.arange(n), np.arange(n), indexing="ij"), axis=-1).reshape(-1, 2)
+        x = (cells + 0.5 + 0.4 * (rng.random(cells.shape) - 0.5)) / n
+        rho = 0.8 + 0.4 * rng.random(len(x))
+        scene.add_particles(cs.IdealGas(), x=x, m=2 * np.pi * x[:, 0] * rho / n**2, rho=rho,
+                            p=0.5 + rng.random(len(x)), v=0.6 * (rng.random(x.shape) - 0.5))
+    else:
+        scene.add_block(cs.IdealGas(), lo=(0, 0), hi=(1, 1), rho=1.0, p=1.0, dx=1 / n)
+    scene.set_boundary(0, hi="symmetry", bounds=(0.0, 1.0))
+    scene.set_boundary(1, "periodic", "periodic", bounds=(0.0, 1.0))
+    return cs.Simulation(scene, threads=1, progress=False)
+
+
+def totals(sim):
+    m, v = sim.m, sim.v
+    return np.sum(m * v[1]), np.sum(m * sim.field("E")), np.sum(m * np.abs(v[1])), np.sum(m * v[0])
+
+
+@pytest.mark.parametrize("scheme", ["csph", "tkc-muscl"])
+def test_axial_momentum_and_energy_are_conserved(scheme):
+    sim = rz_box(scheme)
+    assert sim.core.pair_loop()["compiled"]
+    pz0, e0, scale, pr0 = totals(sim)
+    sim.run(1e9, max_steps=200)
+    assert sim.step == 200
+    pz, e, _, pr = totals(sim)
+    assert abs(pz - pz0) < 1e-12 * scale
+    assert abs(e - e0) < 1e-12 * abs(e0)
+    assert abs(pr - pr0) > 1e-6 * scale  # the radial momentum has a source: the test sees the motion
+
+
+@pytest.mark.parametrize("scheme", ["csph", "tkc-muscl"])
+def test_uniform_gas_at_rest_next_to_the_axis_stays_at_rest(scheme):
+    sim = rz_box(scheme, state="uniform")
+    c = np.sqrt(1.4)
+    sim.run(1e9, max_steps=50)
+    print(scheme, np.abs(sim.v).max() / c, np.abs(sim.rho - 1.0).max())
+    assert np.abs(sim.v).max() < 1e-12 * c
+    assert np.abs(sim.rho - 1.0).max() < 1e-12
+    first = sim.x[0] < 1.0 / N  # the column next to the axis, with its mirror images
+    assert first.sum() == N and np.abs(sim.field("dv")[0][first]).max() < 1e-12
+
+
+def test_ring_masses_and_the_axis():
+    scene = cs.Scene(geometry="rz")
+    assert scene.dim == 2
+    ids = scene.add_block(cs.IdealGas(), lo=(0, 0), hi=(1, 0.5), rho=2.0, p=1.0, dx=0.25)
+    data = scene.particles()
+    r = data["x"][ids, 0]
+    np.testing.assert_allclose(data["m"][ids], 2 * np.pi * r * 2.0 * 0.25**2, rtol=1e-15)
+    # the total ring mass is rho times the cylinder's volume
+    assert np.isclose(data["m"].sum(), 2.0 * np.pi * 1.0**2 * 0.5, rtol=1e-14)
+    assert scene.boundary(0)[:2] == ("symmetry", "free")
+    with pytest.raises(ValueError, match="axis r = 0"):
+        scene.set_boundary(0, lo="symmetry", hi="free")
+    with pytest.raises(ValueError, match="start at 0"):
+        scene.set_boundary(0, hi="symmetry", bounds=(0.1, 1.0))
+    with pytest.raises(ValueError, match="mass="):
+        scene.add_block(cs.IdealGas(), lo=(0, 0), hi=(1, 1), rho=1.0, p=1.0, mass=0.1)
+    with pytest.raises(cs.InputError, match="r = "):
+        scene.add_block(cs.IdealGas(), lo=(-0.5, 0), hi=(1, 1), rho=1.0, p=1.0, dx=0.25)
+    with pytest.raises(ValueError, match="2 coordinates"):
+        cs.Scene(3, geometry="rz")
+
+
+def test_rz_refuses_strength_and_a_particle_on_the_axis():
+    scene = cs.Scene(geometry="rz")
+    scene.add_block(cs.LinearElastic(rho0=1.0, c0=1.0, shear_modulus=1.0),
+                    lo=(0, 0), hi=(1, 1), rho=1.0, e=0.0, dx=0.25)
+    with pytest.raises(NotImplementedError, match="r-z.*strength"):
+        cs.Simulation(scene, threads=1, progress=False)
+    scene = cs.Scene(geometry="rz")
+    scene.add_particles(cs.IdealGas(), x=[[0.0, 0.5], [0.2, 0.5]], m=1.0, rho=1.0, p=1.0)
+    with pytest.raises(cs.InputError, match="off the axis"):
+        cs.Simulation(scene, threads=1, progress=False)
