@@ -310,10 +310,11 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
  * d eps/dt += U^r_a k_a, the hoop strain rate U^r / r, and dU^r/dt += p_a k_a / rho_a, the hoop
  * force -sigma_tt / (rho r) e_r, with 1/r_a discretised in both as k_a = sum_b (w_ab - 2 A_b F_ab)
  * n~^r_ab, the r_c / r_a part of the pair weights: a uniform pressure's pair sum and its hoop force
- * cancel to round-off at every particle, the axis included, and the same k_a in both equations
- * keeps the linear acoustics neutral (with 1/r_a in one and k_a in the other a state at rest
- * grows from round-off). k_a = L^rr_a / r_a in a full support away from the axis, less on the
- * first two columns (docs/theory/axisymmetric.md). The energy equation has no hoop source. */
+ * cancel to round-off at every particle, the axis included; the same k_a in both equations keeps
+ * the gradient the adjoint of the divergence, so the linear acoustics about a state at rest does
+ * not create energy. k_a = L^rr_a / r_a in a full support away from the axis, 0.40 / r_a and
+ * 0.90 / r_a on the first two lattice columns (docs/theory/axisymmetric.md). The energy equation
+ * has no hoop source (METHOD 7.2). */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(hoop_sources_, D)(const csph_flux_view *fv, int64_t a, const PART *A,
                                                                double k_a) {
   fv->deps[a] += A->v[0] * k_a;
