@@ -238,7 +238,8 @@ typedef struct {
 static void check_bad_settings(csph_ctx *ctx) {
   const bad_setting cases[] = {
       {"geometry", 0, CSPH_ERR_UNSUPPORTED, "geometry 0: only 1 (1D), 2 (2D plane), 3 (3D) and 4", NULL, 0},
-      {"geometry", 4, CSPH_ERR_UNSUPPORTED, "geometry 4 (axisymmetric r-z) is not implemented yet", NULL, 0},
+      /* r-z with a config of another geometry: axis 0 does not start at the axis */
+      {"geometry", 4, CSPH_ERR_ARG, "axis 0 (r) of the axisymmetric geometry starts at the axis", NULL, 0},
       {"geometry", 5, CSPH_ERR_UNSUPPORTED, "geometry 5", NULL, 0},
       {"kernel", 2, CSPH_ERR_ARG, "kernel = 2 must be one of 'cubic', 'wendland' (values 0 to 1)", NULL, 0},
       {"integrator", -1, CSPH_ERR_ARG, "integrator = -1 must be one of 'euler', 'rk2'", NULL, 0},

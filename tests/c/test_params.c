@@ -107,9 +107,9 @@ static void documented_defaults(csph_ctx *ctx) {
     CHECK(cfg.k_h == 0.0 && cfg.cfl == 0.0 && cfg.dt_growth == 1.1 && cfg.dt_min == 0.0);
     CHECK(cfg.skin == skin[dim == 4 ? 1 : dim - 1]); /* the axisymmetric geometry has the 2D defaults */
     CHECK(cfg.artificial_stress == 0.0 && cfg.conduction == 0.0);
-    for (int k = 0; k < 3; ++k)
-      CHECK(cfg.bc_lo[k] == CSPH_BC_FREE && cfg.bc_hi[k] == CSPH_BC_FREE && cfg.box_lo[k] == 0.0 &&
-            cfg.box_hi[k] == 0.0 && cfg.gravity[k] == 0.0);
+    for (int k = 0; k < 3; ++k) /* r-z: axis 0 starts at the axis, a symmetry boundary */
+      CHECK(cfg.bc_lo[k] == (dim == 4 && k == 0 ? CSPH_BC_SYMMETRY : CSPH_BC_FREE) && cfg.bc_hi[k] == CSPH_BC_FREE &&
+            cfg.box_lo[k] == 0.0 && cfg.box_hi[k] == 0.0 && cfg.gravity[k] == 0.0);
     OK(ctx, csph_config_get(ctx, &cfg, "dt_growth", &v));
     CHECK(v == 1.1);
     OK(ctx, csph_config_get(ctx, &cfg, "box_hi[2]", &v));
@@ -202,11 +202,32 @@ static void checks_name_the_member(csph_ctx *ctx) {
   cfg.bc_lo[0] = CSPH_BC_PERIODIC;
   EXPECT_ERR(ctx, csph_config_check(ctx, &cfg, &param), CSPH_ERR_ARG, "axis 0: periodic must be set at both ends");
   CHECK(param == -1);
+  /* r-z: its defaults pass; the axis is the lower end of r; r is never periodic; no strength yet */
   OK(ctx, csph_config_default(&cfg, CSPH_GEOM_RZ));
-  EXPECT_ERR(ctx, csph_config_check(ctx, &cfg, &param), CSPH_ERR_UNSUPPORTED, "axisymmetric", "not implemented yet");
+  OK(ctx, csph_config_check(ctx, &cfg, &param));
+  cfg.bc_lo[0] = CSPH_BC_FREE;
+  EXPECT_ERR(ctx, csph_config_check(ctx, &cfg, &param), CSPH_ERR_ARG, "axis 0 (r)", "bc_lo[0] must be symmetry");
   CHECK(param == -1);
+  OK(ctx, csph_config_default(&cfg, CSPH_GEOM_RZ));
+  cfg.bc_hi[0] = CSPH_BC_PERIODIC;
+  EXPECT_ERR(ctx, csph_config_check(ctx, &cfg, &param), CSPH_ERR_ARG, "r cannot be periodic");
+  cfg.bc_hi[0] = CSPH_BC_SYMMETRY;
+  EXPECT_ERR(ctx, csph_config_check(ctx, &cfg, &param), CSPH_ERR_ARG, "box_hi[0] = 0 must be finite and > 0");
+  cfg.box_hi[0] = 1.0;
+  OK(ctx, csph_config_check(ctx, &cfg, &param));
   csph_sim *sim = NULL;
-  EXPECT_ERR(ctx, csph_sim_create(ctx, &cfg, &sim), CSPH_ERR_UNSUPPORTED, "geometry 4", "not implemented yet");
+  OK(ctx, csph_sim_create(ctx, &cfg, &sim));
+  csph_material solid;
+  csph_material_default(&solid);
+  solid.eos = CSPH_EOS_STIFFENED;
+  solid.p_inf = 1.0;
+  solid.shear_modulus = 1.0;
+  int mid = -1;
+  OK(ctx, csph_sim_add_material(sim, &solid, &mid));
+  EXPECT_ERR(ctx, csph_sim_resize(sim, 4), CSPH_ERR_UNSUPPORTED, "r-z", "strength");
+  csph_sim_destroy(&sim);
+  cfg.conduction = 0.5;
+  EXPECT_ERR(ctx, csph_sim_create(ctx, &cfg, &sim), CSPH_ERR_UNSUPPORTED, "r-z", "heat conduction");
   CHECK(sim == NULL);
 
   csph_material m;
