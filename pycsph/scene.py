@@ -267,7 +267,7 @@ class Scene:
             raise ValueError(f"{where}: mass= (equal mass) does not exist in r-z, where a ring's mass "
                              "grows with r; give dx=")
         if self.geometry == "rz" and not lo_a[0] >= 0.0:
-            raise InputError(f"{where}: lo[0] = r = {lo_a[0]!r} must be >= 0 in r-z (the axis is r = 0)")
+            raise InputError(f"{where}: lo[0] = r = {float(lo_a[0])!r} must be >= 0 in r-z (the axis is r = 0)")
         if mass is not None:
             if callable(rho):
                 raise ValueError(f"{where}: mass= needs a constant rho (a varying density with "

@@ -56,7 +56,11 @@ CSPH_API const char *csph_build_info(void);
 CSPH_API const char *csph_status_name(int status);
 
 /* ---------------------------------------------------------------- scheme and scene settings */
-/* CSPH_GEOM_RZ: axisymmetric (r, z), reserved: csph_config_check refuses it (CSPH_ERR_UNSUPPORTED) until it exists */
+/* CSPH_GEOM_RZ: axisymmetric (r, z), two coordinates (METHOD 7, docs/theory/axisymmetric.md): each
+ * particle is a ring and its mass m the full ring's, 2 pi r rho A with A its area in the (r, z)
+ * plane; the field vol holds A. Axis 0 is r, starting at the axis r = 0 (bc_lo[0] symmetry,
+ * box_lo[0] = 0: mirror ghosts); gas and stiffened gas only for now (strength and heat conduction
+ * are refused with CSPH_ERR_UNSUPPORTED). */
 enum csph_geometry { CSPH_GEOM_1D = 1, CSPH_GEOM_2D = 2, CSPH_GEOM_3D = 3, CSPH_GEOM_RZ = 4 };
 enum csph_kernel { CSPH_KERNEL_CUBIC = 0, CSPH_KERNEL_WENDLAND_C2 = 1 };
 enum csph_integrator { CSPH_INT_EULER = 0, CSPH_INT_RK2 = 1 };
@@ -142,11 +146,12 @@ enum csph_interfaces { CSPH_INTERFACE_BONDED = 0, CSPH_INTERFACE_OPEN = 1 };
 /** Scheme and scene settings (the rows of CSPH_CONFIG_SETTINGS). Initialise with
  * csph_config_default, then change fields. */
 typedef struct csph_config {
-  int geometry; /* csph_geometry: 1, 2 or 3 (dimension), CSPH_GEOM_RZ (reserved) */
+  int geometry; /* csph_geometry: 1, 2 or 3 (dimension), CSPH_GEOM_RZ (axisymmetric, 2 coordinates) */
   CSPH_CONFIG_SETTINGS(CSPH_CONFIG_MEMBER_CHOICE, CSPH_CONFIG_MEMBER_REAL)
 } csph_config;
 
-/** Fill *cfg with the documented defaults of a geometry (1, 2, 3, or CSPH_GEOM_RZ with those of 2). */
+/** Fill *cfg with the documented defaults of a geometry (1, 2, 3, or CSPH_GEOM_RZ with those of 2 and
+ * bc_lo[0] = CSPH_BC_SYMMETRY, the axis). */
 CSPH_API int csph_config_default(csph_config *cfg, int dim);
 /**
  * Check every setting against its rule (csph_param_describe) and the boundaries against the

@@ -135,8 +135,22 @@ def parameter_cases():
         ("set_boundary(0, 'free', 'slip')",
          lambda: cs.Scene(dim=1).set_boundary(0, "free", "slip", bounds=(0, 1))),
         ("gravity = (nan,)", lambda: setattr(cs.Scene(dim=1), "gravity", (nan,))),
+        ("Scene(geometry='rz').set_boundary(0, 'symmetry')",
+         lambda: cs.Scene(geometry="rz").set_boundary(0, "symmetry", "free")),
+        ("r-z add_block with lo = (-0.5, 0)",
+         lambda: cs.Scene(geometry="rz").add_block(cs.IdealGas(), lo=(-0.5, 0), hi=(1, 1), rho=1.0, p=1.0,
+                                                   dx=0.25)),
+        ("r-z scene with a solid", lambda: _rz_solid()),
         ("Prescribed(Prescribed(IdealGas()))", lambda: cs.Prescribed(cs.Prescribed(cs.IdealGas()))),
     ]
+
+
+def _rz_solid():
+    """An r-z scene with an elastic body: refused (the r-z geometry has no strength yet)."""
+    scene = cs.Scene(geometry="rz")
+    scene.add_block(cs.LinearElastic(rho0=1.0, c0=1.0, shear_modulus=1.0), lo=(0, 0), hi=(1, 1),
+                    rho=1.0, e=0.0, dx=0.25)
+    return cs.Simulation(scene, threads=1, progress=False)
 
 
 def _tube(gamma=1.4, p_left=1.0):
