@@ -62,16 +62,19 @@ TEST_MAYBE_UNUSED static csph_material test_plastic_solid(void) {
  * A periodic box of side 1 with n^dim particles on a jittered lattice and a random state
  * (rho in [0.8, 1.2], p in [0.5, 1.5], |v_k| < 0.3): the "random-state periodic box" of the
  * conservation tests, of the given material (NULL: ideal gas, gamma 1.4). cfg must already carry
- * the scheme options; the boundaries are set here.
+ * the scheme options; the boundaries are set here. In r-z (CSPH_GEOM_RZ) the box is closed in r by
+ * the axis and a symmetry plane at r = 1, periodic in z, with ring masses 2 pi r rho dx^2.
  */
 TEST_MAYBE_UNUSED static csph_sim *test_random_box_of(csph_ctx *ctx, csph_config *cfg, int n, double jitter,
                                                      uint64_t seed, const csph_material *material) {
-  const int dim = cfg->geometry;
+  const int rz = cfg->geometry == CSPH_GEOM_RZ, dim = rz ? 2 : cfg->geometry;
   for (int k = 0; k < dim; ++k) {
     cfg->bc_lo[k] = cfg->bc_hi[k] = CSPH_BC_PERIODIC;
     cfg->box_lo[k] = 0.0;
     cfg->box_hi[k] = 1.0;
   }
+  if (rz) /* r-z: the axis at r = 0 and a symmetry plane at r = 1 close the box in r */
+    cfg->bc_lo[0] = cfg->bc_hi[0] = CSPH_BC_SYMMETRY;
   csph_sim *sim = test_sim_of(ctx, cfg, material);
   int64_t total = 1;
   for (int k = 0; k < dim; ++k) total *= n;
@@ -91,7 +94,7 @@ TEST_MAYBE_UNUSED static csph_sim *test_random_box_of(csph_ctx *ctx, csph_config
     }
     rho[i] = 0.8 + 0.4 * test_rand(&seed);
     p[i] = 0.5 + test_rand(&seed);
-    m[i] = rho[i] * pow(dx, dim);
+    m[i] = rho[i] * pow(dx, dim) * (rz ? 6.283185307179586 * x[i] : 1.0); /* r-z: ring masses */
   }
   OK(ctx, csph_sim_init(sim, CSPH_INIT_FROM_PRESSURE));
   return sim;

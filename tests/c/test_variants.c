@@ -87,39 +87,14 @@ static csph_sim *two_material_box(csph_ctx *ctx, int dim, int wendland, int n, u
   return sim;
 }
 
-/* The r-z counterpart: a jittered gas box on [0, 1]^2 in (r, z), the axis at r = 0 (its mirror
- * ghosts), a symmetry plane at r = 1, periodic in z, with ring masses and a random state, under
- * TKC + MUSCL so that the pre-pass fields exist. */
+/* The r-z counterpart: the random-state gas box of the conservation test in r-z (the axis mirror,
+ * a symmetry plane at r = 1, periodic z, ring masses) under TKC + MUSCL, one step taken. */
 static csph_sim *rz_gas_box(csph_ctx *ctx, int n, uint64_t seed) {
   csph_config cfg;
   OK(ctx, csph_config_default(&cfg, CSPH_GEOM_RZ));
   cfg.reconstruction = CSPH_RECON_MUSCL;
   cfg.correction = CSPH_CORR_TKC;
-  cfg.bc_hi[0] = CSPH_BC_SYMMETRY;
-  cfg.bc_lo[1] = cfg.bc_hi[1] = CSPH_BC_PERIODIC;
-  cfg.box_hi[0] = cfg.box_hi[1] = 1.0;
-  csph_sim *sim;
-  OK(ctx, csph_sim_create(ctx, &cfg, &sim));
-  csph_material gas;
-  csph_material_default(&gas);
-  int id;
-  OK(ctx, csph_sim_add_material(sim, &gas, &id));
-  int64_t st;
-  OK(ctx, csph_sim_resize(sim, (int64_t)n * n));
-  double *x = test_field(ctx, sim, "x", &st), *v = test_field(ctx, sim, "v", NULL);
-  double *m = test_field(ctx, sim, "m", NULL), *rho = test_field(ctx, sim, "rho", NULL);
-  double *p = test_field(ctx, sim, "p", NULL);
-  const double dx = 1.0 / n;
-  for (int64_t i = 0; i < (int64_t)n * n; ++i) {
-    for (int k = 0; k < 2; ++k) {
-      x[k * st + i] = ((double)(k ? i / n : i % n) + 0.5 + 0.4 * (test_rand(&seed) - 0.5)) * dx;
-      v[k * st + i] = 0.6 * (test_rand(&seed) - 0.5);
-    }
-    rho[i] = 0.8 + 0.4 * test_rand(&seed);
-    p[i] = 0.5 + test_rand(&seed);
-    m[i] = 6.283185307179586 * x[i] * rho[i] * dx * dx;
-  }
-  OK(ctx, csph_sim_init(sim, CSPH_INIT_FROM_PRESSURE));
+  csph_sim *sim = test_random_box_of(ctx, &cfg, n, 0.4, seed, NULL);
   OK(ctx, csph_sim_advance(sim, 1e30, 1, 0.0));
   OK(ctx, csph_rhs(sim));
   return sim;
