@@ -363,8 +363,9 @@ def test_library_argument_and_state_errors():
         _core.Simulation(ctx, 1, {"k_h": 10.0})
     with pytest.raises(ValueError, match="dimension must be 1, 2 or 3"):
         _core.Simulation(ctx, 0)
-    with pytest.raises(NotImplementedError, match="geometry 4 .axisymmetric r-z. is not implemented yet"):
-        _core.Simulation(ctx, 4)
+    assert _core.Simulation(ctx, _core.GEOMETRY_RZ).dim == 2  # the axisymmetric geometry: (r, z)
+    with pytest.raises(ValueError, match=r"axis 0 \(r\) of the axisymmetric geometry starts at the axis"):
+        _core.Simulation(ctx, _core.GEOMETRY_RZ, {"bc_lo": ("free", "free")})
     core = _core.Simulation(ctx, 1)
     with pytest.raises(cs.StateError, match="no particles"):
         core.init(True)
