@@ -170,7 +170,8 @@ def _cmd_info(args):
           f"precision {info['precision']}")
     print(f"dispatch: {info.get('dispatch', 'none (one instruction set)')}")
     print("compiled pair-loop variants: " + ", ".join(
-        f"{name} {_core.pair_variants(g)}" for g, name in ((1, "1D"), (2, "2D"), (3, "3D"))) +
+        f"{name} {_core.pair_variants(g)}"
+        for g, name in ((1, "1D"), (2, "2D"), (3, "3D"), (_core.GEOMETRY_RZ, "r-z"))) +
           " (other term combinations run the generic loop; the run log says which)")
     print(f"compiler flags: {info['flags']}")
     print("materials:")

@@ -322,11 +322,14 @@ class Simulation:
             particles (``stats()["work"]``). Both are NaN where the scale is
             zero. Walls, prescribed particles and gravity exchange momentum
             with the outside, so the momentum drift measures conservation only
-            without them.
+            without them. In r-z only the axial (z) momentum is conserved: the
+            radial one has the hoop force as a source and is left out.
         """
         s = self.stats() if stats is None else stats
         s0 = self._initial
         dp = np.subtract(s["momentum"], s0["momentum"])
+        if self.core.config()["dim"] == _core.GEOMETRY_RZ:
+            dp = dp[1:]
         scale_p = self._momentum_scale
         scale_e = s0["energy"]
         de = (s["energy"] + s["potential"] - s["work"]) - (s0["energy"] + s0["potential"] - s0.get("work", 0.0))

@@ -51,6 +51,7 @@ def test_axial_momentum_and_energy_are_conserved(scheme):
     assert abs(pz - pz0) < 1e-12 * scale
     assert abs(e - e0) < 1e-12 * abs(e0)
     assert abs(pr - pr0) > 1e-6 * scale  # the radial momentum has a source: the test sees the motion
+    assert sim.drift()["momentum"] < 1e-12  # the drift of the run reports the axial momentum
 
 
 @pytest.mark.parametrize("scheme", ["csph", "tkc-muscl"])
