@@ -89,6 +89,8 @@ VERDICTS = {
         (("--n", "100"), toro_reaches_its_end_time),
     ("pycsph run sod_cylindrical_2d",):
         (("--n", "25"), lambda out: abs(number(out, r"relative difference (\S+)\)")) <= 0.02),
+    ("pycsph run sod_spherical_rz",):
+        ((), lambda out: abs(number(out, r"relative difference (\S+)\)")) <= 0.01),
     ("pycsph run copper_impact_1d",):
         ((), copper_targets),
     ("pycsph run copper_impact_1d --scheme csph --n 400", "pycsph run copper_impact_1d --n 400",
