@@ -5,7 +5,8 @@ rho = 0.125, p = 0.1 outside, on a square (r, z) lattice over [0, 1.2] x [-1.2, 
 masses, the axis r = 0 (mirror ghosts) and symmetry planes at r = 1.2 and z = -1.2, 1.2 (no wave
 reaches them by t = 0.25). Compared at t = 0.25 with pycsph.analytic.radial.solve_radial
 (spherical, 4000 cells on [0, 1.5]; README.md). Usage: python run.py [--n 50] [--scheme
-tkc-muscl]; python run.py --table prints the table of README.md.
+tkc-muscl]; python run.py --table prints the table of README.md; python run.py --cartesian
+[--n 25] the comparison with a 3D Cartesian run at the same spacing.
 """
 
 import dataclasses
@@ -112,6 +113,36 @@ def run(n=50, scheme="tkc-muscl", t_end=None, threads=None, progress=False, ref=
     return SphericalRun(n, scheme, sim, timing, errors, metrics, radius, ref)
 
 
+def cartesian(n, ref=None):
+    """The same problem in 3D Cartesian coordinates at the same spacing, for the comparison of
+    README.md: the octant [0, 1.2]^3 with symmetry planes on all six faces, TKC-MUSCL, one
+    thread. Returns (simulation, shock radius error, L1(rho) within R < 1.1, seconds)."""
+    ref = reference() if ref is None else ref
+    sc = cs.Scene(dim=3, scheme=cases.scheme("tkc-muscl"))
+    inside = lambda x: np.linalg.norm(x, axis=1) < R0
+    sc.add_block(cs.IdealGas(gamma=GAMMA), lo=(0.0,) * 3, hi=(SIZE,) * 3, dx=1.0 / n,
+                 rho=lambda x: np.where(inside(x), INSIDE[0], OUTSIDE[0]),
+                 p=lambda x: np.where(inside(x), INSIDE[1], OUTSIDE[1]))
+    for axis in range(3):
+        sc.set_boundary(axis, "symmetry", "symmetry", bounds=(0.0, SIZE))
+    sim = cs.Simulation(sc, threads=1, progress=False)
+    timing = cases.timed_run(sim, T_END)
+    radius = np.linalg.norm(sim.x, axis=0)
+    return sim, shell_error(sim, radius, n, ref), sphere_l1(sim, radius, ref), timing.wall
+
+
+def shell_error(sim, radius, n, ref):
+    """Relative error of the shock radius of the shell averages (as :func:`measure`)."""
+    r_shell, rho_shell = shell_profile(radius, sim.rho, sim.m / sim.rho, 1.0 / n)
+    return shock_radius(r_shell, rho_shell, OUTSIDE[0]) / shock_radius(ref.r, ref.rho, OUTSIDE[0]) - 1.0
+
+
+def sphere_l1(sim, radius, ref, within=1.1):
+    """L1(rho) over the particles with R < within (the same region in r-z and 3D)."""
+    keep = radius < within
+    return norms.l1((sim.rho - np.interp(radius, ref.r, ref.rho))[keep], (sim.m / sim.rho)[keep])
+
+
 def table(schemes=("csph", "tkc-muscl"), resolutions=(50, 100)):
     """Print the table of README.md."""
     ref = reference()
@@ -126,9 +157,19 @@ def table(schemes=("csph", "tkc-muscl"), resolutions=(50, 100)):
 
 
 def main(argv):
-    args = dict(zip(argv[::2], argv[1::2])) if "--table" not in argv else {}
+    args = {k: v for k, v in zip(argv, argv[1:]) if k in ("--n", "--scheme")}
     if "--table" in argv:
         table()
+        return
+    if "--cartesian" in argv:  # r-z against 3D at the same spacing (README.md)
+        n = int(args.get("--n", 25)) if "--n" in argv else 25
+        ref = reference()
+        sim, error, l1, seconds = cartesian(n, ref)
+        print(f"3D octant, n = {n}: {sim.n} particles, {sim.step} steps, {seconds:.1f} s, shock radius {error:+.2%}, "
+              f"L1(rho) in R < 1.1 {l1:.3e}")
+        r = run(n, "tkc-muscl", threads=1, ref=ref)
+        print(f"r-z, n = {n}: {r.sim.n} particles, {r.sim.step} steps, {r.timing.wall:.1f} s, shock radius "
+              f"{r.metrics['error']:+.2%}, L1(rho) in R < 1.1 {sphere_l1(r.sim, r.radius, ref):.3e}")
         return
     r = run(int(args.get("--n", 50)), args.get("--scheme", "tkc-muscl"), threads=1)
     print("\n".join(r.lines()))
