@@ -160,7 +160,7 @@ static inline int csph_geometry_dim(int geometry) { return geometry == CSPH_GEOM
 
 /* The axisymmetric measure of a particle (METHOD 7.1, 7.5): its meridional area
  * A = m / (2 pi r rho), m the full ring mass, with r floored at CSPH_RZ_R_MIN h so that a particle
- * on the axis has a finite area (METHOD 7.5 item 2). The pair loop takes 1/r of a particle back
+ * on the axis has a finite area (METHOD 7.5 item 2; h is h_ref, integrate.c). The pair loop takes 1/r of a particle back
  * from A (flux_loop.inc), so the floor is the same number in the area and in the weights. */
 #define CSPH_RZ_R_MIN 0.25
 #define CSPH_TWO_PI 6.283185307179586

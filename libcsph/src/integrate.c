@@ -9,7 +9,9 @@
 
 /* Where the outputs of a state go (csph_state_outputs, derive_state): the EOS outputs (the shear
  * wave speed and impedance only with strength), the volume and the impedances; in the
- * axisymmetric geometry the radii and smoothing lengths its areas need (r and h, else NULL). */
+ * axisymmetric geometry the radii and smoothing lengths its areas need (r and h_ref, else NULL):
+ * the floor of r is 0.25 h_ref, fixed between neighbour builds, so that the area does not depend on
+ * whether it is computed before or after h is updated from it (a restart computes it after). */
 typedef struct {
   double *p, *cs, *cl, *ct, *vol, *z, *zt;
   const double *r, *h;
@@ -19,7 +21,7 @@ static state_outputs outputs_of(csph_sim *sim) {
   const int rz = sim->cfg.geometry == CSPH_GEOM_RZ;
   state_outputs o = {CSPH_R(sim, P),   CSPH_R(sim, CS), CSPH_R(sim, CL),          CSPH_R(sim, CT),
                      CSPH_R(sim, VOL), CSPH_R(sim, Z),  CSPH_R(sim, ZT),          rz ? CSPH_R(sim, X) : NULL,
-                     rz ? CSPH_R(sim, H) : NULL};
+                     rz ? CSPH_R(sim, H_REF) : NULL};
   return o;
 }
 

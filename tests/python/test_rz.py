@@ -98,3 +98,16 @@ def test_rz_refuses_strength_and_a_particle_on_the_axis():
     scene.add_particles(cs.IdealGas(), x=[[0.0, 0.5], [0.2, 0.5]], m=1.0, rho=1.0, p=1.0)
     with pytest.raises(cs.InputError, match="off the axis"):
         cs.Simulation(scene, threads=1, progress=False)
+
+
+def test_a_restarted_rz_run_continues_bit_for_bit(tmp_path):
+    """The state of r-z runs is the Cartesian one (the area is derived, its r floor from h_ref)."""
+    sim = rz_box("tkc-muscl")
+    sim.run(1e9, max_steps=20)
+    sim.checkpoint(tmp_path / "c.h5")
+    sim.run(1e9, max_steps=20)
+    back = cs.Simulation.restart(tmp_path / "c.h5", threads=1, progress=False)
+    assert back.core.config()["dim"] == cs._core.GEOMETRY_RZ
+    back.run(1e9, max_steps=20)
+    a, b = np.argsort(sim.field("id")), np.argsort(back.field("id"))
+    assert np.array_equal(back.x[:, b], sim.x[:, a]) and np.array_equal(back.field("E")[b], sim.field("E")[a])
