@@ -120,7 +120,7 @@ class Simulation:
         particles (the library checks them all). MemoryError before anything large is
         allocated if the library's estimate and the scene's arrays exceed the free memory."""
         from .io.restart import initial_state_digests
-        self.core = _core.Simulation(self._context, scene.dim, scene.settings())
+        self.core = _core.Simulation(self._context, scene.geometry_code, scene.settings())
         for mat in self.materials:
             self.core.add_material(mat.params())
         n = scene.n
@@ -352,11 +352,15 @@ class Simulation:
             work of the prescribed particles (``stats()["work"]``). Both are
             NaN where the scale is zero. Walls, prescribed particles and
             gravity exchange momentum with the outside, so the momentum drift
-            measures conservation only without them.
+            measures conservation only without them. In r-z only the
+            axial (z) momentum is conserved: the radial one has the hoop force
+            as a source and is left out.
         """
         s = self.stats() if stats is None else stats
         s0 = self._initial
         dp = np.subtract(s["momentum"], s0["momentum"])
+        if self.core.config()["dim"] == _core.GEOMETRY_RZ:
+            dp = dp[1:]
         scale_p = self._momentum_scale
         scale_e = s0["energy"]
         de = (s["energy"] + s["potential"] - s["work"]) - (s0["energy"] + s0["potential"] - s0.get("work", 0.0))
