@@ -180,18 +180,16 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_states_, D)(const csph_flu
   csph_reconstruct(vanleer, P->half, A->p, p_b, P->dp_a, P->dp_b, &P->par, &P->pbr);
 }
 
-/* The impedances of the normal part of a fluid pair's solver in canonical order: the acoustic Z^l
- * of both sides (METHOD 3.3) or, with the two-shock solver, those of the shocks the pair drives
- * into them (pair/contact.h, csph_two_shock_impedances); uL, uR and coupling as the solver's
- * contact velocity takes them. */
-static inline CSPH_ALWAYS_INLINE void CSPH_CAT(fluid_impedances_, D)(const csph_flux_view *fv, const PART *A,
-                                                                   int32_t b, const PAIR *P, const int T, double uL,
-                                                                   double uR, double coupling, double *ZL,
-                                                                   double *ZR) {
+/* The two-shock impedances of a fluid pair (pair/contact.h, csph_two_shock_impedances): *ZL and *ZR
+ * come in as the acoustic Z^l of both sides in canonical order (METHOD 3.3) and leave as those of
+ * the shocks the pair drives into them; uL, uR and coupling as the solver's contact velocity takes
+ * them. Called only in two-shock variants: in the others the acoustic impedances stay (computing
+ * them here through the pointers had cost the plain 1D gas loop 2.6 % more instructions). */
+static inline CSPH_ALWAYS_INLINE void CSPH_CAT(two_shock_impedances_, D)(const csph_flux_view *fv, const PART *A,
+                                                                       int32_t b, const PAIR *P, double uL,
+                                                                       double uR, double coupling, double *ZL,
+                                                                       double *ZR) {
   const int s = P->swap;
-  *ZL = csph_left(s, A->Z, P->Z_b);
-  *ZR = csph_right(s, A->Z, P->Z_b);
-  if (!(T & CSPH_T_TWOSHOCK)) return;
   const int32_t mb = fv->mat[b];
   const double rho_b = fv->rho[b], alpha_b = fv->shock_slopes[2 * mb], beta_b = fv->shock_slopes[2 * mb + 1];
   csph_two_shock_impedances(*ZL, *ZR, csph_left(s, A->rho, rho_b), csph_right(s, A->rho, rho_b),
@@ -208,8 +206,8 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_contact_, D)(const csph_fl
   const int s = P->swap;
   const double tL = csph_left(s, -P->par, -P->pbr), tR = csph_right(s, -P->par, -P->pbr);
   const double uL = csph_left(s, P->uar, -P->ubr), uR = csph_right(s, -P->uar, P->ubr);
-  double ZL, ZR;
-  CSPH_CAT(fluid_impedances_, D)(fv, A, b, P, T, uL, uR, tR - tL, &ZL, &ZR);
+  double ZL = csph_left(s, A->Z, P->Z_b), ZR = csph_right(s, A->Z, P->Z_b);
+  if (T & CSPH_T_TWOSHOCK) CSPH_CAT(two_shock_impedances_, D)(fv, A, b, P, uL, uR, tR - tL, &ZL, &ZR);
   const double inv_z = 1.0 / (ZL + ZR);
   const double jump = P->ubr - P->uar; /* u_R - u_L in either orientation */
   *us = (s ? -1.0 : 1.0) * csph_contact_velocity(ZL, ZR, uL, uR, tR - tL, inv_z);
@@ -232,8 +230,8 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(c2_pressure_contact_, D)(const cs
   for (int i = 0; i < D; ++i) mu += nt[i] * P->n[i];
   const double sL = csph_left(s, -P->par, -P->pbr), sR = csph_right(s, -P->par, -P->pbr);
   const double uL = csph_left(s, P->uar, -P->ubr), uR = csph_right(s, -P->uar, P->ubr);
-  double ZL, ZR;
-  CSPH_CAT(fluid_impedances_, D)(fv, A, b, P, T, uL, uR, mu * (sR - sL), &ZL, &ZR);
+  double ZL = csph_left(s, A->Z, P->Z_b), ZR = csph_right(s, A->Z, P->Z_b);
+  if (T & CSPH_T_TWOSHOCK) CSPH_CAT(two_shock_impedances_, D)(fv, A, b, P, uL, uR, mu * (sR - sL), &ZL, &ZR);
   const double inv_z = 1.0 / (ZL + ZR);
   const double jump = P->ubr - P->uar;
   const double us = (s ? -1.0 : 1.0) * csph_contact_velocity(ZL, ZR, uL, uR, mu * (sR - sL), inv_z);
