@@ -133,7 +133,7 @@ def test_the_temporary_of_a_killed_writer_is_removed_by_the_next_run(tmp_path):
     directory, marker = tmp_path / "ckpt", tmp_path / "in-fsync"
     code = _KILLED_WRITER.format(test_dir=str(pathlib.Path(__file__).parent), marker=str(marker),
                                  directory=str(directory))
-    child = subprocess.Popen([sys.executable, "-c", code])
+    child = subprocess.Popen([sys.executable, "-c", code], cwd=tmp_path)  # the installed pycsph, not the checkout
     deadline = time.monotonic() + 60
     while not marker.exists() and child.poll() is None and time.monotonic() < deadline:
         time.sleep(0.02)
