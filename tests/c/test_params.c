@@ -180,7 +180,7 @@ static void checks_name_the_member(csph_ctx *ctx) {
   } mrules[] = {{"gamma", "must be in (1, 100]", CSPH_EOS_STIFFENED},
                 {"p_min", "must be a number below +inf", CSPH_EOS_LINEAR},
                 {"yield_stress", "must be >= 0", CSPH_EOS_MIE_GRUNEISEN},
-                {"s", "must be finite and >= 0", CSPH_EOS_MIE_GRUNEISEN}};
+                {"s", "must be in [0, 100]", CSPH_EOS_MIE_GRUNEISEN}};
   for (size_t i = 0; i < sizeof(mrules) / sizeof(mrules[0]); ++i) {
     OK(ctx, csph_param_describe(CSPH_PARAMS_MATERIAL, row_of(CSPH_PARAMS_MATERIAL, mrules[i].name), &info));
     CHECK(!strcmp(info.rule, mrules[i].rule) && (info.eos_mask >> mrules[i].eos & 1u));

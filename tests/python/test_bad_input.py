@@ -261,6 +261,8 @@ def test_unknown_material():
     (lambda: cs.IdealGas(gamma=0.5), ["gamma"]),
     (lambda: cs.IdealGas(gamma=1e300), ["gamma = 1e+300", "(1, 100]"]),  # accepted, then a run hung
     (lambda: cs.StiffenedGas(gamma=101.0, p_inf=1.0), ["gamma = 101.0"]),
+    (lambda: cs.MieGruneisen(rho0=8930.0, c0=3940.0, s=1.49, gamma0=1e300), ["gamma0 = 1e+300", "(0, 100]"]),
+    (lambda: cs.MieGruneisen(rho0=8930.0, c0=3940.0, s=1e300, gamma0=2.0), ["s = 1e+300", "[0, 100]"]),
     (lambda: cs.IdealGas(gamma=math.nan), ["gamma"]),
     (lambda: cs.IdealGas(cs_floor=-1.0), ["cs_floor"]),
     (lambda: cs.StiffenedGas(gamma=1.0, p_inf=6e8), ["StiffenedGas: gamma"]),
