@@ -27,6 +27,7 @@ typedef struct field_desc {
 #define STRENGTH CSPH_NEED_STRENGTH
 #define STRENGTH_MUSCL CSPH_NEED_STRENGTH_MUSCL
 #define ARTSTRESS CSPH_NEED_ARTSTRESS
+#define STRENGTH_RZ CSPH_NEED_STRENGTH_RZ
 static const field_desc registry[CSPH_NFIELDS] = {
 #define CSPH_FIELD(id, nm, shape, type, access, need, rate, halo, check, units, doc)                                 \
   {nm, units, doc, SHAPE_##shape, POINT_##shape, CSPH_TYPE_##type, CSPH_FIELD_##access, need, CSPH_RATE_OF_##rate, \
@@ -46,6 +47,7 @@ static const field_desc registry[CSPH_NFIELDS] = {
 #undef STRENGTH
 #undef STRENGTH_MUSCL
 #undef ARTSTRESS
+#undef STRENGTH_RZ
 
 int csph_field_count(void) { return CSPH_NFIELDS; }
 
@@ -54,7 +56,8 @@ int csph_fields_need(const csph_sim *sim) {
   return CSPH_NEED_ALWAYS | (sim->cfg.integrator == CSPH_INT_RK2 ? CSPH_NEED_RK2 : 0) |
          (t & CSPH_T_TKC ? CSPH_NEED_TKC : 0) | (t & CSPH_T_MUSCL ? CSPH_NEED_MUSCL : 0) |
          (strength ? CSPH_NEED_STRENGTH : 0) | (strength && (t & CSPH_T_MUSCL) ? CSPH_NEED_STRENGTH_MUSCL : 0) |
-         (t & CSPH_T_ARTSTRESS ? CSPH_NEED_ARTSTRESS : 0);
+         (t & CSPH_T_ARTSTRESS ? CSPH_NEED_ARTSTRESS : 0) |
+         (strength && sim->cfg.geometry == CSPH_GEOM_RZ ? CSPH_NEED_STRENGTH_RZ : 0);
 }
 
 int csph_fields_ncomp(const csph_sim *sim, int field) {

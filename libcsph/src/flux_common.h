@@ -69,7 +69,7 @@
   F(Zt, ZT) F(h, H) F(kgc, KGC) F(gv, GRAD_V) F(gp, GRAD_P) F(gS, GRAD_S) F(S, S) F(Rart, R_ART)
 #define CSPH_FLUX_OUTPUTS(F)                                                                          \
   F(deps, DEPS) F(dv, DV) F(dE, DE) F(vsig, VSIG) F(vgrad, VGRAD) F(kgc_out, KGC) F(gv_out, GRAD_V) \
-  F(gp_out, GRAD_P) F(gS_out, GRAD_S)
+  F(gp_out, GRAD_P) F(gS_out, GRAD_S) F(hoop, HOOP)
 
 /* Raw pointers of everything the pair loops read and write (DESIGN section 4: kernels see
  * only SoA arrays). Fields a scheme does not use are NULL. */

@@ -334,19 +334,26 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
   }
 }
 
-/* r-z: the hoop sources of particle a (METHOD 7.2, abstract (11)-(12)), for gas (sigma_tt = -p):
- * d eps/dt += U^r_a k_a, the hoop strain rate U^r / r, and dU^r/dt += p_a k_a / rho_a, the hoop
- * force -sigma_tt / (rho r) e_r, with 1/r_a discretised in both as k_a = sum_b (w_ab - 2 A_b F_ab)
- * n~^r_ab, the r_c / r_a part of the pair weights: a uniform pressure's pair sum and its hoop force
- * cancel to round-off at every particle, the axis included; the same k_a in both equations keeps
+/* r-z: the hoop sources of particle a (METHOD 7.2, abstract (11)-(12); 7.4 with strength):
+ * d eps/dt += U^r_a k_a, the hoop strain rate D_tt = U^r / r, and dU^r/dt += -sigma_tt k_a / rho_a,
+ * the hoop force -sigma_tt / (rho r) e_r with sigma_tt = -p_a + S_tt,a (S_tt: the out-of-plane
+ * component zz of S), with 1/r_a discretised in both as k_a = sum_b (w_ab - 2 A_b F_ab) n~^r_ab,
+ * the r_c / r_a part of the pair weights: a uniform pressure's pair sum and its hoop force
+ * cancel to round-off at every particle, the axis included; a uniform stress's pair sum is
+ * (sigma_rr e_r + sigma_rz e_z) k_a / rho, so the total is the discrete ((sigma_rr - sigma_tt) e_r +
+ * sigma_rz e_z) / (rho r) of the cylindrical divergence. The same k_a in both equations keeps
  * the gradient the adjoint of the divergence, so the linear acoustics about a state at rest does
  * not create energy. k_a = L^rr_a / r_a in a full support away from the axis, 0.40 / r_a and
- * 0.90 / r_a on the first two lattice columns (docs/theory/axisymmetric.md). The energy equation
- * has no hoop source (METHOD 7.2). */
+ * 0.90 / r_a on the first two lattice columns (docs/theory/axisymmetric.md). With strength the
+ * hoop strain rate is stored for the Jaumann rate of S_tt (csph_strength_rates), the same number
+ * as in continuity, so that tr D = d eps / dt. The energy equation has no hoop source (METHOD 7.2). */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(hoop_sources_, D)(const csph_flux_view *fv, int64_t a, const PART *A,
-                                                               double k_a) {
-  fv->deps[a] += A->v[0] * k_a;
-  fv->dv[a] += A->p * k_a * A->inv_rho;
+                                                               const int T, double k_a) {
+  const double d_tt = A->v[0] * k_a;
+  fv->deps[a] += d_tt;
+  const double minus_sigma_tt = (T & CSPH_T_STRENGTH) ? A->p - fv->S[2 * fv->st + a] : A->p;
+  fv->dv[a] += minus_sigma_tt * k_a * A->inv_rho;
+  if (T & CSPH_T_STRENGTH) fv->hoop[a] = d_tt;
 }
 
 /* The pair sums of one real particle a (METHOD 3.9), T a compile-time constant in every variant. */
@@ -428,7 +435,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
   fv->dE[a] = csph_lane_sum(acc_E);
   fv->vsig[a] = csph_lane_max(vmax);
   for (int k = 0; k < D; ++k) fv->dv[k * fv->st + a] = csph_lane_sum(acc_v[k]);
-  if (CSPH_RZ) CSPH_CAT(hoop_sources_, D)(fv, a, &A, csph_lane_sum(acc_hoop));
+  if (CSPH_RZ) CSPH_CAT(hoop_sources_, D)(fv, a, &A, T, csph_lane_sum(acc_hoop));
 }
 
 /* One compiled loop per term mask of CSPH_FLUX_VARIANTS (csph_variants.h, generated from the

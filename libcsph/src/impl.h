@@ -38,7 +38,8 @@ enum {
   CSPH_NEED_MUSCL = 8,
   CSPH_NEED_STRENGTH = 16,
   CSPH_NEED_STRENGTH_MUSCL = 32, /* strength together with MUSCL (gradient of S) */
-  CSPH_NEED_ARTSTRESS = 64       /* strength with the artificial stress on (its tensor R) */
+  CSPH_NEED_ARTSTRESS = 64,      /* strength with the artificial stress on (its tensor R) */
+  CSPH_NEED_STRENGTH_RZ = 128    /* strength in the axisymmetric geometry (the hoop strain rate) */
 };
 
 /* When a field is checked for finiteness (the "check" column of fields.def). */

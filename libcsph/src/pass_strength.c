@@ -5,8 +5,30 @@
 #include "impl.h"
 #include "linalg.h"
 
+/* r-z: the hoop part of the Jaumann rate (METHOD 7.4), added to the in-plane rate of
+ * csph_strength_rates: 2 G dev(D_tt e_t e_t), with D_tt = U^r / r the hoop strain rate of the pair
+ * loop (the same number as in continuity, so tr D = d eps / dt) and S_tt the zz component of S;
+ * dev is linear, so the sum is 2 G dev(D) with D = diag-block(G) + D_tt e_t e_t. No spin: Omega has
+ * only its rz component, which does not rotate S_tt. */
+static void hoop_rates(csph_sim *sim, const double *hoop) {
+  const int64_t n = sim->n, st = sim->stride;
+  double *dS = CSPH_R(sim, DS);
+  const int32_t *mat = CSPH_I32(sim, MAT);
+  const csph_material *mats = sim->mats;
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))
+  for (int64_t a = 0; a < n; ++a) {
+    const double G = mats[mat[a]].shear_modulus;
+    if (!(G > 0.0)) continue;
+    const double third = 2.0 * G * hoop[a] / 3.0;
+    dS[a] -= third;                /* rr */
+    dS[st + a] -= third;           /* zz */
+    dS[2 * st + a] += 2.0 * third; /* tt */
+  }
+}
+
 /* dS/dt = 2 G D' + Omega S - S Omega from the contact velocity gradient G_ij = dU_i/dx_j of the
- * pair loop (METHOD 3.6); tensors are 3x3, the in-plane block from the dim x dim gradient. */
+ * pair loop (METHOD 3.6); tensors are 3x3, the in-plane block from the dim x dim gradient, D_zz = 0
+ * (plane strain) or, in r-z, the hoop strain rate (hoop_rates). */
 void csph_strength_rates(csph_sim *sim) {
   const int64_t n = sim->n, st = sim->stride;
   const int dim = sim->dim;
@@ -35,6 +57,8 @@ void csph_strength_rates(csph_sim *sim) {
       dS[c * st + a] = G > 0.0 ? 2.0 * G * (D[i][k] - (i == k ? tr3 : 0.0)) + spin : 0.0;
     }
   }
+  const double *hoop = CSPH_R(sim, HOOP); /* r-z with strength, else NULL */
+  if (hoop) hoop_rates(sim, hoop);
 }
 
 /* Radial return to the yield surface sigma_eq = sqrt(3 J2) <= Y0 + H eps_p (Wilkins 1964);

@@ -69,13 +69,15 @@ static inline int csph_terms_compiled(int mask) {
          (!(mask & CSPH_T_WENDLAND) || !(mask & CSPH_T_OPTIONAL));
 }
 
-/* The axisymmetric (r-z) geometry: the terms it does not have yet (strength needs the hoop stress
- * and the hoop Jaumann terms, METHOD 7.4; heat conduction the ring weights) and the masks with a
- * compiled r-z pair loop, few to keep the build short: first-order and TKC-MUSCL gas, with the
- * cubic spline. The others run the generic loop (reported, as above). */
-#define CSPH_T_RZ_MISSING (CSPH_T_STRENGTH | CSPH_T_CONDUCT)
+/* The axisymmetric (r-z) geometry: the terms it does not have yet (heat conduction needs the ring
+ * weights) and the masks with a compiled r-z pair loop, few to keep the build short: first-order
+ * and TKC-MUSCL gas and strength (minmod, the solids' default limiter), with the cubic spline. The
+ * others run the generic loop (reported, as above). */
+#define CSPH_T_RZ_MISSING CSPH_T_CONDUCT
 static inline int csph_terms_compiled_rz(int mask) {
-  return mask == 0 || mask == (CSPH_T_TKC | CSPH_T_MUSCL) || mask == (CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_VANLEER);
+  const int s = mask & CSPH_T_STRENGTH, rest = mask & ~CSPH_T_STRENGTH;
+  return rest == 0 || rest == (CSPH_T_TKC | CSPH_T_MUSCL) ||
+         (!s && rest == (CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_VANLEER));
 }
 
 /* The terms the gradient pre-pass depends on (0: it does not run): L_a with TKC, the particle

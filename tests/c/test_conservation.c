@@ -1,7 +1,7 @@
 /* Total momentum and energy of a closed (periodic) random-state box are conserved to round-off
  * over 200 steps, for every dimension and scheme variant, gas and elastoplastic solid, with the
  * threads available (METHOD 3.7; the requirement is a relative drift below 1e-12); in r-z the
- * axial momentum and the energy of a gas box (METHOD 7.3). */
+ * axial momentum and the energy of a gas and an elastoplastic box (METHOD 7.3). */
 #include "scenes.h"
 
 static double abs_momentum(csph_ctx *ctx, csph_sim *sim, int dim) {
@@ -58,26 +58,39 @@ int main(void) {
       }
       csph_sim_destroy(&sim);
     }
-  /* r-z gas (METHOD 7.3): axial momentum and total energy; the radial momentum has the hoop
-   * source and is not conserved */
-  for (int s = 0; s < 4; ++s) {
+  /* r-z gas and solid (METHOD 7.3): axial momentum and total energy; the radial momentum has the
+   * hoop source and is not conserved */
+  for (int s = 0; s < 8; ++s) {
     csph_config cfg;
     OK(ctx, csph_config_default(&cfg, CSPH_GEOM_RZ));
-    cfg.reconstruction = schemes[s].recon;
-    cfg.correction = schemes[s].corr;
-    csph_sim *sim = test_random_box_of(ctx, &cfg, side[2], 0.4, 4321u, NULL);
+    cfg.reconstruction = schemes[s % 4].recon;
+    cfg.correction = schemes[s % 4].corr;
+    const int is_solid = s >= 4;
+    csph_sim *sim = test_random_box_of(ctx, &cfg, side[2], 0.4, 4321u, is_solid ? &solid : NULL);
     csph_stats a, b;
     OK(ctx, csph_sim_stats(sim, &a));
     const double pscale = abs_momentum(ctx, sim, 2);
     OK(ctx, csph_sim_advance(sim, 1e30, 200, 0.0));
     OK(ctx, csph_sim_stats(sim, &b));
     const double dp = fabs(b.momentum[1] - a.momentum[1]) / pscale, de = fabs(b.energy - a.energy) / a.energy;
-    printf("r-z gas   %-9s steps %lld  t %.4f  axial momentum drift %.2e  energy drift %.2e\n", schemes[s].name,
-           (long long)b.step, b.t, dp, de);
+    printf("r-z %-5s %-9s steps %lld  t %.4f  axial momentum drift %.2e  energy drift %.2e\n",
+           is_solid ? "solid" : "gas", schemes[s % 4].name, (long long)b.step, b.t, dp, de);
     CHECK(b.step == 200);
     CHECK(dp < 1e-12);
     CHECK(de < 1e-12);
     CHECK(fabs(b.momentum[0] - a.momentum[0]) > 1e-6 * pscale); /* the hoop source moves it */
+    if (is_solid) { /* plastic, with a hoop deviator */
+      int64_t n, st;
+      csph_sim_count(sim, &n);
+      const double *ep = test_field(ctx, sim, "eps_p", NULL), *S = test_field(ctx, sim, "S", &st);
+      double epmax = 0.0, stt = 0.0;
+      for (int64_t i = 0; i < n; ++i) {
+        epmax = fmax(epmax, ep[i]);
+        stt = fmax(stt, fabs(S[2 * st + i]));
+      }
+      CHECK(epmax > 0.0);
+      CHECK(stt > 0.0);
+    }
     csph_sim_destroy(&sim);
   }
   csph_ctx_destroy(&ctx);

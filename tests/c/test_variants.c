@@ -87,15 +87,18 @@ static csph_sim *two_material_box(csph_ctx *ctx, int dim, int wendland, int n, u
   return sim;
 }
 
-/* The r-z counterpart: the random-state gas box of the conservation test in r-z (the axis mirror,
- * a symmetry plane at r = 1, periodic z, ring masses) under TKC + MUSCL, one step taken. */
-static csph_sim *rz_gas_box(csph_ctx *ctx, int n, uint64_t seed) {
+/* The r-z counterpart: the random-state box of the conservation test in r-z (the axis mirror,
+ * a symmetry plane at r = 1, periodic z, ring masses), an elastoplastic solid (the fields of the
+ * strength variants exist; the gas variants read its pressure), under TKC + MUSCL, five steps
+ * taken (a deviatoric stress with a hoop component S_tt). */
+static csph_sim *rz_box(csph_ctx *ctx, int n, uint64_t seed) {
   csph_config cfg;
   OK(ctx, csph_config_default(&cfg, CSPH_GEOM_RZ));
   cfg.reconstruction = CSPH_RECON_MUSCL;
   cfg.correction = CSPH_CORR_TKC;
-  csph_sim *sim = test_random_box_of(ctx, &cfg, n, 0.4, seed, NULL);
-  OK(ctx, csph_sim_advance(sim, 1e30, 1, 0.0));
+  const csph_material solid = test_plastic_solid();
+  csph_sim *sim = test_random_box_of(ctx, &cfg, n, 0.4, seed, &solid);
+  OK(ctx, csph_sim_advance(sim, 1e30, 5, 0.0));
   OK(ctx, csph_rhs(sim));
   return sim;
 }
@@ -180,8 +183,8 @@ int main(void) {
     }
     for (int w = 0; w < 2; ++w) csph_sim_destroy(&sims[w]);
   }
-  /* r-z: its compiled gas variants (csph_terms_compiled_rz), the others generic */
-  csph_sim *rz = rz_gas_box(ctx, 16, 991u);
+  /* r-z: its compiled variants (csph_terms_compiled_rz), the others generic */
+  csph_sim *rz = rz_box(ctx, 16, 991u);
   for (int mask = 0; mask <= CSPH_T_ALL; ++mask) {
     int compiled = -1;
     csph_pair_loop fn = csph_flux_loop(CSPH_GEOM_RZ, mask, &compiled);
@@ -189,14 +192,16 @@ int main(void) {
     CHECK(compiled == csph_terms_compiled_rz(mask));
     if (!compiled) continue;
     expected++;
-    output out[4] = {{CSPH_F_DEPS, 1}, {CSPH_F_DV, 2}, {CSPH_F_DE, 1}, {CSPH_F_VSIG, 1}};
-    const size_t len = (size_t)rz->n * 5;
+    output out[6] = {{CSPH_F_DEPS, 1}, {CSPH_F_DV, 2}, {CSPH_F_DE, 1}, {CSPH_F_VSIG, 1}, {CSPH_F_VGRAD, 4},
+                     {CSPH_F_HOOP, 1}};
+    const int nout = (mask & CSPH_T_STRENGTH) ? 6 : 4;
+    const size_t len = (size_t)rz->n * (nout == 6 ? 10 : 5);
     double *a = malloc(len * sizeof(double)), *b = malloc(len * sizeof(double));
     if (!a || !b) return 1;
     fn(rz, mask);
-    take_outputs(rz, out, 4, a);
+    take_outputs(rz, out, nout, a);
     csph_flux_generic(rz, mask);
-    take_outputs(rz, out, 4, b);
+    take_outputs(rz, out, nout, b);
     double largest = 0.0, worst = 0.0;
     for (size_t i = 0; i < len; ++i) {
       largest = fmax(largest, fabs(a[i]));

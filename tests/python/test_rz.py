@@ -88,11 +88,10 @@ def test_ring_masses_and_the_axis():
         cs.Scene(3, geometry="rz")
 
 
-def test_rz_refuses_strength_and_a_particle_on_the_axis():
-    scene = cs.Scene(geometry="rz")
-    scene.add_block(cs.LinearElastic(rho0=1.0, c0=1.0, shear_modulus=1.0),
-                    lo=(0, 0), hi=(1, 1), rho=1.0, e=0.0, dx=0.25)
-    with pytest.raises(NotImplementedError, match="r-z.*strength"):
+def test_rz_refuses_conduction_and_a_particle_on_the_axis():
+    scene = cs.Scene(geometry="rz", scheme=cs.Scheme(conduction=0.5))
+    scene.add_block(cs.IdealGas(), lo=(0, 0), hi=(1, 1), rho=1.0, p=1.0, dx=0.25)
+    with pytest.raises(NotImplementedError, match="r-z.*heat conduction"):
         cs.Simulation(scene, threads=1, progress=False)
     scene = cs.Scene(geometry="rz")
     scene.add_particles(cs.IdealGas(), x=[[0.0, 0.5], [0.2, 0.5]], m=1.0, rho=1.0, p=1.0)
