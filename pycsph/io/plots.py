@@ -124,8 +124,9 @@ def scatter_map(snap, path, field="rho", component=None, size=None, cmap="viridi
         size = float(np.clip(4.0e4 / snap.n, 0.05, 20.0))
     art = ax.scatter(x, y, c=values, s=size, cmap=cmap, linewidths=0, rasterized=True)
     ax.set_aspect("equal")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
+    a, b = snap.meta.get("coordinates", "x y").split()[:2]  # "r z" in r-z
+    ax.set_xlabel(f"{a} (m)")
+    ax.set_ylabel(f"{b} (m)")
     fig.colorbar(art, ax=ax, label=label)
     ax.set_title(_title(snap) + (" (projected on x-y)" if snap.dim == 3 else ""), fontsize="small")
     return _save(fig, path)

@@ -17,6 +17,12 @@ Layout of a snapshot file ``<prefix>_<step>.h5``
         ``0 .. n-1``, the Polyvertex connectivity of the XDMF index.
     ``/geometry``
         1D only: positions padded to ``(n, 2)`` with y = 0 for the viewers.
+    ``/rz``
+        r-z only (root attribute ``geometry = "rz"``, ``coordinates = "r z"``):
+        the coordinates ``r``, ``z`` and velocity components ``u_r``, ``u_z``
+        as ``(n,)`` datasets, so that the XDMF index names them; the
+        components of the fields are named r, z and t (the hoop direction):
+        ``"r z"``, ``"rr zz tt rz rt zt"``.
 
 The library reorders particles in memory; snapshots are always written in
 global-id order, so that the same row of two snapshots is the same particle.
@@ -24,6 +30,7 @@ global-id order, so that the same row of two snapshots is the same particle.
 
 import numpy as np
 
+from .._core import GEOMETRY_RZ
 from ._files import hdf5_file, put_json, require_h5py
 from .metadata import run_metadata
 from .series import OutputSeries
@@ -39,7 +46,7 @@ DEFAULT_EVERY_STEPS = 100
 #: Fields of the run state that are not physical output (neighbour-list bookkeeping).
 _BOOKKEEPING = ("x_ref", "h_ref")
 _AXES = "xyz"
-_TENSOR = "xx yy zz xy xz yz"
+_AXES_RZ = "rzt"  # r-z: the radius, the axis, the hoop direction (the out-of-plane one)
 _JSON_KEYS = ("clock", "settings", "scheme", "materials", "boundaries", "gravity", "metadata")
 
 
@@ -77,18 +84,22 @@ def snapshot_fields(sim, fields=None):
     return chosen
 
 
-def _components(info, dim):
+def _components(info, dim, axes=_AXES):
+    """The component names of a field (the ``components`` attribute), with axes "xyz" or, in
+    r-z, "rzt"."""
     shape, ncomp = info["shape"], info["ncomp"]
+    a, b, c = axes
+    tensor = f"{a}{a} {b}{b} {c}{c} {a}{b} {a}{c} {b}{c}"
     if shape == "scalar":
         return ""
     if shape == "vector":
-        return " ".join(_AXES[:ncomp])
+        return " ".join(axes[:ncomp])
     if shape == "matrix":
-        return " ".join(a + b for a in _AXES[:dim] for b in _AXES[:dim])
+        return " ".join(i + k for i in axes[:dim] for k in axes[:dim])
     if shape == "tensor":
-        return _TENSOR
+        return tensor
     # a tensor gradient: the derivative of tensor component c along axis k at c * dim + k
-    return " ".join(f"{c},{k}" for c in _TENSOR.split() for k in _AXES[:dim])
+    return " ".join(f"{t},{k}" for t in tensor.split() for k in axes[:dim])
 
 
 def _global_order(view, ids):
@@ -134,8 +145,12 @@ def write_snapshot(sim, path, fields=None, compression=None):
     meta = run_metadata(sim)
     ids = sim.core.field("id")
     n, dim = sim.n, sim.dim
+    rz = meta["settings"]["dim"] == GEOMETRY_RZ
+    axes = _AXES_RZ if rz else _AXES
     with hdf5_file(path) as f:
         write_attributes(f.attrs, meta, FORMAT, FORMAT_VERSION)
+        f.attrs["geometry"] = "rz" if rz else "cartesian"
+        f.attrs["coordinates"] = " ".join(axes[:dim])
         group = f.create_group("fields")
         for name in names:
             info = sim.core.field_info(name)
@@ -144,13 +159,25 @@ def write_snapshot(sim, path, fields=None, compression=None):
             ds.attrs["units"] = info["units"]
             ds.attrs["doc"] = info["doc"]
             ds.attrs["shape"] = info["shape"]
-            ds.attrs["components"] = _components(info, dim)
+            ds.attrs["components"] = _components(info, dim, axes)
         f.create_dataset("topology", data=np.arange(n, dtype=np.int32 if n < 2**31 else np.int64))
         if dim == 1:
             xy = np.zeros((n, 2))
             xy[:, 0] = group["x"][:, 0]
             f.create_dataset("geometry", data=xy)
+        if rz:
+            _write_rz_names(f, group)
     return path
+
+
+def _write_rz_names(f, group):
+    """r-z: the coordinates and velocity components as named scalars (``/rz``), for the XDMF
+    index (a viewer shows the half-plane r >= 0 with x = r, y = z)."""
+    named = f.create_group("rz")
+    for field, names in (("x", ("r", "z")), ("v", ("u_r", "u_z"))):
+        if field in group:
+            for k, name in enumerate(names):
+                named.create_dataset(name, data=group[field][:, k])
 
 
 class Snapshots(OutputSeries):

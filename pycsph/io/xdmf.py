@@ -4,7 +4,9 @@ The index is a Temporal Collection with one Uniform grid per snapshot: a
 Polyvertex topology (one vertex per particle, connectivity ``/topology``),
 the positions as geometry (``/fields/x``; in 1D the padded ``(n, 2)``
 dataset ``/geometry``) and every field of the snapshot as a node-centred
-attribute. The heavy data stay in the HDF5 snapshot files, referenced by
+attribute; in r-z also the scalars ``r``, ``z``, ``u_r``, ``u_z`` of the
+snapshot's ``/rz`` group (the geometry is XY with x = r, y = z: the
+meridional half-plane r >= 0). The heavy data stay in the HDF5 snapshot files, referenced by
 paths relative to the index, so a run directory can be moved as a whole.
 """
 
@@ -41,6 +43,9 @@ def grid_entry(f, name):
                            size=ds.dtype.itemsize, shape=_str(ds.attrs.get("shape", "scalar"))))
     dim = int(f.attrs["dim"])
     geometry = "/geometry" if dim == 1 else "/fields/x"
+    for key, ds in (f["rz"].items() if "rz" in f else ()):
+        fields.append(dict(name=key, path=f"/rz/{key}", dims=list(ds.shape), dtype=ds.dtype.kind,
+                           size=ds.dtype.itemsize, shape="scalar"))
     topo = f["topology"]
     return dict(file=name, t=float(f.attrs["t"]), step=int(f.attrs["step"]), n=int(f.attrs["n"]),
                 dim=dim, geometry=geometry, geometry_type="XYZ" if dim == 3 else "XY",
@@ -74,8 +79,8 @@ def _grid(collection, entry):
         ncomp = 1 if len(dims) == 1 else dims[1]
         attr = ET.SubElement(grid, "Attribute", Name=field["name"],
                              AttributeType=_attribute_type(field["shape"], ncomp), Center="Node")
-        _data_item(attr, entry["file"], f"/fields/{field['name']}", dims, field["dtype"],
-                   field["size"])
+        _data_item(attr, entry["file"], field.get("path", f"/fields/{field['name']}"), dims,
+                   field["dtype"], field["size"])
 
 
 def write_index(path, entries, name="particles"):

@@ -206,3 +206,42 @@ def test_bad_arguments_are_refused():
     with pytest.raises(ValueError, match="not used by this simulation's scheme"):
         cs.io.write_snapshot(sim, "never.h5", fields=["S"])
     assert not pathlib.Path("never.h5").exists()
+
+
+def test_rz_snapshots_and_xdmf_name_r_and_z(tmp_path):
+    """An r-z run's snapshots name the coordinates r, z and the components r, z, t (the hoop
+    direction); its XDMF index shows the half-plane (XY geometry, x = r >= 0, y = z) and carries
+    r, z, u_r, u_z as named scalars, which meshio reads like every other attribute."""
+    meshio = pytest.importorskip("meshio")
+    scene = cs.Scene(geometry="rz")
+    solid = cs.LinearElastic(rho0=1.0, c0=1.0, shear_modulus=0.3)
+    scene.add_block(solid, lo=(0.0, 0.0), hi=(0.5, 1.0), rho=1.05, e=0.0, dx=1 / 8)
+    sim = cs.Simulation(scene, threads=1, progress=False, output=cs.Snapshots(tmp_path, every_steps=5))
+    sim.run(1e9, max_steps=10)
+    run = cs.open_run(tmp_path)
+    snap = run[-1]
+    assert snap.meta["geometry"] == "rz" and snap.meta["coordinates"] == "r z"
+    with h5py.File(run.paths[-1], "r") as f:
+        assert f["fields/v"].attrs["components"] == "r z"
+        assert f["fields/S"].attrs["components"] == "rr zz tt rz rt zt"
+        np.testing.assert_array_equal(f["rz/r"][()], snap["x"][0])
+        np.testing.assert_array_equal(f["rz/z"][()], snap["x"][1])
+        np.testing.assert_array_equal(f["rz/u_r"][()], snap["v"][0])
+        np.testing.assert_array_equal(f["rz/u_z"][()], snap["v"][1])
+    assert np.all(snap["x"][0] > 0.0) and np.abs(snap["v"][0]).max() > 0.0  # the body moves in r
+    grid = ET.parse(run.index).getroot().find("Domain/Grid/Grid")
+    assert grid.find("Geometry").get("GeometryType") == "XY"
+    names = {a.get("Name"): a.find("DataItem").text for a in grid.findall("Attribute")}
+    assert names["r"].endswith(":/rz/r") and names["u_z"].endswith(":/rz/u_z")
+    with meshio.xdmf.TimeSeriesReader(run.index) as reader:
+        reader.read_points_cells()
+        _, point_data, _ = reader.read_data(reader.num_steps - 1)
+    np.testing.assert_array_equal(point_data["u_r"], snap["v"][0])
+    np.testing.assert_array_equal(point_data["r"], snap["x"][0])
+
+    # a Cartesian snapshot keeps its names
+    cart = cs.Simulation(shuffled_box(), threads=1, progress=False)
+    path = cs.io.snapshots.write_snapshot(cart, tmp_path / "cart.h5")
+    with h5py.File(path, "r") as f:
+        assert f.attrs["geometry"] == "cartesian" and "rz" not in f
+        assert f["fields/v"].attrs["components"] == "x y"
