@@ -95,6 +95,9 @@ VERDICTS = {
         (("--n", "25"), lambda out: abs(number(out, r"relative difference (\S+)\)")) <= 0.02),
     ("pycsph run sod_spherical_rz",):
         ((), lambda out: abs(number(out, r"relative difference (\S+)\)")) <= 0.01),
+    ("pycsph run lame_rz",):
+        ((), lambda out: number(out, r"sigma_rr interior, exact P (\S+),") <= 0.02
+         and number(out, r"sigma_tt interior, exact P (\S+),") <= 0.075),
     ("pycsph run copper_impact_1d",):
         ((), copper_targets),
     ("pycsph run copper_impact_1d --scheme csph --n 400", "pycsph run copper_impact_1d --n 400",
