@@ -202,7 +202,8 @@ static void checks_name_the_member(csph_ctx *ctx) {
   cfg.bc_lo[0] = CSPH_BC_PERIODIC;
   EXPECT_ERR(ctx, csph_config_check(ctx, &cfg, &param), CSPH_ERR_ARG, "axis 0: periodic must be set at both ends");
   CHECK(param == -1);
-  /* r-z: its defaults pass; the axis is the lower end of r; r is never periodic; no strength yet */
+  /* r-z: its defaults pass; the axis is the lower end of r; r is never periodic; strength is
+   * accepted (its hoop rate field exists), heat conduction not yet */
   OK(ctx, csph_config_default(&cfg, CSPH_GEOM_RZ));
   OK(ctx, csph_config_check(ctx, &cfg, &param));
   cfg.bc_lo[0] = CSPH_BC_FREE;
@@ -224,7 +225,8 @@ static void checks_name_the_member(csph_ctx *ctx) {
   solid.shear_modulus = 1.0;
   int mid = -1;
   OK(ctx, csph_sim_add_material(sim, &solid, &mid));
-  EXPECT_ERR(ctx, csph_sim_resize(sim, 4), CSPH_ERR_UNSUPPORTED, "r-z", "strength");
+  OK(ctx, csph_sim_resize(sim, 4));
+  CHECK(test_field(ctx, sim, "hoop_rate", NULL) != NULL && test_field(ctx, sim, "S", NULL) != NULL);
   csph_sim_destroy(&sim);
   cfg.conduction = 0.5;
   EXPECT_ERR(ctx, csph_sim_create(ctx, &cfg, &sim), CSPH_ERR_UNSUPPORTED, "r-z", "heat conduction");
