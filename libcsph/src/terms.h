@@ -71,13 +71,14 @@ static inline int csph_terms_compiled(int mask) {
 
 /* The axisymmetric (r-z) geometry: the terms it does not have yet (heat conduction needs the ring
  * weights) and the masks with a compiled r-z pair loop, few to keep the build short: first-order
- * and TKC-MUSCL gas and strength (minmod, the solids' default limiter), with the cubic spline. The
- * others run the generic loop (reported, as above). */
+ * and TKC-MUSCL gas and strength (minmod, the solids' default; with or without the open interfaces
+ * of a rigid wall or a second body), with the cubic spline. The others run the generic loop
+ * (reported, as above). */
 #define CSPH_T_RZ_MISSING CSPH_T_CONDUCT
 static inline int csph_terms_compiled_rz(int mask) {
-  const int s = mask & CSPH_T_STRENGTH, rest = mask & ~CSPH_T_STRENGTH;
-  return rest == 0 || rest == (CSPH_T_TKC | CSPH_T_MUSCL) ||
-         (!s && rest == (CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_VANLEER));
+  const int solid = mask & (CSPH_T_STRENGTH | CSPH_T_CONTACT), rest = mask & ~solid;
+  return csph_terms_valid(mask) && (rest == 0 || rest == (CSPH_T_TKC | CSPH_T_MUSCL) ||
+                                    (!solid && rest == (CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_VANLEER)));
 }
 
 /* The terms the gradient pre-pass depends on (0: it does not run): L_a with TKC, the particle
