@@ -1,0 +1,119 @@
+"""Copper rod impact on a rigid frictionless wall in the axisymmetric (r, z) geometry (issue 16's rod).
+
+A copper cylinder 25.4 mm long, 7.6 mm in diameter (radius R = 3.8 mm), at 190 m/s onto a rigid
+wall at z = 0 (a rigid-wall boundary: the mirror images cut by the open interfaces, frictionless):
+E = 117 GPa, nu = 0.35, rho = 8930 kg/m^3 (LinearElastic: K = E / (3 (1 - 2 nu))), von Mises yield
+Y0 = 0.3 GPa with linear hardening 0.3 GPa; run to 80 us, when the rod is at rest. n particles
+per radius. Usage: python run.py [--n 10] [--scheme tkc-muscl]; python run.py --table (README.md).
+"""
+
+import dataclasses
+import sys
+
+import numpy as np
+
+import pycsph as cs
+from pycsph import cases
+
+RADIUS, LENGTH, SPEED = 3.8e-3, 25.4e-3, 190.0
+E, NU, RHO = 117e9, 0.35, 8930.0
+Y0, HARDENING = 0.3e9, 0.3e9
+T_END = 80e-6
+SAMPLES = 8  # the length and foot radius every 10 us
+
+
+def copper():
+    """The rod's material: linear elastic EOS with the bulk modulus of E and nu, plastic."""
+    bulk, shear = E / (3.0 * (1.0 - 2.0 * NU)), E / (2.0 * (1.0 + NU))
+    return cs.LinearElastic(rho0=RHO, c0=np.sqrt(bulk / RHO), shear_modulus=shear, yield_stress=Y0,
+                            hardening=HARDENING, name="copper")
+
+
+def scene(n, scheme):
+    """The rod r < R, 0 < z < L on a lattice of spacing R / n, touching the wall z = 0."""
+    dx = RADIUS / n
+    sc = cs.Scene(geometry="rz", scheme=cases.scheme(scheme))
+    sc.add_block(copper(), lo=(0.0, 0.0), hi=(RADIUS, LENGTH), dx=dx, rho=RHO, e=0.0, v=(0.0, -SPEED))
+    sc.set_boundary(0, hi="free", bounds=(0.0, 4.0 * RADIUS))
+    sc.set_boundary(1, "rigid", "free", bounds=(0.0, 2.0 * LENGTH))
+    return sc
+
+
+def shape(sim, n):
+    """The rod's length (its highest particle plus half a spacing) and its foot radius (the
+    outermost particle within 1.5 spacings of the wall plus half a spacing), in m."""
+    dx = RADIUS / n
+    r, z = sim.x
+    return z.max() + 0.5 * dx, r[z < 1.5 * dx].max() + 0.5 * dx
+
+
+@dataclasses.dataclass
+class RodRun(cases.CaseRun):
+    """A finished run: ``history`` the (t, length, foot radius) samples."""
+
+    history: list
+
+    title = "copper rod on a rigid wall in r-z"
+
+    @property
+    def tag(self):
+        return f"copper_rod_rz_n{self.n}"
+
+    def setup(self):
+        return f", {self.n} particles per radius, {self.sim.n} rings, t = {self.t * 1e6:.4g} us"
+
+    def findings(self):
+        m = self.metrics
+        return [f"final length {m['length'] * 1e3:.3f} mm ({m['length'] / LENGTH:.4f} L0), foot radius "
+                f"{m['foot radius'] * 1e3:.3f} mm ({m['foot radius'] / RADIUS:.4f} R0), max plastic strain "
+                f"{m['max eps_p']:.2f}", self.drift_line()]
+
+    def plot(self, path):
+        """The rod's final section, coloured by the plastic strain (PNG)."""
+        from pycsph import plot
+        fig, axes = plot.figure(1, 1, 4.0, 7.0)
+        ax = axes[0, 0]
+        art = ax.scatter(self.sim.x[0] * 1e3, self.sim.x[1] * 1e3, c=self.sim.field("eps_p"), s=4,
+                         cmap="viridis", vmax=2.0)
+        ax.set_aspect("equal")
+        ax.set_xlabel("r (mm)")
+        ax.set_ylabel("z (mm)")
+        fig.colorbar(art, ax=ax, label="plastic strain")
+        ax.set_title(f"{self.scheme}, n = {self.n}, t = {self.t * 1e6:.3g} us", fontsize="small")
+        return plot.save(fig, path)
+
+
+def run(n=10, scheme="tkc-muscl", t_end=None, threads=None, progress=False):
+    """The impact with n particles per radius; returns a :class:`RodRun`."""
+    t_end = T_END if t_end is None else float(t_end)
+    sim = cs.Simulation(scene(n, scheme), threads=threads, progress=progress)
+    history = []
+    timing = cases.sampled_run(sim, t_end, SAMPLES, lambda: history.append((sim.t, *shape(sim, n))))
+    length, foot = shape(sim, n)
+    metrics = {"length": length, "foot radius": foot, "max eps_p": float(sim.field("eps_p").max())}
+    return RodRun(n, scheme, sim, timing, {}, metrics, history)
+
+
+def table(resolutions=(6, 10, 16), scheme="tkc-muscl"):
+    """Print the table of README.md."""
+    print("| n per radius | rings | steps | final length (mm) | foot radius (mm) | max eps_p | energy drift | "
+          "run time (s) |")
+    print("|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for n in resolutions:
+        r = run(n, scheme, threads=1)
+        m = r.metrics
+        print(f"| {n} | {r.sim.n} | {r.sim.step} | {m['length'] * 1e3:.3f} | {m['foot radius'] * 1e3:.3f} | "
+              f"{m['max eps_p']:.2f} | {r.sim.drift()['energy']:.1e} | {r.timing.wall:.1f} |", flush=True)
+
+
+def main(argv):
+    args = {k: v for k, v in zip(argv, argv[1:]) if k in ("--n", "--scheme")}
+    if "--table" in argv:
+        table(scheme=args.get("--scheme", "tkc-muscl"))
+        return
+    r = run(int(args.get("--n", 10)), args.get("--scheme", "tkc-muscl"), threads=1)
+    print("\n".join(r.lines()))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

@@ -1,0 +1,35 @@
+"""The copper rod of issue 16 on a rigid wall in r-z (cases/copper_rod_rz), 6 particles per radius.
+
+Total energy is conserved to round-off (the rigid wall's images do no net work: their tensile
+contacts are cut and the others are frictionless mirrors), the rod plastifies and shortens, and
+its final length and foot radius stay at the case README's values to 0.5 % (deterministic runs;
+the margin absorbs compiler and platform differences, far below the 2 % change between
+resolutions the README reports).
+"""
+
+import pathlib
+
+import pytest
+
+from pycsph import cases
+
+ROD = cases.load("copper_rod_rz", pathlib.Path(__file__).resolve().parents[2] / "cases")
+
+
+@pytest.fixture(scope="module")
+def result():
+    return ROD.run(6, "tkc-muscl", threads=1)
+
+
+def test_energy_is_conserved_and_the_loop_is_compiled(result):
+    assert result.sim.core.pair_loop()["compiled"]
+    assert abs(result.sim.drift()["energy"]) < 1e-12
+
+
+def test_final_shape_at_the_measured_values(result):
+    m = result.metrics
+    assert m["length"] == pytest.approx(18.655e-3, rel=5e-3)
+    assert m["foot radius"] == pytest.approx(5.985e-3, rel=5e-3)
+    assert m["max eps_p"] > 0.5
+    lengths = [length for _, length, _ in result.history]
+    assert lengths[0] < ROD.LENGTH and min(lengths) < 0.75 * ROD.LENGTH
