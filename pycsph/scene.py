@@ -114,8 +114,10 @@ class Scene:
         mass ``m`` is the full ring's, 2 pi r rho times its area in the
         (r, z) plane, and :meth:`add_block` gives the lattice particles those
         masses. Axis 0 (r) starts at the axis r = 0, a mirror boundary; the
-        other boundaries are set as in Cartesian scenes. The r-z geometry
-        has gas and stiffened gas only for now (no strength, no heat conduction).
+        other boundaries are set as in Cartesian scenes. Gas, stiffened gas
+        and strength materials (the hoop stress S_tt is the zz component of
+        the field ``S``); no heat conduction yet. Snapshots name the
+        coordinates r and z (docs/output.md).
 
     Attributes
     ----------
