@@ -66,7 +66,8 @@ class RodRun(cases.CaseRun):
         m = self.metrics
         return [f"final length {m['length'] * 1e3:.3f} mm ({m['length'] / LENGTH:.4f} L0), foot radius "
                 f"{m['foot radius'] * 1e3:.3f} mm ({m['foot radius'] / RADIUS:.4f} R0), max plastic strain "
-                f"{m['max eps_p']:.2f}", self.drift_line()]
+                f"{m['max eps_p']:.2f}",
+                f"total energy drift {self.sim.drift()['energy']:.1e} (the wall takes the axial momentum)"]
 
     def plot(self, path):
         """The rod's final section, coloured by the plastic strain (PNG)."""
