@@ -23,7 +23,7 @@ cnp.import_array()
 
 # ---------------------------------------------------------------- name tables
 DT_LIMITS = {c.CSPH_DT_CFL: "cfl", c.CSPH_DT_ACCEL: "accel", c.CSPH_DT_GROWTH: "growth",
-             c.CSPH_DT_END: "end", c.CSPH_DT_USER: "user"}
+             c.CSPH_DT_END: "end", c.CSPH_DT_USER: "user", c.CSPH_DT_VISC: "visc"}
 ACCESS = {c.CSPH_FIELD_INPUT: "input", c.CSPH_FIELD_STATE: "state",
           c.CSPH_FIELD_DERIVED: "derived", c.CSPH_FIELD_INTERNAL: "internal"}
 #: Shape kind of a field (csph_field_shape), as field_info reports it.

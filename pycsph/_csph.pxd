@@ -111,6 +111,7 @@ cdef extern from "csph.h" nogil:
         double shear_modulus
         double yield_stress
         double hardening
+        double viscosity
         int motion
 
     int csph_material_default(csph_material *mat)
@@ -220,6 +221,7 @@ cdef extern from "csph.h" nogil:
         CSPH_DT_GROWTH
         CSPH_DT_END
         CSPH_DT_USER
+        CSPH_DT_VISC
 
     ctypedef struct csph_stats:
         double t

@@ -11,7 +11,9 @@ Solids and condensed matter
     hardening.
 
 The pressure is clamped below at ``p_min`` and the sound speed at
-``cs_floor``. Materials are immutable values: two materials with equal
+``cs_floor``. Every material takes a dynamic ``viscosity`` (Pa s, default 0:
+inviscid): a Newtonian viscous stress (METHOD 1.5, 6.1; docs/theory/viscosity.md)
+for fluids; a solid (``shear_modulus > 0``) cannot have one yet. Materials are immutable values: two materials with equal
 parameters (and name) are the same material of a scene. :class:`Prescribed`
 wraps any of them for particles whose motion is prescribed (pistons, clamps,
 anvils, moving walls; docs/boundaries.md).
@@ -103,7 +105,7 @@ class _Solid(Material):
 
 #: The parameters every solid takes after its own, with their defaults.
 _SOLID_OPTIONS = {"p_min": -math.inf, "cs_floor": 0.0, "shear_modulus": 0.0,
-                  "yield_stress": math.inf, "hardening": 0.0, "name": ""}
+                  "yield_stress": math.inf, "hardening": 0.0, "viscosity": 0.0, "name": ""}
 
 
 def _solid(cls):
@@ -127,12 +129,15 @@ class IdealGas(Material):
     cs_floor : float
         Lower bound of the sound speed in m/s, >= 0. Default 0 means
         automatic: 1e-3 of the largest initial sound speed of the material.
+    viscosity : float
+        Dynamic viscosity in Pa s, >= 0. Default 0: inviscid.
     name : str
         Optional label, e.g. "air"; a scene's materials can be referred to by it.
     """
 
     gamma: float = 1.4
     cs_floor: float = 0.0
+    viscosity: float = 0.0
     name: str = ""
 
     eos = "ideal"
@@ -156,6 +161,8 @@ class StiffenedGas(Material):
     cs_floor : float
         Lower bound of the sound speed in m/s, >= 0. Default 0 means
         automatic: 1e-3 of the largest initial sound speed of the material.
+    viscosity : float
+        Dynamic viscosity in Pa s, >= 0 (water 1.0e-3). Default 0: inviscid.
     name : str
         Optional label, e.g. "water"; a scene's materials can be referred to by it.
     """
@@ -164,6 +171,7 @@ class StiffenedGas(Material):
     p_inf: float
     p_min: float = -math.inf
     cs_floor: float = 0.0
+    viscosity: float = 0.0
     name: str = ""
 
     eos = "stiffened"
@@ -195,6 +203,8 @@ class MieGruneisen(_Solid):
         von Mises yield stress Y0 in Pa, >= 0. Default inf: purely elastic.
     hardening : float
         Linear hardening modulus in Pa, Y = Y0 + hardening * plastic strain, >= 0.
+    viscosity : float
+        Dynamic viscosity in Pa s, >= 0, for a fluid (shear_modulus 0). Default 0.
     name : str
         Optional label, e.g. "aluminium".
     """
@@ -232,6 +242,8 @@ class LinearElastic(_Solid):
         von Mises yield stress Y0 in Pa, >= 0. Default inf: purely elastic.
     hardening : float
         Linear hardening modulus in Pa, >= 0.
+    viscosity : float
+        Dynamic viscosity in Pa s, >= 0, for a fluid (shear_modulus 0). Default 0.
     name : str
         Optional label.
     """

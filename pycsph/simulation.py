@@ -323,7 +323,7 @@ class Simulation:
         -------
         dict
             ``t``, ``step``, ``dt`` (last step, 0 before the first),
-            ``dt_limit`` (what set it: "cfl", "accel", "growth", "end",
+            ``dt_limit`` (what set it: "cfl", "accel", "visc", "growth", "end",
             "user"; "none" before the first step), ``dt_particle`` (id of the
             limiting particle or -1), ``rebuilds``, ``pairs``, ``ghosts``,
             ``mass``, ``momentum`` (tuple), ``energy`` (sum m E, kinetic +

@@ -200,6 +200,7 @@ typedef struct csph_material {
   double shear_modulus;  /* G >= 0; G > 0 makes the material a solid with deviatoric stress (METHOD 1.3) */
   double yield_stress;   /* von Mises yield stress Y0 (METHOD 1.4); +inf = purely elastic */
   double hardening;      /* linear hardening modulus: Y = Y0 + hardening * plastic strain, >= 0 */
+  double viscosity;      /* dynamic viscosity eta >= 0 of a Newtonian fluid (METHOD 1.5, 6.1); 0 = inviscid */
 } csph_material;
 
 /* How the particles of a material move (docs/boundaries.md). Prescribed particles keep the velocity
@@ -390,7 +391,8 @@ enum csph_dt_limit {
   CSPH_DT_ACCEL = 1,     /* acceleration condition sqrt(h / |a|) */
   CSPH_DT_GROWTH = 2,    /* growth limit dt_growth * previous dt */
   CSPH_DT_END = 3,       /* shortened to land on the requested end time */
-  CSPH_DT_USER = 4       /* user maximum */
+  CSPH_DT_USER = 4,      /* user maximum */
+  CSPH_DT_VISC = 5       /* viscous condition CSPH_DT_VISC_C rho h^2 / eta (METHOD 10.3) */
 };
 
 /** Run diagnostics after a call to csph_sim_advance or csph_sim_init. */

@@ -27,6 +27,7 @@ typedef struct field_desc {
 #define STRENGTH CSPH_NEED_STRENGTH
 #define STRENGTH_MUSCL CSPH_NEED_STRENGTH_MUSCL
 #define ARTSTRESS CSPH_NEED_ARTSTRESS
+#define VISC CSPH_NEED_VISC
 static const field_desc registry[CSPH_NFIELDS] = {
 #define CSPH_FIELD(id, nm, shape, type, access, need, rate, halo, check, units, doc)                                 \
   {nm, units, doc, SHAPE_##shape, POINT_##shape, CSPH_TYPE_##type, CSPH_FIELD_##access, need, CSPH_RATE_OF_##rate, \
@@ -46,6 +47,7 @@ static const field_desc registry[CSPH_NFIELDS] = {
 #undef STRENGTH
 #undef STRENGTH_MUSCL
 #undef ARTSTRESS
+#undef VISC
 
 int csph_field_count(void) { return CSPH_NFIELDS; }
 
@@ -54,7 +56,7 @@ int csph_fields_need(const csph_sim *sim) {
   return CSPH_NEED_ALWAYS | (sim->cfg.integrator == CSPH_INT_RK2 ? CSPH_NEED_RK2 : 0) |
          (t & CSPH_T_TKC ? CSPH_NEED_TKC : 0) | (t & CSPH_T_MUSCL ? CSPH_NEED_MUSCL : 0) |
          (strength ? CSPH_NEED_STRENGTH : 0) | (strength && (t & CSPH_T_MUSCL) ? CSPH_NEED_STRENGTH_MUSCL : 0) |
-         (t & CSPH_T_ARTSTRESS ? CSPH_NEED_ARTSTRESS : 0);
+         (t & CSPH_T_ARTSTRESS ? CSPH_NEED_ARTSTRESS : 0) | (t & CSPH_T_VISC ? CSPH_NEED_VISC : 0);
 }
 
 int csph_fields_ncomp(const csph_sim *sim, int field) {

@@ -18,7 +18,7 @@
  *   contact         normal_contact (plain fluid), c2_pressure_contact (fluid with TKC) or
  *                   elastic_contact (strength): U*, T* by the acoustic solver (3.3, 5.2-5.3),
  *                   for fluids optionally with the two-shock impedances (pair/contact.h)
- *   optional terms  open interfaces, artificial stress, heat conduction
+ *   optional terms  open interfaces, artificial stress, physical viscosity, heat conduction
  *   accumulate      continuity, momentum, energy, contact velocity gradient (3.5, 3.6, 5.3); in r-z
  *                   the hoop sources of continuity and radial momentum (7.2, hoop_sources)
  *   signal speed    for the time step (10.3)
@@ -39,6 +39,7 @@
 #include "pair/contact.h"
 #include "pair/correction.h"
 #include "pair/reconstruct.h"
+#include "pair/viscosity.h"
 
 #define D CSPH_DIM
 #define PART CSPH_CAT(flux_part_, D)
@@ -47,6 +48,7 @@
 /* Particle a as the pair body reads it: loaded once, used for each of its neighbours. */
 typedef struct {
   double x[D], v[D], C[D * D], gv[D * D], gp[D], S[D * D], gS[6 * D], R[D * D];
+  double tau[D * D]; /* the viscous stress of a (METHOD 6.1), with the physical viscosity */
   double rho, inv_rho, p, e, c, Z, Zt, h;
   double alpha, beta; /* Hugoniot coefficients of a's material (two-shock solver) */
   double inv_r; /* r-z: 1/r_a with the floor of csph_rz_area (METHOD 7.5), else 0 */
@@ -78,7 +80,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(load_particle_, D)(const csph_flu
     A->v[k] = fv->v[k * st + a];
   }
   for (int k = 0; k < D * D; ++k) A->C[k] = (T & CSPH_T_TKC) ? fv->kgc[k * st + a] : 0.0;
-  for (int k = 0; k < D * D; ++k) A->gv[k] = (T & CSPH_T_MUSCL) ? fv->gv[k * st + a] : 0.0;
+  for (int k = 0; k < D * D; ++k) A->gv[k] = (T & (CSPH_T_MUSCL | CSPH_T_VISC)) ? fv->gv[k * st + a] : 0.0;
   for (int k = 0; k < D; ++k) A->gp[k] = (T & CSPH_T_MUSCL) ? fv->gp[k * st + a] : 0.0;
   for (int i = 0; i < D; ++i)
     for (int k = 0; k < D; ++k) {
@@ -100,6 +102,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(load_particle_, D)(const csph_flu
   A->inv_r = CSPH_RZ ? CSPH_TWO_PI * A->rho * fv->vol[a] / fv->m[a] : 0.0;
   A->id = fv->id[a];
   A->mat = fv->mat[a];
+  if (T & CSPH_T_VISC) csph_viscous_stress(D, fv->viscosity[A->mat], A->gv, A->tau);
   A->alpha = (T & CSPH_T_TWOSHOCK) ? fv->shock_slopes[2 * A->mat] : 0.0;
   A->beta = (T & CSPH_T_TWOSHOCK) ? fv->shock_slopes[2 * A->mat + 1] : 0.0;
 }
@@ -214,7 +217,9 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_contact_, D)(const csph_fl
   *tsn = csph_contact_traction(ZL, ZR, tL, tR, ZL * ZR * jump, inv_z);
 }
 
-/* Fluid with TKC: both tractions lie along the C2 normal n~ (METHOD 5.2-5.3), s n~ with s = -p.
+/* Fluid with TKC, or with the physical viscosity (whose traction has a tangential part, so that
+ * the power needs the whole U*): both tractions lie along the C2 normal n~ (METHOD 5.2-5.3), or
+ * along n without TKC, s n~ with s = -p.
  * The solver is linear in the tractions, so T* = s* n~ + Z_L Z_R (u_R - u_L)/(Z_L + Z_R) n, with s*
  * the contact traction of the amplitudes: the dissipative term is not corrected (abstract (15)).
  * The tangential contact velocity is the fluid-fluid rule (METHOD 3.3), as is s*, the mean of the
@@ -224,10 +229,14 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(c2_pressure_contact_, D)(const cs
                                                                       double *Ustar, double *Tstar, double *nt) {
   const int64_t st = fv->st;
   const int s = P->swap;
-  double Cb[D * D], mu = 0.0;
-  for (int k = 0; k < D * D; ++k) Cb[k] = fv->kgc[k * st + b];
-  csph_c2_normal(D, A->C, Cb, P->n, nt);
-  for (int i = 0; i < D; ++i) mu += nt[i] * P->n[i];
+  double Cb[D * D], mu = (T & CSPH_T_TKC) ? 0.0 : 1.0;
+  for (int k = 0; k < D * D; ++k) Cb[k] = (T & CSPH_T_TKC) ? fv->kgc[k * st + b] : 0.0;
+  if (T & CSPH_T_TKC) {
+    csph_c2_normal(D, A->C, Cb, P->n, nt);
+    for (int i = 0; i < D; ++i) mu += nt[i] * P->n[i];
+  } else {
+    for (int i = 0; i < D; ++i) nt[i] = P->n[i];
+  }
   const double sL = csph_left(s, -P->par, -P->pbr), sR = csph_right(s, -P->par, -P->pbr);
   const double uL = csph_left(s, P->uar, -P->ubr), uR = csph_right(s, -P->uar, P->ubr);
   double ZL = csph_left(s, A->Z, P->Z_b), ZR = csph_right(s, A->Z, P->Z_b);
@@ -353,7 +362,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(hoop_sources_, D)(const csph_flux
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flux_view *fv, const int64_t a, const int T) {
   PART A;
   CSPH_CAT(load_particle_, D)(fv, a, T, &A);
-  const int vector_contact = (T & (CSPH_T_TKC | CSPH_T_STRENGTH)) != 0; /* T* not along n */
+  const int vector_contact = (T & (CSPH_T_TKC | CSPH_T_STRENGTH | CSPH_T_VISC)) != 0; /* T* not along n */
   const double *cw = CSPH_CAT(wave_speed_, D)(fv, T);
   /* lane sums: neighbour j of the list adds into lane j mod CSPH_LANES (lanes.h) */
   double acc_eps[CSPH_LANES] = {0}, acc_E[CSPH_LANES] = {0}, acc_v[D][CSPH_LANES] = {{0}};
@@ -369,7 +378,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
       P.swap = fv->id[b] < A.id;
       double Ustar[D] = {0}, Tstar[D], nt[D] = {0}, us = 0.0, tsn = 0.0;
       if (T & CSPH_T_STRENGTH) CSPH_CAT(elastic_contact_, D)(fv, &A, b, &P, T, Ustar, Tstar, nt, &tsn);
-      else if (T & CSPH_T_TKC) CSPH_CAT(c2_pressure_contact_, D)(fv, &A, b, &P, T, Ustar, Tstar, nt);
+      else if (T & (CSPH_T_TKC | CSPH_T_VISC)) CSPH_CAT(c2_pressure_contact_, D)(fv, &A, b, &P, T, Ustar, Tstar, nt);
       else {
         CSPH_CAT(normal_contact_, D)(fv, &A, b, &P, T, &us, &tsn);
         for (int k = 0; k < D; ++k) Tstar[k] = tsn * P.n[k];
@@ -381,6 +390,13 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
        * wall, exchanges nothing, as across a free surface; tsn is the same number on both visits,
        * so the pair stays conservative (docs/theory/contact.md, docs/boundaries.md) */
       const double w = (T & CSPH_T_CONTACT) && ((fv->mat[b] ^ A.mat) & fv->open_bits) && tsn > 0.0 ? 0.0 : P.w;
+      if (T & CSPH_T_VISC) { /* METHOD 6.1: tau*_ab . nt, its work enters T*.U* below */
+        double Gb[D * D], tau_b[D * D], tv[D];
+        for (int k = 0; k < D * D; ++k) Gb[k] = fv->gv[k * fv->st + b];
+        csph_viscous_stress(D, fv->viscosity[fv->mat[b]], Gb, tau_b);
+        csph_viscous_traction(D, A.tau, tau_b, nt, tv);
+        for (int k = 0; k < D; ++k) Tstar[k] += tv[k];
+      }
       if (T & CSPH_T_ARTSTRESS) {
         double Rb[D * D], tas[D];
         for (int i = 0; i < D; ++i)

@@ -2,7 +2,8 @@
  * gradient_loop.inc - the gradient pre-pass (METHOD Appendix A step 3), instantiated per
  * geometry like flux_loop.inc: the renormalisation matrix L_a and its blended inverse C_a
  * (METHOD 5.1, 5.4) when TKC is on, and the particle gradients of velocity and pressure
- * (METHOD 4.2), corrected by C_a, when MUSCL is on.
+ * (METHOD 4.2), corrected by C_a, when MUSCL is on; the velocity gradient alone with the physical
+ * viscosity (METHOD 6.1).
  */
 #include "pair/correction.h"
 
@@ -51,13 +52,14 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
       if (T & CSPH_T_TKC)
         for (int i = 0; i < D; ++i)
           for (int k = 0; k < D; ++k) lL[i * D + k][ln] += VF * d[i] * d[k]; /* METHOD 5.1 */
-      if (T & CSPH_T_MUSCL) {
-        const double dp = p[b] - p_a;
+      if (T & (CSPH_T_MUSCL | CSPH_T_VISC))
         for (int i = 0; i < D; ++i) {
           const double dvi = v[i * st + b] - va[i];
           for (int k = 0; k < D; ++k) lv[i * D + k][ln] += VF * dvi * d[k];
-          lp[i][ln] += VF * dp * d[i];
         }
+      if (T & CSPH_T_MUSCL) {
+        const double dp = p[b] - p_a;
+        for (int i = 0; i < D; ++i) lp[i][ln] += VF * dp * d[i];
         if (T & CSPH_T_STRENGTH)
           for (int c = 0; c < 6; ++c) {
             const double dS = S[c * st + b] - Sa[c];
@@ -90,12 +92,15 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
           gS[(c * D + l) * st + a] = g;
         }
       }
-    if (T & CSPH_T_MUSCL) {
-      /* (grad q)_a = C_a sum_b V_b (q_b - q_a) F_ab n_ab (METHOD 4.2) */
+    /* (grad q)_a = C_a sum_b V_b (q_b - q_a) F_ab n_ab (METHOD 4.2) */
+    if (T & CSPH_T_MUSCL)
       for (int i = 0; i < D; ++i) {
         double g = 0.0;
         for (int k = 0; k < D; ++k) g += C[i * D + k] * rp[k];
         gp[i * st + a] = g;
+      }
+    if (T & (CSPH_T_MUSCL | CSPH_T_VISC)) {
+      for (int i = 0; i < D; ++i) {
         for (int l = 0; l < D; ++l) {
           double s = 0.0;
           for (int k = 0; k < D; ++k) s += rv[i * D + k] * C[k * D + l];

@@ -38,7 +38,8 @@ enum {
   CSPH_NEED_MUSCL = 8,
   CSPH_NEED_STRENGTH = 16,
   CSPH_NEED_STRENGTH_MUSCL = 32, /* strength together with MUSCL (gradient of S) */
-  CSPH_NEED_ARTSTRESS = 64       /* strength with the artificial stress on (its tensor R) */
+  CSPH_NEED_ARTSTRESS = 64,      /* strength with the artificial stress on (its tensor R) */
+  CSPH_NEED_VISC = 128           /* the physical viscosity (the velocity gradient, METHOD 6.1) */
 };
 
 /* When a field is checked for finiteness (the "check" column of fields.def). */
@@ -64,6 +65,7 @@ struct csph_sim {
 
   csph_material *mats;
   double *shock_slopes; /* alpha, beta of csph_eos_shock_slopes per material, for the two-shock solver */
+  double *viscosity;    /* the dynamic viscosity of each material (METHOD 6.1), for the pair loops */
   int nmat;
 
   int64_t n;       /* real particles */

@@ -165,7 +165,29 @@ static void rk2_average(csph_sim *sim, double dt) {
 #pragma omp declare reduction(minloc : csph_minloc : omp_out = csph_minloc_pick(omp_out, omp_in)) \
     initializer(omp_priv = omp_orig)
 
-/* dt = min(C_CFL h/v_sig, 0.25 sqrt(h/|a|), growth, user, end) (METHOD 10.3). */
+/* The coefficient of the viscous time-step limit dt <= C rho h^2 / eta (METHOD 10.3; Morris, Fox &
+ * Zhu 1997 use 0.125 with h/dx = 1.2-1.5; docs/theory/viscosity.md). */
+#define CSPH_DT_VISC_C 0.125
+
+/* min rho h^2 / eta over the particles of viscous materials, and its particle's global id. */
+static csph_minloc viscous_time(csph_sim *sim) {
+  const int64_t n = sim->n;
+  const double *h = CSPH_R(sim, H), *rho = CSPH_R(sim, RHO);
+  const int32_t *mat = CSPH_I32(sim, MAT);
+  csph_minloc vis = {INFINITY, -1};
+  for (int64_t i = 0; i < n; ++i) {
+    const double eta = sim->viscosity[mat[i]], tv = eta > 0.0 ? rho[i] * h[i] * h[i] / eta : INFINITY;
+    if (tv < vis.value) {
+      vis.value = tv;
+      vis.where = i;
+    }
+  }
+  vis.where = vis.where >= 0 ? CSPH_I64(sim, ID)[vis.where] : -1;
+  csph_comm_min_loc(sim, &vis, 1);
+  return vis;
+}
+
+/* dt = min(C_CFL h/v_sig, 0.25 sqrt(h/|a|), C rho h^2/eta, growth, user, end) (METHOD 10.3). */
 static double choose_dt(csph_sim *sim, double t_end, double dt_max) {
   const int64_t n = sim->n, st = sim->stride;
   const double *h = CSPH_R(sim, H), *vsig = CSPH_R(sim, VSIG), *dv = CSPH_R(sim, DV);
@@ -201,6 +223,14 @@ static double choose_dt(csph_sim *sim, double t_end, double dt_max) {
     dt = dta;
     sim->clock.dt_limit = CSPH_DT_ACCEL;
     sim->clock.dt_particle = acc_i;
+  }
+  if (sim->terms & CSPH_T_VISC) {
+    const csph_minloc vis = viscous_time(sim);
+    if (CSPH_DT_VISC_C * vis.value < dt) {
+      dt = CSPH_DT_VISC_C * vis.value;
+      sim->clock.dt_limit = CSPH_DT_VISC;
+      sim->clock.dt_particle = vis.where;
+    }
   }
   if (sim->clock.dt_prev > 0.0 && sim->cfg.dt_growth * sim->clock.dt_prev < dt) {
     dt = sim->cfg.dt_growth * sim->clock.dt_prev;
@@ -239,7 +269,10 @@ static int one_step(csph_sim *sim, double t_end, double dt_max) {
     return csph_error(sim->ctx, CSPH_ERR_PHYSICS,
                       "step %lld, t = %.9g: time step %.3g is below the floor dt_min = %.3g (limited by %s, particle %lld)",
                       (long long)sim->clock.step, sim->clock.t, dt, sim->cfg.dt_min,
-                      sim->clock.dt_limit == CSPH_DT_CFL ? "the CFL condition" : "the acceleration condition", (long long)i);
+                      sim->clock.dt_limit == CSPH_DT_CFL     ? "the CFL condition"
+                      : sim->clock.dt_limit == CSPH_DT_VISC ? "the viscous condition"
+                                                            : "the acceleration condition",
+                      (long long)i);
   }
   const int strength = (sim->terms & CSPH_T_STRENGTH) != 0;
   if (sim->cfg.integrator == CSPH_INT_RK2) {

@@ -33,6 +33,7 @@ int csph_sim_destroy(csph_sim **sim) {
     csph_fields_free(s);
     free(s->mats);
     free(s->shock_slopes);
+    free(s->viscosity);
     free(s->ghost);
     free(s->nb_start);
     free(s->nb_list);
@@ -62,6 +63,10 @@ int csph_sim_add_material(csph_sim *sim, const csph_material *mat, int *id) {
   if (sim->n > 0 && mat->shear_modulus > 0.0 && !(sim->need & CSPH_NEED_STRENGTH))
     return csph_error(sim->ctx, CSPH_ERR_STATE,
                       "material %d has strength: add solid materials before csph_sim_resize (stress fields)", sim->nmat);
+  if (sim->n > 0 && mat->viscosity > 0.0 && !(sim->need & CSPH_NEED_VISC))
+    return csph_error(sim->ctx, CSPH_ERR_STATE,
+                      "material %d has viscosity: add viscous materials before csph_sim_resize (velocity gradient)",
+                      sim->nmat);
   if (csph_material_check(sim->ctx, mat, NULL) != CSPH_OK) {
     char why[sizeof(sim->ctx->msg)];
     strcpy(why, sim->ctx->msg);
@@ -75,6 +80,10 @@ int csph_sim_add_material(csph_sim *sim, const csph_material *mat, int *id) {
   if (!slopes) return csph_error(sim->ctx, CSPH_ERR_NOMEM, "out of memory for materials");
   sim->shock_slopes = slopes;
   csph_eos_shock_slopes(mat, &slopes[2 * sim->nmat], &slopes[2 * sim->nmat + 1]);
+  double *eta = realloc(sim->viscosity, (size_t)(sim->nmat + 1) * sizeof(*eta));
+  if (!eta) return csph_error(sim->ctx, CSPH_ERR_NOMEM, "out of memory for materials");
+  sim->viscosity = eta;
+  eta[sim->nmat] = mat->viscosity;
   *id = sim->nmat++;
   return CSPH_OK;
 }

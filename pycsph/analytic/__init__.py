@@ -7,8 +7,9 @@ radial:        high-resolution finite-volume reference for radially symmetric fl
 elastoplastic: exact wave structure of a symmetric elastoplastic impact (Mie-Grueneisen, von Mises).
 elastic:       small-amplitude elastic waves.
 beam:          first bending mode of a free-free beam in plane strain (FE, Timoshenko, Euler-Bernoulli).
+channel:       start-up Couette and plane Poiseuille flow of a viscous fluid (Morris, Fox & Zhu 1997).
 """
 
-from . import beam, elastic, elastoplastic, noh, radial, riemann
+from . import beam, channel, elastic, elastoplastic, noh, radial, riemann
 
-__all__ = ["beam", "elastic", "elastoplastic", "noh", "radial", "riemann"]
+__all__ = ["beam", "channel", "elastic", "elastoplastic", "noh", "radial", "riemann"]
