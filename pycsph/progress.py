@@ -234,6 +234,17 @@ class RunReport:
                 self.stream.write(text + "\n")
                 self.stream.flush()
 
+    def notice(self, text):
+        """A fact of the run's setup (e.g. the numerical viscosity estimate): to the log, and to
+        the terminal when it shows the live line or is verbose."""
+        if self.log:
+            self.log.write(text)
+        if self.line:
+            self.line.message(text)
+        elif self.verbose:
+            self.stream.write(text + "\n")
+            self.stream.flush()
+
     def event(self, text):
         """Something happened (a file written): to the log, and to the terminal if verbose."""
         if self.log:

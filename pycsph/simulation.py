@@ -16,6 +16,7 @@ from .errors import InputError, PhysicsError
 from .io import session
 from .progress import RunReport, check_mode
 from .scene import Scene
+from .viscosity import viscosity_lines
 
 __all__ = ["Simulation"]
 
@@ -455,6 +456,9 @@ class Simulation:
         try:
             if log:
                 log.header(self, t_end, max_steps, series, self.restarted_from)
+            lines, viscous = viscosity_lines(self)
+            for line in lines:  # on the terminal too in a scene with a viscous material
+                (report.notice if viscous else report.event)(line)
             for s in series:
                 s.bind(self, report.event)
                 s.start(self)

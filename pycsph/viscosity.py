@@ -24,7 +24,7 @@ import math
 
 import numpy as np
 
-__all__ = ["lattice_coefficient", "numerical_viscosity", "estimates"]
+__all__ = ["lattice_coefficient", "numerical_viscosity", "estimates", "viscosity_lines"]
 
 
 def _kernel_dw(kernel, dim, q):
@@ -81,3 +81,19 @@ def estimates(sim):
         out[k] = dict(rho=rho, c=c, h=h, c_d=lattice_coefficient(sim.dim, k_h, kernel), eta_num=eta_num,
                       viscosity=eta, ratio=eta_num / eta if eta > 0 else math.inf)
     return out
+
+
+def viscosity_lines(sim):
+    """The run-start lines of the estimates (one per free fluid material), and whether a material
+    is viscous: "material 0 (water): numerical viscosity estimate eta_num = ... Pa s (first-order
+    CSPH, c_d ..., rho ..., c ..., h ...); physical viscosity ... Pa s, eta_num / eta = ..."."""
+    lines, viscous = [], False
+    for k, e in estimates(sim).items():
+        label = f"material {k} ({sim.materials[k].label})"
+        physical = (f"physical viscosity {e['viscosity']:.4g} Pa s, eta_num / eta = {e['ratio']:.4g}"
+                    if e["viscosity"] > 0 else "inviscid")
+        viscous |= e["viscosity"] > 0
+        lines.append(f"{label}: numerical viscosity estimate eta_num = {e['eta_num']:.4g} Pa s (first-order CSPH, "
+                     f"METHOD 6.2: c_d {e['c_d']:.4f} x rho {e['rho']:.4g} x c {e['c']:.4g} x h {e['h']:.4g}; "
+                     f"MUSCL lowers it); {physical}")
+    return lines, viscous

@@ -1,0 +1,105 @@
+"""The physical viscosity (METHOD 1.5, 6.1; docs/theory/viscosity.md): the decay of a shear wave
+against the physical and the estimated numerical viscosity (METHOD 6.2, 6.4), conservation of
+momentum and total energy in a closed periodic box to round-off (METHOD 3.7), the viscous
+time-step limit, what is refused, and that an inviscid scene has no velocity-gradient array."""
+
+import math
+
+import numpy as np
+import pytest
+
+import pycsph as cs
+from pycsph import cases
+from pycsph.viscosity import estimates, lattice_coefficient
+
+RHO, ETA, LY, K_H = 1e3, 1e-3, 1e-3, 1.55
+
+
+def shear_wave(ratio, scheme, ny=32, amp=1e-6):
+    """u_x = amp sin(k y) in a periodic box (8 x ny), the sound speed set so that the first-order
+    estimate eta_num is ratio * eta, run to nu k^2 t = 0.3; returns (nu_eff / nu, simulation)."""
+    dx, k = LY / ny, 2.0 * math.pi / LY
+    c = ratio * ETA / (lattice_coefficient(2, K_H) * RHO * K_H * dx)
+    fluid = cs.LinearElastic(rho0=RHO, c0=c, viscosity=ETA)  # no background pressure (METHOD 6.4)
+    sc = cs.Scene(dim=2, scheme=cases.scheme(scheme, k_h=K_H))
+    sc.set_boundary(0, "periodic", "periodic", bounds=(0.0, 8 * dx))
+    sc.set_boundary(1, "periodic", "periodic", bounds=(0.0, LY))
+    sc.add_block(fluid, (0.0, 0.0), (8 * dx, LY), rho=RHO, e=0.0, dx=dx,
+                 v=lambda x: np.c_[amp * np.sin(k * x[:, 1]), np.zeros(len(x))])
+    sim = cs.Simulation(sc, threads=1, progress=False)
+    nu = ETA / RHO
+    sim.run(0.3 / (nu * k * k))
+    a = 2.0 * np.mean(sim.v[0] * np.sin(k * sim.x[1]))
+    return -math.log(a / amp) / (k * k * sim.t) / nu, sim
+
+
+# nu_eff / nu measured: csph-rk2 1.070 (0.1), 1.965 (1); tkc-muscl 0.973, 0.986. The physical
+# operator (the pair mean of particle gradients) reads 2-3 % low at 32 particles a wavelength;
+# first-order CSPH adds the estimate eta_num to within 2 %; MUSCL removes most of it.
+@pytest.mark.parametrize("scheme, ratio, expected", [("csph-rk2", 0.1, 1.1), ("csph-rk2", 1.0, 2.0),
+                                                     ("tkc-muscl", 0.1, 1.0), ("tkc-muscl", 1.0, 1.0)])
+def test_shear_wave_decay(scheme, ratio, expected):
+    nu_eff, sim = shear_wave(ratio, scheme)
+    assert nu_eff == pytest.approx(expected, rel=0.05)
+    assert sim.stats()["step"] > 10
+    assert estimates(sim)[0]["ratio"] == pytest.approx(ratio, rel=1e-6)
+
+
+def random_box(dim, scheme, viscosity, seed=7, side={1: 64, 2: 16, 3: 7}):
+    """Jittered lattice in the periodic unit box, random density, pressure and velocity."""
+    rng = np.random.default_rng(seed)
+    n = side[dim]
+    cells = np.stack(np.meshgrid(*[np.arange(n)] * dim, indexing="ij"), axis=-1).reshape(-1, dim)
+    x = (cells + 0.5 + 0.4 * (rng.random(cells.shape) - 0.5)) / n
+    rho = 0.8 + 0.4 * rng.random(len(x))
+    scene = cs.Scene(dim=dim, scheme=cases.scheme(scheme))
+    scene.add_particles(cs.IdealGas(viscosity=viscosity), x=x, m=rho / n**dim, rho=rho,
+                        p=0.5 + rng.random(len(x)), v=0.6 * (rng.random(x.shape) - 0.5))
+    for axis in range(dim):
+        scene.set_boundary(axis, "periodic", "periodic", bounds=(0.0, 1.0))
+    return cs.Simulation(scene, threads=1, progress=False)
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3])
+@pytest.mark.parametrize("scheme", ["csph", "csph-rk2", "muscl", "tkc", "tkc-muscl", "tkc-muscl-shock"])
+def test_conservation_and_heating(dim, scheme):
+    """eta = 0.05 is about three times the scheme's own viscosity here: the kinetic energy falls
+    clearly faster than without it, and momentum and total energy stay to round-off."""
+    steps = 60
+    sim = random_box(dim, scheme, 0.05)
+    ref = random_box(dim, scheme, 0.0)
+    end = sim.run(1e30, max_steps=steps)
+    drift = sim.drift(end)
+    assert abs(drift["momentum"]) < 1e-12
+    assert abs(drift["energy"]) < 1e-12
+    ref_end = ref.run(end["t"])  # the inviscid box over the same time
+    assert end["kinetic"] < 0.98 * ref_end["kinetic"]
+
+
+def test_viscous_time_step():
+    sim = random_box(2, "csph-rk2", 5.0)
+    sim.run(1e30, max_steps=3)
+    stats = sim.stats()
+    assert stats["dt_limit"] == "visc"
+    h, rho = sim.h, sim.rho
+    assert stats["dt"] == pytest.approx(0.125 * np.min(rho * h * h) / 5.0, rel=1e-12)
+
+
+def test_no_array_without_viscosity():
+    assert "grad_v" not in random_box(2, "csph-rk2", 0.0).field_names()
+    assert "grad_v" in random_box(2, "csph-rk2", 0.05).field_names()
+    assert random_box(2, "csph-rk2", 0.05).core.pair_loop()["compiled"]
+
+
+def test_refused():
+    with pytest.raises(ValueError, match="viscosity"):
+        cs.IdealGas(viscosity=-1.0)
+    solid = cs.LinearElastic(rho0=1e3, c0=1e3, shear_modulus=1e9, viscosity=1.0)
+    sc = cs.Scene(dim=2)
+    sc.add_block(solid, (0.0, 0.0), (1.0, 1.0), rho=1e3, p=0.0, dx=0.1)
+    with pytest.raises(NotImplementedError, match=r"physical viscosity \(a material with viscosity > 0\) cannot be combined with strength"):
+        cs.Simulation(sc, progress=False)
+    sc = cs.Scene(dim=2, geometry="rz")
+    sc.add_block(cs.IdealGas(viscosity=1.0), (0.0, 0.0), (1.0, 1.0), rho=1.0, p=1.0, dx=0.1)
+    with pytest.raises(NotImplementedError, match="r-z.*no physical viscosity"):
+        cs.Simulation(sc, progress=False)
