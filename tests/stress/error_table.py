@@ -197,6 +197,10 @@ def parameter_cases():
          lambda: cs.Scene(geometry="rz").add_block(cs.IdealGas(), lo=(-0.5, 0), hi=(1, 1), rho=1.0, p=1.0,
                                                    dx=0.25)),
         ("r-z scene with a solid", lambda: _rz_solid()),
+        ("IdealGas(viscosity=-1)", lambda: cs.IdealGas(viscosity=-1.0)),
+        ("a solid with viscosity", lambda: _viscous(cs.LinearElastic(rho0=1.0, c0=1.0, shear_modulus=1.0,
+                                                                      viscosity=1.0), "cartesian")),
+        ("r-z scene with a viscous fluid", lambda: _viscous(cs.IdealGas(viscosity=1.0), "rz")),
         ("Prescribed(Prescribed(IdealGas()))", lambda: cs.Prescribed(cs.Prescribed(cs.IdealGas()))),
     ]
 
@@ -206,6 +210,13 @@ def _rz_solid():
     scene = cs.Scene(geometry="rz")
     scene.add_block(cs.LinearElastic(rho0=1.0, c0=1.0, shear_modulus=1.0), lo=(0, 0), hi=(1, 1),
                     rho=1.0, e=0.0, dx=0.25)
+    return cs.Simulation(scene, threads=1, progress=False)
+
+
+def _viscous(material, geometry):
+    """A scene of a viscous material: refused for a solid, and in r-z (issue 19: fluids first)."""
+    scene = cs.Scene(dim=2, geometry=geometry)
+    scene.add_block(material, lo=(0, 0), hi=(1, 1), rho=1.0, e=1.0, dx=0.25)
     return cs.Simulation(scene, threads=1, progress=False)
 
 
