@@ -87,8 +87,10 @@ class ChannelRun(cases.CaseRun):
                 f"(c = {self.metrics['c']:.4g} m/s)")
 
     def findings(self):
+        m = self.metrics
         return [", ".join(f"t = {t:.4g}: {e:.2%}" for t, e in self.samples) + " (max |u - u_exact| / u_peak)",
-                self.drift_line()]
+                f"at t = {self.t:.4g}: largest u {m['u max']:.4g} of the exact {m['u max exact']:.4g}, "
+                f"slip at the plates {m['slip']:.2%} of u_peak"]
 
     def plot(self, path):
         """u(y) against the exact profile (PNG)."""
@@ -118,22 +120,29 @@ def run(n=40, scheme="csph-rk2", t_end=None, threads=None, progress=False, flow=
         wall, steps = wall + part.wall, steps + part.steps
         samples.append((t, profile_error(sim, flow)[0]))
     errors = {f"t={t:g}": e for t, e in samples}
-    metrics = {"c": sound_speed(n, ratio)}
+    fluid = sim.mat == 0
+    y, u = sim.x[1][fluid], sim.v[0][fluid]
+    ue, peak = exact(flow, y, sim.t)
+    near = np.abs(y - y.min()) < 1e-9 * L  # the row next to the lower plate (at rest)
+    metrics = {"c": sound_speed(n, ratio), "u max": float(u.max()), "u max exact": float(ue.max()),
+               "slip": float(np.mean(u[near] - ue[near]) / peak)}
     return ChannelRun(n, scheme, sim, cases.Timing(wall, steps, sim.n), errors, metrics, flow, ratio, samples)
 
 
-def table(ratios=(0.1, 1.0), schemes=("csph-rk2", "tkc-muscl"), n=40, threads=1):
-    """Print the README table: the error at the sample times and at the steady state."""
-    print("| flow | scheme | eta_num / eta | c (m/s) | t = 0.0225 | t = 0.045 | t = 0.1125 | t = 1 (steady) | "
-          "energy drift | run time (s) |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+def table(ratios=(0.1, 1.0, 10.0), schemes=("csph-rk2", "tkc-muscl"), n=40, t_end=None, threads=1):
+    """Print the README table: the error at the sample times and at t_end (default T_END, the
+    steady state)."""
+    t_end = T_END if t_end is None else float(t_end)
+    times = [t for t in TIMES if t < t_end] + [t_end]
+    print("| flow | scheme | eta_num / eta | c (m/s) | " + " | ".join(f"t = {t:g}" for t in times)
+          + " | run time (s) |")
+    print("|---|---|---:|---:|" + "---:|" * len(times) + "---:|")
     for flow in ("couette", "poiseuille"):
         for name in schemes:
             for ratio in ratios:
-                r = run(n, name, threads=threads, flow=flow, ratio=ratio)
+                r = run(n, name, t_end=t_end, threads=threads, flow=flow, ratio=ratio)
                 e = " | ".join(f"{err:.2%}" for _, err in r.samples)
-                print(f"| {flow} | {name} | {ratio:g} | {r.metrics['c']:.4g} | {e} | {r.sim.drift()['energy']:.1e} | "
-                      f"{r.timing.wall:.1f} |", flush=True)
+                print(f"| {flow} | {name} | {ratio:g} | {r.metrics['c']:.4g} | {e} | {r.timing.wall:.1f} |", flush=True)
 
 
 if __name__ == "__main__":
