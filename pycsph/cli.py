@@ -32,7 +32,7 @@ OPTIONS_KEY = "case_options"
 
 # option -> keyword of the case's run(); a case takes only the options its run() accepts
 _CASE_OPTIONS = ("scheme", "n", "t_end", "threads", "test", "equal_mass", "cfl", "k_h", "limiter",
-                 "artificial_stress", "interfaces", "wall", "dim", "jitter", "seed", "full")
+                 "artificial_stress", "interfaces", "wall", "dim", "jitter", "seed", "full", "flow", "ratio")
 # options that change where and how fast a run goes, not what it computes (not stored)
 _MACHINE_OPTIONS = ("threads",)
 
@@ -75,6 +75,10 @@ def _add_run_options(parser):
                        help="seed of the jitter (default 1; sod_cylindrical_3d)")
     group.add_argument("--full", action="store_true", default=None,
                        help="the whole square instead of a quarter (sod_cylindrical_3d)")
+    group.add_argument("--flow", choices=["couette", "poiseuille"], help="the channel flow (couette_2d)")
+    group.add_argument("--ratio", type=float, metavar="R",
+                       help="the estimated numerical viscosity over the physical one, which sets the "
+                            "sound speed (couette_2d; default 0.1)")
     cli_commands.add_run_options(parser)
 
 

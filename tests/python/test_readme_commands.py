@@ -76,6 +76,17 @@ def piston_targets(out):
             and abs(number(out, r"energy balance closes to (\S+)$")) <= 1e-10)
 
 
+def channel_errors(out):
+    """The max |u - u_exact| / u_peak of a couette_2d report at each sample time."""
+    return [float(e) / 100.0 for e in re.findall(r"t = \S+: (\S+)%", out)]
+
+
+def channel_peak(out):
+    """The largest velocity of a couette_2d report over the exact one."""
+    match = re.search(r"largest u (\S+) of the exact (\S+),", out)
+    return float(match.group(1)) / float(match.group(2))
+
+
 # row commands -> (options of a coarse run, verdict on the reports of the commands)
 VERDICTS = {
     ("pycsph run sod_1d --scheme csph --cfl 0.7",):
@@ -121,6 +132,12 @@ VERDICTS = {
          and not bars_part(symmetry)),
     ("pycsph run piston_1d", "pycsph run piston_1d --dim 2 --n 200"):
         ((), lambda one, two: piston_targets(one) and piston_targets(two)),
+    # the first command says "not met" (the slip at the plates): when a fix meets 2 %, it changes;
+    # at t = 0.1125 first order's Poiseuille peak is already near its steady half of the exact
+    ("pycsph run couette_2d", "pycsph run couette_2d --scheme tkc-muscl --ratio 1",
+     "pycsph run couette_2d --flow poiseuille --ratio 1"):
+        (("--t-end", "0.1125"), lambda slip, muscl, first: max(channel_errors(slip)) > 0.02
+         and max(channel_errors(muscl)) <= 0.02 and 0.5 <= channel_peak(first) <= 0.8),
 }
 
 
