@@ -54,6 +54,9 @@ static csph_sim *two_material_box(csph_ctx *ctx, int dim, int wendland, int n, u
   /* the coefficient the CONDUCT variants read (set after resize: the library refuses it in a scene
    * with strength) */
   sim->cfg.conduction = 0.3;
+  /* and the viscosities the VISC variants read (the library refuses them with strength too) */
+  sim->viscosity[0] = 0.3;
+  sim->viscosity[1] = 0.2;
   double *x = test_field(ctx, sim, "x", &st), *v = test_field(ctx, sim, "v", NULL);
   double *m = test_field(ctx, sim, "m", NULL), *rho = test_field(ctx, sim, "rho", NULL);
   double *p = test_field(ctx, sim, "p", NULL);
