@@ -103,3 +103,16 @@ def test_refused():
     sc.add_block(cs.IdealGas(viscosity=1.0), (0.0, 0.0), (1.0, 1.0), rho=1.0, p=1.0, dx=0.1)
     with pytest.raises(NotImplementedError, match="r-z.*no physical viscosity"):
         cs.Simulation(sc, progress=False)
+
+
+def test_estimate_in_the_run_log(tmp_path):
+    """One line per free fluid material with its estimate; for an inviscid one, "inviscid"."""
+    _, sim = shear_wave(1.0, "csph-rk2", ny=16)
+    sim.log = tmp_path / "run.log"
+    sim.run(sim.t + 1e-4)
+    line = [s for s in sim.log.read_text().splitlines() if "numerical viscosity estimate" in s]
+    assert len(line) == 1 and "eta_num / eta = 1" in line[0] and "c_d 0.1341" in line[0]
+    box = random_box(2, "csph", 0.0)
+    box.log = tmp_path / "inviscid.log"
+    box.run(1e30, max_steps=1)
+    assert "MUSCL lowers it); inviscid" in box.log.read_text()
