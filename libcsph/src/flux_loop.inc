@@ -48,7 +48,6 @@
 /* Particle a as the pair body reads it: loaded once, used for each of its neighbours. */
 typedef struct {
   double x[D], v[D], C[D * D], gv[D * D], gp[D], S[D * D], gS[6 * D], R[D * D];
-  double tau[D * D]; /* the viscous stress of a (METHOD 6.1), with the physical viscosity */
   double rho, inv_rho, p, e, c, Z, Zt, h;
   double alpha, beta; /* Hugoniot coefficients of a's material (two-shock solver) */
   double inv_r; /* r-z: 1/r_a with the floor of csph_rz_area (METHOD 7.5), else 0 */
@@ -102,7 +101,6 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(load_particle_, D)(const csph_flu
   A->inv_r = CSPH_RZ ? CSPH_TWO_PI * A->rho * fv->vol[a] / fv->m[a] : 0.0;
   A->id = fv->id[a];
   A->mat = fv->mat[a];
-  if (T & CSPH_T_VISC) csph_viscous_stress(D, fv->viscosity[A->mat], A->gv, A->tau);
   A->alpha = (T & CSPH_T_TWOSHOCK) ? fv->shock_slopes[2 * A->mat] : 0.0;
   A->beta = (T & CSPH_T_TWOSHOCK) ? fv->shock_slopes[2 * A->mat + 1] : 0.0;
 }
@@ -391,10 +389,12 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
        * so the pair stays conservative (docs/theory/contact.md, docs/boundaries.md) */
       const double w = (T & CSPH_T_CONTACT) && ((fv->mat[b] ^ A.mat) & fv->open_bits) && tsn > 0.0 ? 0.0 : P.w;
       if (T & CSPH_T_VISC) { /* METHOD 6.1: tau*_ab . nt, its work enters T*.U* below */
-        double Gb[D * D], tau_b[D * D], tv[D];
+        double Gb[D * D], dv[D], g[D * D], tv[D];
         for (int k = 0; k < D * D; ++k) Gb[k] = fv->gv[k * fv->st + b];
-        csph_viscous_stress(D, fv->viscosity[fv->mat[b]], Gb, tau_b);
-        csph_viscous_traction(D, A.tau, tau_b, nt, tv);
+        for (int k = 0; k < D; ++k) dv[k] = fv->v[k * fv->st + b] - A.v[k];
+        const double inv_r = P.q > 0.0 ? 1.0 / (P.q * 0.5 * (A.h + fv->h[b])) : 0.0; /* 0 for padding lanes */
+        csph_pair_velocity_gradient(D, A.gv, Gb, dv, inv_r, P.n, g);
+        csph_viscous_traction(D, 0.5 * (fv->viscosity[A.mat] + fv->viscosity[fv->mat[b]]), g, nt, tv);
         for (int k = 0; k < D; ++k) Tstar[k] += tv[k];
       }
       if (T & CSPH_T_ARTSTRESS) {

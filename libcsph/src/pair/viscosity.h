@@ -3,26 +3,37 @@
 #ifndef CSPH_PAIR_VISCOSITY_H
 #define CSPH_PAIR_VISCOSITY_H
 
-/* tau = eta (G + G^T - 2/3 tr(G) I) = 2 eta D' (METHOD 1.5), the in-plane d x d block (row-major) of
- * the 3 x 3 deviator, from the velocity gradient G_ij = dv_i/dx_j (METHOD 0.2): in 2D plane strain
- * the trace is that of the in-plane block and tau_zz = -2/3 eta tr(G) is not needed by a traction
- * in the plane. */
-static inline void csph_viscous_stress(int d, double eta, const double *gv, double *tau) {
-  double div = 0.0;
-  for (int k = 0; k < d; ++k) div += gv[k * d + k];
-  for (int i = 0; i < d; ++i)
-    for (int j = 0; j < d; ++j) tau[i * d + j] = eta * (gv[i * d + j] + gv[j * d + i] - (i == j ? (2.0 / 3.0) * div : 0.0));
+/* The velocity gradient at the contact of a pair: the mean of the particle gradients (METHOD 6.1
+ * step 2) with its derivative along the pair replaced by the pair's difference quotient,
+ * g = (ga + gb)/2 + (dv / r - (ga + gb)/2 n) n^T, dv = v_b - v_a (the corrected face gradient of
+ * finite volumes, Jasak 1996, ch. 3): exact for a linear field like the mean, and it couples
+ * the pair directly, as the two-point viscous term of Morris, Fox & Zhu (1997) does, which the
+ * mean alone does not (a plate of prescribed particles slips three times less,
+ * docs/theory/viscosity.md). The same number from either side of the pair: dv and n change
+ * sign together. Row-major d x d, g_ij = dv_i/dx_j. */
+static inline void csph_pair_velocity_gradient(int d, const double *ga, const double *gb, const double *dv,
+                                               double inv_r, const double *n, double *g) {
+  for (int i = 0; i < d; ++i) {
+    double gn = 0.0;
+    for (int k = 0; k < d; ++k) gn += 0.5 * (ga[i * d + k] + gb[i * d + k]) * n[k];
+    const double c = dv[i] * inv_r - gn;
+    for (int j = 0; j < d; ++j) g[i * d + j] = 0.5 * (ga[i * d + j] + gb[i * d + j]) + c * n[j];
+  }
 }
 
-/* The viscous contact traction tau*_ab . nt with tau*_ab = (tau_a + tau_b) / 2 (METHOD 6.1 step 2-3),
- * added to the elastic one: tau* is the same number from either side of the pair and nt (n, or
- * the C2 normal with TKC) changes sign, so the traction is odd in a, b and momentum and energy stay
- * exact; its power T* . U* is the viscous heating. */
-static inline void csph_viscous_traction(int d, const double *tau_a, const double *tau_b, const double *nt, double *t) {
+/* The viscous contact traction tau* . nt with tau* = eta (g + g^T - 2/3 tr(g) I) = 2 eta D'
+ * (METHOD 1.5) of the contact gradient g, the in-plane block (in 2D plane strain the trace is the
+ * in-plane one; tau_zz is not needed by a traction in the plane). eta is the pair's mean
+ * viscosity and nt the traction normal (n, or the C2 normal with TKC): nt changes sign between
+ * the two visits of the pair and nothing else does, so the traction is odd in a, b and momentum
+ * and energy stay exact; its power T* . U* is the viscous heating (METHOD 6.1 step 3). */
+static inline void csph_viscous_traction(int d, double eta, const double *g, const double *nt, double *t) {
+  double div = 0.0;
+  for (int k = 0; k < d; ++k) div += g[k * d + k];
   for (int i = 0; i < d; ++i) {
     double s = 0.0;
-    for (int j = 0; j < d; ++j) s += 0.5 * (tau_a[i * d + j] + tau_b[i * d + j]) * nt[j];
-    t[i] = s;
+    for (int j = 0; j < d; ++j) s += (g[i * d + j] + g[j * d + i] - (i == j ? (2.0 / 3.0) * div : 0.0)) * nt[j];
+    t[i] = eta * s;
   }
 }
 
