@@ -88,9 +88,13 @@ class ChannelRun(cases.CaseRun):
 
     def findings(self):
         m = self.metrics
-        return [", ".join(f"t = {t:.4g}: {e:.2%}" for t, e in self.samples) + " (max |u - u_exact| / u_peak)",
-                f"at t = {self.t:.4g}: largest u {m['u max']:.4g} of the exact {m['u max exact']:.4g}, "
-                f"slip at the plates {m['slip']:.2%} of u_peak"]
+        lines = [", ".join(f"t = {t:.4g}: {e:.2%}" for t, e in self.samples) + " (max |u - u_exact| / u_peak)",
+                 f"at t = {self.t:.4g}: largest u {m['u max']:.4g} of the exact {m['u max exact']:.4g}, "
+                 f"slip at the plates {m['slip']:.2%} of u_peak"]
+        if self.flow == "poiseuille":
+            lines.append(f"effective viscosity from the profile's curvature {m['eta eff']:.4g} eta "
+                         f"(eta + eta_num: {1.0 + self.ratio:.4g} eta; steady state only)")
+        return lines
 
     def plot(self, path):
         """u(y) against the exact profile (PNG)."""
@@ -126,6 +130,9 @@ def run(n=40, scheme="csph-rk2", t_end=None, threads=None, progress=False, flow=
     near = np.abs(y - y.min()) < 1e-9 * L  # the row next to the lower plate (at rest)
     metrics = {"c": sound_speed(n, ratio), "u max": float(u.max()), "u max exact": float(ue.max()),
                "slip": float(np.mean(u[near] - ue[near]) / peak)}
+    if flow == "poiseuille":  # u = a y (L - y) + b in the steady state: eta_eff = rho F / (2 a)
+        a, _ = np.linalg.lstsq(np.c_[y * (L - y), np.ones_like(y)], u, rcond=None)[0]
+        metrics["eta eff"] = float(RHO * FORCE / (2.0 * a) / ETA)
     return ChannelRun(n, scheme, sim, cases.Timing(wall, steps, sim.n), errors, metrics, flow, ratio, samples)
 
 

@@ -81,10 +81,9 @@ def channel_errors(out):
     return [float(e) / 100.0 for e in re.findall(r"t = \S+: (\S+)%", out)]
 
 
-def channel_peak(out):
-    """The largest velocity of a couette_2d report over the exact one."""
-    match = re.search(r"largest u (\S+) of the exact (\S+),", out)
-    return float(match.group(1)) / float(match.group(2))
+def channel_viscosity(out):
+    """The effective viscosity over eta of a couette_2d Poiseuille report (profile curvature)."""
+    return number(out, r"curvature (\S+) eta")
 
 
 # row commands -> (options of a coarse run, verdict on the reports of the commands)
@@ -133,11 +132,11 @@ VERDICTS = {
     ("pycsph run piston_1d", "pycsph run piston_1d --dim 2 --n 200"):
         ((), lambda one, two: piston_targets(one) and piston_targets(two)),
     # the first command says "not met" (the slip at the plates): when a fix meets 2 %, it changes;
-    # at t = 0.1125 first order's Poiseuille peak is already near its steady half of the exact
+    # the third: first order flows as with eta + eta_num, here 2 eta (METHOD 6.2)
     ("pycsph run couette_2d", "pycsph run couette_2d --scheme tkc-muscl --ratio 1",
      "pycsph run couette_2d --flow poiseuille --ratio 1"):
-        (("--t-end", "0.1125"), lambda slip, muscl, first: max(channel_errors(slip)) > 0.02
-         and max(channel_errors(muscl)) <= 0.02 and 0.5 <= channel_peak(first) <= 0.8),
+        (("--n", "20"), lambda slip, muscl, first: max(channel_errors(slip)) > 0.02
+         and max(channel_errors(muscl)) <= 0.02 and abs(channel_viscosity(first) / 2.0 - 1.0) <= 0.02),
 }
 
 
