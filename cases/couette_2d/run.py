@@ -92,8 +92,8 @@ class ChannelRun(cases.CaseRun):
                  f"at t = {self.t:.4g}: largest u {m['u max']:.4g} of the exact {m['u max exact']:.4g}, "
                  f"slip at the plates {m['slip']:.2%} of u_peak"]
         if self.flow == "poiseuille":
-            lines.append(f"effective viscosity from the profile's curvature {m['eta eff']:.4g} eta "
-                         f"(eta + eta_num: {1.0 + self.ratio:.4g} eta; steady state only)")
+            lines.append(f"effective viscosity from the profile's curvature {m['eta eff']:.4f} eta "
+                         f"(eta + eta_num: {1.0 + self.ratio:.4f} eta; steady state only)")
         return lines
 
     def plot(self, path):
