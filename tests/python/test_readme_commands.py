@@ -76,6 +76,16 @@ def piston_targets(out):
             and abs(number(out, r"energy balance closes to (\S+)$")) <= 1e-10)
 
 
+def channel_errors(out):
+    """The max |u - u_exact| / u_peak of a couette_2d report at each sample time."""
+    return [float(e) / 100.0 for e in re.findall(r"t = \S+: (\S+)%", out)]
+
+
+def channel_viscosity(out):
+    """The effective viscosity over eta of a couette_2d Poiseuille report (profile curvature)."""
+    return number(out, r"curvature (\S+) eta")
+
+
 # row commands -> (options of a coarse run, verdict on the reports of the commands)
 VERDICTS = {
     ("pycsph run sod_1d --scheme csph --cfl 0.7",):
@@ -124,6 +134,12 @@ VERDICTS = {
          and not bars_part(symmetry)),
     ("pycsph run piston_1d", "pycsph run piston_1d --dim 2 --n 200"):
         ((), lambda one, two: piston_targets(one) and piston_targets(two)),
+    # the first command says "not met" (the slip at the plates): when a fix meets 2 %, it changes;
+    # the third: first order flows as with eta + eta_num, here 2 eta (METHOD 6.2)
+    ("pycsph run couette_2d", "pycsph run couette_2d --scheme tkc-muscl --ratio 1",
+     "pycsph run couette_2d --flow poiseuille --ratio 1"):
+        (("--n", "20"), lambda slip, muscl, first: max(channel_errors(slip)) > 0.02
+         and max(channel_errors(muscl)) <= 0.02 and abs(channel_viscosity(first) / 2.0 - 1.0) <= 0.02),
 }
 
 
