@@ -185,50 +185,6 @@ def run(n=6, scheme="tkc-muscl", t_end=None, threads=None, progress=False, perio
     return BeamRun(n, label, sim, timing, errors, metrics, history)
 
 
-def square(n=6, periods=2.0, threads=1, limiter=None):
-    """The same beam in 3D with a square section (H x H), n particles across it, started with
-    the plane-strain mode's velocity (uniform through the depth); prints its period against
-    Timoshenko's for the square section (E, kappa = 10 (1 + nu) / (12 + 11 nu)) and its energy
-    loss per period. The plane-strain mode is not the square beam's: the modal coordinate
-    carries a little of the other modes, and the period is read from its zero crossings."""
-    sc = cs.Scene(dim=3, scheme=cases.scheme("tkc-muscl", limiter=limiter))
-    x2, _ = lattice(n)
-    dz = THICKNESS / n
-    z = (np.arange(n) + 0.5) * dz - 0.5 * THICKNESS
-    x = np.c_[np.repeat(x2, n, axis=0), np.tile(z, len(x2))]
-    m = np.full(len(x), RHO0 * dz ** 3)
-    phi = np.zeros_like(x)
-    phi[:, :2] = mode_shape(x[:, :2], m)
-    ref = reference()
-    sc.add_particles(STEEL, x=x, m=m, rho=RHO0, e=0.0, v=ref.omega * AMPLITUDE * phi)
-    sim = cs.Simulation(sc, threads=threads)
-    x0, norm = sim.x.T.copy(), np.sum(m[:, None] * phi * phi)
-    kappa = 10.0 * (1.0 + POISSON) / (12.0 + 11.0 * POISSON)
-    # Timoshenko with E and G: E' = E at nu' = 0, and kappa' G' = kappa G with G' = E / 2
-    omega_t = beam.timoshenko(LENGTH, THICKNESS, YOUNG, 0.0, RHO0, kappa=kappa / (1.0 + POISSON))
-    period_t = 2.0 * math.pi / omega_t
-    e0 = sim.stats()["kinetic"]
-    history = []
-
-    def row():
-        s3 = sim.field("S")
-        ss = s3[0] ** 2 + s3[1] ** 2 + s3[2] ** 2 + 2.0 * (s3[3] ** 2 + s3[4] ** 2 + s3[5] ** 2)
-        mech = sim.stats()["kinetic"] + float(np.sum(sim.m / sim.rho * (sim.p ** 2 / (2.0 * K)
-                                                                      + ss / (4.0 * G))))
-        q = np.sum(m[:, None] * (sim.x.T - x0) * phi) / norm
-        history.append([sim.t, q / AMPLITUDE, mech / e0, 0.0])
-
-    row()
-    t_end = periods * period_t
-    cases.sampled_run(sim, t_end, int(round(SAMPLES_PER_PERIOD * periods)), row)
-    found = analyse(np.array(history), period_t)
-    print(f"square section, n = {n} ({sim.n} particles), {periods:g} periods: period "
-          f"{found['period'] / period_t - 1.0:+.2%} against Timoshenko's {period_t:.5g} s, "
-          f"energy lost per period {found['loss per period']:.2%}, largest energy "
-          f"{max(h[2] for h in history):.3f} of the initial, energy drift {sim.drift()['energy']:.1e}")
-    return found
-
-
 # the README table: (limiter, artificial stress) at each resolution, three periods
 VARIANTS = ((None, 0.0), ("vanleer", 0.0), (None, 1.0), ("vanleer", 1.0))
 
@@ -249,4 +205,4 @@ def table(resolutions=(6, 10, 16), periods=3.0, threads=1):
 
 if __name__ == "__main__":
     from pycsph.cli import script_main
-    sys.exit(script_main(sys.modules[__name__], commands={"table": table, "square": square}))
+    sys.exit(script_main(sys.modules[__name__], commands={"table": table}))

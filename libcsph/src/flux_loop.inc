@@ -255,8 +255,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(c2_pressure_contact_, D)(const cs
 /* Strength: elastic tractions t = (-p I + S) n~ of both sides, n~ = n or the C2 normal (METHOD 3.2,
  * 5.2); with MUSCL the whole traction and the tangential velocity are reconstructed (METHOD 4.1,
  * 4.3), per component of the normal/tangential split. The solver's normal part with Z^l, its
- * tangential part with Z^t (or, between two fluids, the fluid rule); with TKC each side's traction
- * with its own corrected normal and, between two solids, U* without the traction jumps (below). U*, T* in a's frame; nt and
+ * tangential part with Z^t (or, between two fluids, the fluid rule). U*, T* in a's frame; nt and
  * *tsn (the normal contact traction) are returned for the optional terms. */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_flux_view *fv, const PART *A, int32_t b,
                                                                   const PAIR *P, const int T, double *Ustar,
@@ -318,52 +317,25 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
     tan_ = ran;
     tbn = rbn;
   }
-  if (T & CSPH_T_TKC) {
-    /* each side's traction with its own corrected normal: sigma_a C_a n = sigma_a n~ + sigma_a (C_a -
-     * C_b) n / 2, and b's likewise, so that the pair force is the adjoint of the strain rate G
-     * (METHOD 3.6, C_a n): the stress power and the work T*.U* then differ by the solver's
-     * dissipation alone (docs/theory/bending.md, "The fix") */
-    double dn[D];
-    for (int i = 0; i < D; ++i) {
-      dn[i] = 0.0;
-      for (int k = 0; k < D; ++k) dn[i] += 0.5 * (A->C[i * D + k] - Cb[i * D + k]) * n[k];
-    }
-    for (int i = 0; i < D; ++i) {
-      double da = -pta * dn[i], db = -ptb * dn[i];
-      for (int k = 0; k < D; ++k) {
-        da += A->S[i * D + k] * dn[k];
-        db += fv->S[csph_sym_index(i, k) * st + b] * dn[k];
-      }
-      ta[i] += da;
-      tb[i] -= db;
-      tan_ += da * n[i];
-      tbn -= db * n[i];
-    }
-  }
-  /* with TKC, between two solids the contact velocity is the impedance-weighted mean alone, without
-   * the traction jump of METHOD 3.3 (which enters G as a diffusion of the stress and relaxed every
-   * bending stress, docs/theory/bending.md); the contact traction keeps its dissipative term, so the
-   * heat of a pair is Z_L Z_R (u_R - u_L)^2 / (Z_L + Z_R) per component of the jump */
-  const double Zt_b = fv->Zt[b];
-  const double ZtL = csph_left(s, A->Zt, Zt_b), ZtR = csph_right(s, A->Zt, Zt_b);
-  const double coupled = (T & CSPH_T_TKC) && ZtL > 0.0 && ZtR > 0.0 ? 0.0 : 1.0; /* the traction jump in U* */
   /* normal part, canonical frame */
   const double ZL = csph_left(s, A->Z, P->Z_b), ZR = csph_right(s, A->Z, P->Z_b), inv_z = 1.0 / (ZL + ZR);
   const double uL = csph_left(s, P->uar, -P->ubr), uR = csph_right(s, -P->uar, P->ubr);
   const double jump = P->ubr - P->uar;
   const double tLn = csph_left(s, tan_, tbn), tRn = csph_right(s, tan_, tbn);
-  const double us = (s ? -1.0 : 1.0) * csph_contact_velocity(ZL, ZR, uL, uR, coupled * (tRn - tLn), inv_z);
+  const double us = (s ? -1.0 : 1.0) * csph_contact_velocity(ZL, ZR, uL, uR, tRn - tLn, inv_z);
   *tsn = csph_contact_traction(ZL, ZR, tLn, tRn, ZL * ZR * jump, inv_z);
   /* tangential part: shear impedances, or the fluid rule when both sides are fluids */
+  const double Zt_b = fv->Zt[b];
+  const double ZtL = csph_left(s, A->Zt, Zt_b), ZtR = csph_right(s, A->Zt, Zt_b);
   const int solid = ZtL + ZtR > 0.0;
-  const double wL = solid ? ZtL : ZL, wR = solid ? ZtR : ZR, jf = solid ? coupled : 0.0, jd = solid ? 1.0 : 0.0;
+  const double wL = solid ? ZtL : ZL, wR = solid ? ZtR : ZR, jf = solid ? 1.0 : 0.0;
   const double inv_w = 1.0 / (wL + wR), sgn = s ? -1.0 : 1.0;
   for (int i = 0; i < D; ++i) {
     const double tat = sgn * (ta[i] - tan_ * n[i]), tbt = sgn * (tb[i] - tbn * n[i]); /* canonical frame */
     const double vLt = csph_left(s, vat[i], vbt[i]), vRt = csph_right(s, vat[i], vbt[i]);
     const double tLt = csph_left(s, tat, tbt), tRt = csph_right(s, tat, tbt);
     const double ust = csph_contact_velocity(wL, wR, vLt, vRt, jf * (tRt - tLt), inv_w);
-    const double tst = csph_contact_traction(wL, wR, tLt, tRt, jd * wL * wR * (vRt - vLt), inv_w);
+    const double tst = csph_contact_traction(wL, wR, tLt, tRt, jf * wL * wR * (vRt - vLt), inv_w);
     Ustar[i] = us * n[i] + ust;
     Tstar[i] = *tsn * n[i] + sgn * tst;
   }

@@ -34,15 +34,13 @@ def test_the_start_is_the_reference_mode(coarse):
 
 
 def test_the_measured_numbers_of_the_default_scheme(coarse):
-    # measured (docs/theory/bending.md): period +13.1 %, energy lost per period 8.3 %, first
-    # peak of the tip 1.12 A with a midspan moment 1.01 of the reference's at A: too soft at 6
-    # particles through the thickness (the period error falls as 1/n^2), lightly damped
+    # measured (docs/theory/bending.md): period +6.1 %, energy lost per period 84 %, first peak
+    # of the tip 1.22 A with a midspan moment 0.83 of the reference's at A: too soft, overdamped
     m = coarse.metrics
-    assert m["period error"] == pytest.approx(0.131, abs=0.01)
-    assert m["loss per period"] == pytest.approx(0.083, abs=0.02)
-    assert m["amplitude peak"] == pytest.approx(1.12, abs=0.03)
-    assert m["moment peak"] == pytest.approx(1.01, abs=0.03)
-    assert np.max(coarse.history[:, 2]) < 1.05  # measured 1.041: bounded, no blow-up
+    assert m["period error"] == pytest.approx(0.061, abs=0.01)
+    assert m["loss per period"] == pytest.approx(0.84, abs=0.03)
+    assert m["amplitude peak"] == pytest.approx(1.22, abs=0.03)
+    assert m["moment peak"] == pytest.approx(0.83, abs=0.03)
 
 
 def test_the_period_is_read_from_zero_crossings():
@@ -56,9 +54,9 @@ def test_the_period_is_read_from_zero_crossings():
     assert found["loss per period"] == pytest.approx(-math.expm1(-0.1), rel=1e-9)
 
 
-@pytest.mark.xfail(strict=True, reason="issue 16: at 6 particles through the thickness the beam "
-                   "is too soft (period +13 %, +4.6 % at 10, +1.8 % at 16) and loses 8.3 % of its "
-                   "energy per period (3.4 % at 10, 1.4 % at 16)")
+@pytest.mark.xfail(strict=True, reason="issue 16: the contact solver's dissipation overdamps "
+                   "bending (84 % of the energy per period at 6 particles through the thickness, "
+                   "47 % at 10, 26 % at 16) and the beam is too soft (period +3 to +9 %)")
 def test_issue_16_targets(coarse):
     m = coarse.metrics
     assert abs(m["period error"]) < 0.03 and m["loss per period"] < 0.02

@@ -100,7 +100,7 @@ def test_wall_is_the_old_name_of_the_symmetry_plane():
 
 @pytest.mark.parametrize("scheme", ["csph", "tkc-muscl"])
 def test_an_anvil_of_prescribed_particles_acts_as_the_rigid_wall(scheme):
-    """A dense anvil at rest gives the rigid wall's rebound within 1 % (measured 3e-5 and 2.7e-4
+    """A dense anvil at rest gives the rigid wall's rebound within 1 % (measured 3e-5 and 1.4e-4
     at 100 particles per bar); what it absorbs is in its work, so the balance closes."""
     rigid = BARS.run(100, scheme, threads=1, wall="rigid")
     anvil = BARS.run(100, scheme, threads=1, wall="anvil")

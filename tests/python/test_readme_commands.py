@@ -120,9 +120,6 @@ VERDICTS = {
     # the row says "not met": when a fix meets the targets, the row and this verdict change
     ("pycsph run beam_2d",):
         ((), lambda out: number(out, r"error (\S+)$") > 0.03 or number(out, r"lost per period (\S+);") > 0.02),
-    ("pycsph run rings_2d",):
-        ((), lambda out: "bounced (both apart faster than 0.1): True" in out
-         and "pieces per ring 1 and 1" in out),
     ("pycsph run rings_2d --scheme tkc-muscl --limiter vanleer --artificial-stress 1",):
         ((), lambda out: "bounced (both apart faster than 0.1): True" in out
          and "pieces per ring 1 and 1" in out),
