@@ -95,6 +95,47 @@ static inline double csph_eos_p_lowest(const csph_material *m) {
   return (m->eos == CSPH_EOS_IDEAL || m->eos == CSPH_EOS_STIFFENED) ? -m->p_inf : -INFINITY;
 }
 
+/* ---- the admissible energy of a solid (docs/materials.md, "Admissible states"): checked after every
+ * state update of a scene with strength (integrate.c) and after written fields (writes.c) */
+
+/* Stored elastic (deviatoric) energy per unit mass S:S/(4 G rho) of particle i (METHOD 1.3: the
+ * work of dS = 2 G dD' per unit volume is d(S:S)/(4 G)); 0 for G = 0. S in fields.def order. */
+static inline double csph_elastic_energy(const csph_material *m, double rho, const double *S, int64_t st, int64_t i) {
+  if (!(m->shear_modulus > 0.0)) return 0.0;
+  const double *s = S + i;
+  const double ss = s[0] * s[0] + s[st] * s[st] + s[2 * st] * s[2 * st] +
+                    2.0 * (s[3 * st] * s[3 * st] + s[4 * st] * s[4 * st] + s[5 * st] * s[5 * st]);
+  return ss / (4.0 * m->shear_modulus * rho);
+}
+
+/* Cold-compression energy of the linear EOS from rho0: the integral of p/rho^2 drho, c0^2 (ln(rho/rho0)
+ * + rho0/rho - 1) >= 0 (log1p keeps it accurate near rho0). */
+static inline double csph_linear_e_cold(const csph_material *m, double rho) {
+  const double x = rho / m->rho0 - 1.0;
+  return m->c0 * m->c0 * (log1p(x) - x / (1.0 + x));
+}
+
+/* Lowest internal energy of an admissible state of a solid at density rho that stores the elastic
+ * energy e_el: the energy left after e_el must be a state of its EOS. Mie-Grueneisen: the squared
+ * sound speed of csph_eos_cs before its floor, rho0/rho^2 (P_H' - Gamma0 rho0 e_H') + P Gamma0 rho0/rho^2,
+ * is >= 0, i.e. P >= P_c = -(P_H' - Gamma0 rho0 e_H')/Gamma0 (-rho0 c0^2/Gamma0 in expansion), and the
+ * energy of P_c is e_H + (P_c - P_H)/(Gamma0 rho0); none (-inf) if the floor p_min >= P_c keeps c^2 >= 0.
+ * Linear: p does not depend on e, so the EOS fixes no zero of e; the thermal energy e - e_cold - e_el must
+ * stay at or above the particle's floor e_floor (its initial one less a tolerance, csph_energy_floors).
+ * Other EOS: none. */
+static inline double csph_solid_e_lowest(const csph_material *m, double rho, double e_el, double e_floor) {
+  switch (m->eos) {
+    case CSPH_EOS_MIE_GRUNEISEN: {
+      double ph, eh, dph, deh;
+      csph_mg_hugoniot(m, 1.0 - m->rho0 / rho, &ph, &eh, &dph, &deh);
+      const double dpde = m->gamma0 * m->rho0, pc = -(dph - dpde * deh) / m->gamma0;
+      return m->p_min >= pc ? -INFINITY : e_el + eh + (pc - ph) / dpde;
+    }
+    case CSPH_EOS_LINEAR: return e_floor + csph_linear_e_cold(m, rho) + e_el;
+    default: return -INFINITY;
+  }
+}
+
 /* ---- compiled functions of eos.c */
 /* What is wrong with (rho, x) as the initial state of a particle of material m, x being its e or p
  * (energy_from, csph_init_energy): NULL if nothing, else the rule it breaks ("is not finite"), the

@@ -201,6 +201,16 @@ int csph_check_periodic_extent(csph_sim *sim);
  * take a written e (E = e + v^2/2 where e or v changed) and derive the EOS outputs from them. */
 int csph_apply_writes(csph_sim *sim);
 
+/* ---- the admissible energy of solids (admissible.c, eos.h csph_solid_e_lowest), in scenes with strength */
+/* The floors e_floor of the linear-EOS particles from their initial state (init; -inf for other EOS). */
+int csph_energy_floors(csph_sim *sim);
+/* Particle i's lowest admissible internal energy (-inf without strength), the first particle below its
+ * own or -1, and the error naming particle i, its material, e and that bound: status CSPH_ERR_INPUT for
+ * written fields, CSPH_ERR_PHYSICS in a step (its number, time and `where`). */
+double csph_energy_lowest(const csph_sim *sim, int64_t i);
+int64_t csph_first_inadmissible(const csph_sim *sim);
+int csph_energy_error(csph_sim *sim, int64_t i, int status, const char *where);
+
 /* ---- walls (boundaries.c) */
 /* Reflect real particles that crossed a wall (position and normal velocity). */
 void csph_boundary_reflect(csph_sim *sim);

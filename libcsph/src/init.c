@@ -153,6 +153,7 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
   }
   CSPH_CALL(csph_check_input_scales(sim, energy_from));
   CSPH_CALL(resolve_sound_floors(sim));
+  CSPH_CALL(csph_energy_floors(sim)); /* after cs_floor, which scales them */
   CSPH_CALL(finish_setup(sim, 1));
   /* t, step, dt_prev, rebuilds (the first build), no step yet, no work of prescribed particles */
   const csph_clock start = {0.0, 0, 0.0, 1, 0.0, CSPH_DT_CFL, -1, 0.0};
@@ -183,6 +184,8 @@ int csph_sim_resume(csph_sim *sim, const csph_clock *clock) {
     for (int k = 0; k < sim->dim; ++k)
       if (!isfinite(xr[k * sim->stride + i])) return csph_bad_real(sim, i, "x_ref", k, xr[k * sim->stride + i], "is not finite");
     if (!(hr[i] > 0.0) || !isfinite(hr[i])) return csph_bad_real(sim, i, "h_ref", -1, hr[i], "must be positive and finite");
+    if (sim->field[CSPH_F_E_FLOOR] && isnan(CSPH_R(sim, E_FLOOR)[i]))
+      return csph_bad_real(sim, i, "e_floor", -1, CSPH_R(sim, E_FLOOR)[i], "is not a number");
   }
   CSPH_CALL(finish_setup(sim, 0));
   sim->clock = *clock;

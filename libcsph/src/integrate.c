@@ -54,41 +54,56 @@ int64_t csph_state_outputs(csph_sim *sim) {
 /* The state derived from the evolved one: rho = rho0 exp(-eps) (METHOD 1.1), e = E - v^2/2,
  * h = k_h (m/rho)^(1/d) (METHOD 2.3) and the outputs of the state (store_outputs), in one pass
  * that also checks them: returns the first particle whose density is not positive and finite or
- * whose EOS outputs are not finite, or n. */
-static int64_t derive_state(csph_sim *sim) {
+ * whose EOS outputs are not finite, or n; with `admissible` (scenes with strength: compiled apart,
+ * so that the others pay nothing) also the first particle whose e is below the lowest its EOS admits
+ * (eos.h, csph_solid_e_lowest) in *low, else n there. */
+static inline int64_t derive_state_of(csph_sim *sim, const int admissible, int64_t *low) {
   const int64_t n = sim->n, st = sim->stride;
   const int dim = sim->dim, evolve_h = sim->cfg.h_mode == CSPH_H_EVOLVE;
   const double k_h = sim->cfg.k_h;
   const double *v = CSPH_R(sim, V), *m = CSPH_R(sim, M), *rho0 = CSPH_R(sim, RHO0);
   const double *eps = CSPH_R(sim, EPS), *E = CSPH_R(sim, E_TOT);
+  const double *S = admissible ? CSPH_R(sim, S) : NULL, *e_floor = admissible ? CSPH_R(sim, E_FLOOR) : NULL;
   double *rho = CSPH_R(sim, RHO), *e = CSPH_R(sim, E_INT), *h = CSPH_R(sim, H);
   const int32_t *mat = CSPH_I32(sim, MAT);
   const state_outputs o = outputs_of(sim);
-  int64_t bad = n;
-#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n)) reduction(min : bad)
+  int64_t bad = n, below = n;
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n)) reduction(min : bad, below)
   for (int64_t i = 0; i < n; ++i) {
     rho[i] = rho0[i] * exp(-eps[i]);
     double v2 = 0.0;
     for (int k = 0; k < dim; ++k) v2 += v[k * st + i] * v[k * st + i];
     e[i] = E[i] - 0.5 * v2;
-    const int ok = store_outputs(&sim->mats[mat[i]], &o, i, m[i], rho[i], e[i]);
+    const csph_material *mt = &sim->mats[mat[i]];
+    const int ok = store_outputs(mt, &o, i, m[i], rho[i], e[i]);
     if (evolve_h) h[i] = csph_smoothing_length(k_h, o.vol[i], dim);
     if (!ok || !(rho[i] > 0.0) || !isfinite(rho[i])) bad = i < bad ? i : bad;
+    if (admissible && !(e[i] >= csph_solid_e_lowest(mt, rho[i], csph_elastic_energy(mt, rho[i], S, st, i), e_floor[i])))
+      below = i < below ? i : below;
   }
+  *low = below;
   return bad;
+}
+
+static int64_t derive_state(csph_sim *sim, int64_t *low) {
+  return sim->field[CSPH_F_E_FLOOR] ? derive_state_of(sim, 1, low) : derive_state_of(sim, 0, low);
 }
 
 /* The state after an update, derived (derive_state) and checked: CSPH_ERR_PHYSICS naming the
  * first particle with a non-finite field that fields.def checks at a state update, or with a bad
- * derived state; at one particle the field, the cause, is named (E, not the pressure from it). */
+ * derived state; at one particle the field, the cause, is named (E, not the pressure from it);
+ * then the first solid below its admissible energy. */
 static int update_state(csph_sim *sim, const char *where) {
-  const int64_t derived = derive_state(sim);
+  int64_t low;
+  const int64_t derived = derive_state(sim, &low);
   int field = 0, comp = 0;
   const int64_t bad = csph_fields_first_bad(sim, CSPH_CHECK_STATE, &field, &comp);
   if (bad >= 0 && bad <= derived) return csph_guard_field(sim, bad, field, comp, where);
-  if (derived == sim->n) return CSPH_OK;
-  const double rho = CSPH_R(sim, RHO)[derived];
-  return csph_guard_error(sim, derived, !(rho > 0.0) || !isfinite(rho) ? "density" : "pressure or sound speed", where);
+  if (derived < sim->n) {
+    const double rho = CSPH_R(sim, RHO)[derived];
+    return csph_guard_error(sim, derived, !(rho > 0.0) || !isfinite(rho) ? "density" : "pressure or sound speed", where);
+  }
+  return low < sim->n ? csph_energy_error(sim, low, CSPH_ERR_PHYSICS, where) : CSPH_OK;
 }
 
 /* x and v and E advance together (METHOD 10.1 step 3): symplectic, the position takes the new
@@ -253,7 +268,8 @@ static int one_step(csph_sim *sim, double t_end, double dt_max) {
     if (rc == CSPH_OK && prescribed) work = 0.5 * dt * (power0 + csph_prescribed_rates(sim)); /* as rk2_average */
     if (rc != CSPH_OK) {
       copy_state(sim, 0); /* back to the last good step */
-      derive_state(sim);
+      int64_t low;
+      derive_state(sim, &low);
       sim->clock.dt_prev = saved_dt_prev;
       return rc;
     }

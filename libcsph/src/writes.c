@@ -78,7 +78,10 @@ int csph_apply_writes(csph_sim *sim) {
   /* the EOS outputs of m, rho, e and mat as init derives them; the state is not re-derived (that
    * would round e = E - v^2/2 anew and change an untouched run; h follows m at the step's end) */
   const int64_t bad = csph_state_outputs(sim);
-  if (bad < 0) return CSPH_OK;
+  if (bad < 0) {
+    const int64_t low = csph_first_inadmissible(sim); /* a written e or S (scenes with strength) */
+    return low < 0 ? CSPH_OK : csph_energy_error(sim, low, CSPH_ERR_INPUT, NULL);
+  }
   return csph_error(sim->ctx, CSPH_ERR_INPUT,
                     "particle %lld: the EOS gives a non-finite pressure or sound speed from the fields written "
                     "before this step",
