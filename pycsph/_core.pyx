@@ -18,6 +18,7 @@ from pycsph cimport _csph as c
 import numpy as np
 
 from pycsph.errors import InputError, PhysicsError, StateError, UnknownNameError
+from pycsph._views import ReadOnlyField
 
 cnp.import_array()
 
@@ -330,7 +331,9 @@ cdef class Simulation:
             view = whole[0, :n]
         else:
             view = whole[:, :n]
-        if not info.writable:
+        if not info.writable:  # a write names the field (numpy would say only "read-only")
+            view = view.view(ReadOnlyField)
+            view.field_name = name
             view.flags.writeable = False
         return view
 

@@ -364,7 +364,7 @@ class Simulation:
         scale_p = self._momentum_scale
         scale_e = s0["energy"]
         de = (s["energy"] + s["potential"] - s["work"]) - (s0["energy"] + s0["potential"] - s0.get("work", 0.0))
-        return dict(momentum=float(np.sqrt(np.sum(dp * dp))) / scale_p if scale_p > 0 else math.nan,
+        return dict(momentum=math.hypot(*dp) / scale_p if scale_p > 0 else math.nan,
                     energy=de / abs(scale_e) if scale_e != 0 else math.nan)
 
     # ------------------------------------------------------------ running

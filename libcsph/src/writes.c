@@ -75,6 +75,10 @@ int csph_apply_writes(csph_sim *sim) {
     E[i] = e[i] + kinetic; /* the written e is kept, and with a written v the kinetic energy */
   }
   if (sim->cfg.h_mode == CSPH_H_CONSTANT) CSPH_CALL(csph_check_periodic_extent(sim));
+  /* the magnitudes init allows (scales.c: a written v = 1e200 would overflow the pair loops' products)
+   * and positions that doubles resolve at the particle's h (a written x = 1e30 in a free scene) */
+  CSPH_CALL(csph_check_input_scales(sim, CSPH_INIT_FROM_ENERGY));
+  CSPH_CALL(csph_neighbors_check_resolution(sim, CSPH_ERR_INPUT));
   /* the EOS outputs of m, rho, e and mat as init derives them; the state is not re-derived (that
    * would round e = E - v^2/2 anew and change an untouched run; h follows m at the step's end) */
   const int64_t bad = csph_state_outputs(sim);

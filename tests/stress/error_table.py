@@ -152,7 +152,8 @@ def written_cases():
     cases = [(f"sim.{f}{'' if c is None else f'[{c}]'} of particle 3 = {v!r} after init, then run",
               written(f, v, c))
              for f, v, c in [("mat", -1000000, None), ("mat", 1, None), ("e", math.nan, None),
-                             ("m", 0.0, None), ("x", 1.5, 0), ("v", math.inf, 0)]]
+                             ("m", 0.0, None), ("x", 1.5, 0), ("v", math.inf, 0),
+                             ("v", 1e200, 0)]]
     cases += [(f"sim.{f}[:] = 2 after init", lambda f=f: cs.Simulation(row_scene(), threads=1, progress=False)
                .field(f).__setitem__(slice(None), 2)) for f in ("rho", "p", "id")]
 
@@ -174,6 +175,7 @@ def parameter_cases():
         ("IdealGas(gamma=nan)", lambda: cs.IdealGas(gamma=nan)),
         ("StiffenedGas(gamma=0.9, p_inf=6e8)", lambda: cs.StiffenedGas(gamma=0.9, p_inf=6e8)),
         ("StiffenedGas(gamma=4.4, p_inf=-1)", lambda: cs.StiffenedGas(gamma=4.4, p_inf=-1.0)),
+        ("StiffenedGas(gamma=4.4, p_inf=1e300)", lambda: cs.StiffenedGas(gamma=4.4, p_inf=1e300)),
         ("StiffenedGas(gamma=4.4, p_inf=6e8, p_min=nan)", lambda: cs.StiffenedGas(gamma=4.4, p_inf=6e8, p_min=nan)),
         ("IdealGas(cs_floor=-1)", lambda: cs.IdealGas(cs_floor=-1.0)),
         ("IdealGas(gamma=1e300)", lambda: cs.IdealGas(gamma=1e300)),

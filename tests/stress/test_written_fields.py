@@ -48,6 +48,8 @@ def index_of(sim, pid):
     ("v", math.inf, 0, r"particle 3: field 'v'\[0\] = inf is not finite"),
     ("x", math.nan, 0, r"particle 3: field 'x'\[0\] = nan is not finite"),
     ("x", 5.0, 0, r"particle 3: field 'x'\[0\] = 5 lies more than a box length outside the periodic box"),
+    ("v", 1e200, 0, r"particle 3: field 'v'\[0\] = 9.9999999999999997e\+199 is above 6.7e\+153"),
+    ("e", 1e200, None, r"particle 3: field 'e' = 9.9999999999999997e\+199 is above 6.7e\+153"),
 ])
 def test_bad_written_value_is_named_at_the_next_run(field, value, comp, match):
     sim = sl.start(box())
@@ -68,6 +70,17 @@ def test_written_position_outside_a_wall():
     sim.x[0, index_of(sim, 7)] = 1.5
     with pytest.raises(cs.InputError, match=r"particle 7: field 'x'\[0\] = 1.5 is above the upper wall"):
         sim.run(0.01)
+
+
+def test_written_position_far_out_of_a_free_scene():
+    scene = cs.Scene(dim=1)
+    scene.add_particles(cs.IdealGas(name="air"), x=(np.arange(N) + 0.5) / N, m=1.0 / N, rho=1.0, p=1.0)
+    sim = sl.start(scene)
+    sim.x[0, index_of(sim, 7)] = 1e30
+    with pytest.raises(cs.InputError, match=r"particle 7: field 'x'\[0\] = 1e\+30 is too far out "
+                                            r"for its smoothing length"):
+        sim.run(0.01)
+    assert sim.t == 0.0
 
 
 def test_written_stress_must_be_finite():
@@ -98,8 +111,12 @@ def test_smoothing_length_is_writable_only_when_constant(h_mode, writable):
 def test_derived_and_identity_views_are_read_only(name):
     sim = sl.start(box())
     assert not sim.field_info(name)["writable"]
-    with pytest.raises(ValueError, match="read-only"):
+    with pytest.raises(ValueError, match=f"field '{name}' is read-only after init"):
         sim.field(name)[0] = 2
+    view = sim.field(name)
+    with pytest.raises(ValueError, match=f"field '{name}' is read-only after init"):
+        np.add(view, 1, out=view)
+    assert type(view + 1) is np.ndarray and type(view[:1]) is type(view)  # computing gives plain arrays
 
 
 def test_written_internal_energy_and_velocity_are_taken():
