@@ -4,6 +4,8 @@ import math
 
 import numpy as np
 
+from . import memory
+
 __all__ = ["cell_centres", "spacing_for_mass"]
 
 
@@ -54,6 +56,10 @@ def cell_centres(lo, hi, dx):
     counts = np.maximum(1, np.rint((hi - lo) / dx)).astype(np.int64)
     if np.prod(counts.astype(float)) > 2.0**31:
         raise ValueError(f"a lattice of {' x '.join(map(str, counts))} particles is too large")
+    # the coordinate grids and the stacked positions, 2 dim doubles a particle, before they exist (a
+    # block of 1e9 particles was killed by the OS while numpy filled them)
+    n = int(np.prod(counts))
+    memory.check_fits(16 * dim * n, n, subject="the lattice")
     spacing = (hi - lo) / counts
     axes = [lo[k] + (np.arange(counts[k]) + 0.5) * spacing[k] for k in range(dim)]
     grids = np.meshgrid(*axes, indexing="ij")

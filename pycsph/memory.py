@@ -51,10 +51,10 @@ def available():
     return min(found) if found else (None, None)
 
 
-def check_fits(need, n):
-    """MemoryError if need bytes (for n particles) exceed what is available, saying both."""
+def check_fits(need, n, subject="the simulation"):
+    """MemoryError if need bytes (for n particles of subject) exceed what is available, saying both."""
     have, what = available()
     if have is not None and need > have:
-        raise MemoryError(f"the simulation of {n} particles needs about {need / _GIB:.2f} GiB "
+        raise MemoryError(f"{subject} of {n} particles needs about {need / _GIB:.2f} GiB "
                           f"({need / n:.0f} bytes per particle) but only {have / _GIB:.2f} GiB is free "
                           f"({what}); use fewer particles or a machine with more memory")
