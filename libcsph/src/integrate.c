@@ -51,42 +51,65 @@ int64_t csph_state_outputs(csph_sim *sim) {
   return bad < n ? bad : -1;
 }
 
-/* The state derived from the evolved one: rho = rho0 exp(-eps) (METHOD 1.1), e = E - v^2/2,
- * h = k_h (m/rho)^(1/d) (METHOD 2.3) and the outputs of the state (store_outputs), in one pass
- * that also checks them: returns the first particle whose density is not positive and finite or
- * whose EOS outputs are not finite, or n; with `admissible` (scenes with strength: compiled apart,
- * so that the others pay nothing) also the first particle whose e is below the lowest its EOS admits
- * (eos.h, csph_solid_e_lowest) in *low, else n there. */
-static inline int64_t derive_state_of(csph_sim *sim, const int admissible, int64_t *low) {
-  const int64_t n = sim->n, st = sim->stride;
-  const int dim = sim->dim, evolve_h = sim->cfg.h_mode == CSPH_H_EVOLVE;
-  const double k_h = sim->cfg.k_h;
-  const double *v = CSPH_R(sim, V), *m = CSPH_R(sim, M), *rho0 = CSPH_R(sim, RHO0);
-  const double *eps = CSPH_R(sim, EPS), *E = CSPH_R(sim, E_TOT);
-  const double *S = admissible ? CSPH_R(sim, S) : NULL, *e_floor = admissible ? CSPH_R(sim, E_FLOOR) : NULL;
-  double *rho = CSPH_R(sim, RHO), *e = CSPH_R(sim, E_INT), *h = CSPH_R(sim, H);
-  const int32_t *mat = CSPH_I32(sim, MAT);
-  const state_outputs o = outputs_of(sim);
+/* What derive_particle reads and writes: the evolved fields, the derived ones and the outputs. */
+typedef struct {
+  int64_t st;
+  int dim, evolve_h;
+  double k_h;
+  const double *v, *m, *rho0, *eps, *E;
+  double *rho, *e, *h;
+  const int32_t *mat;
+  const csph_material *mats;
+  state_outputs o;
+} derive_args;
+
+static derive_args derive_args_of(csph_sim *sim) {
+  derive_args a = {sim->stride,       sim->dim,           sim->cfg.h_mode == CSPH_H_EVOLVE,
+                   sim->cfg.k_h,      CSPH_R(sim, V),     CSPH_R(sim, M),
+                   CSPH_R(sim, RHO0), CSPH_R(sim, EPS),   CSPH_R(sim, E_TOT),
+                   CSPH_R(sim, RHO),  CSPH_R(sim, E_INT), CSPH_R(sim, H),
+                   CSPH_I32(sim, MAT), sim->mats,         outputs_of(sim)};
+  return a;
+}
+
+/* Particle i's state derived from the evolved one: rho = rho0 exp(-eps) (METHOD 1.1), e = E - v^2/2,
+ * h = k_h (m/rho)^(1/d) (METHOD 2.3) and the outputs of the state (store_outputs); 0 if its density
+ * is not positive and finite or its EOS outputs are not finite. */
+static inline int derive_particle(const derive_args *a, int64_t i) {
+  a->rho[i] = a->rho0[i] * exp(-a->eps[i]);
+  double v2 = 0.0;
+  for (int k = 0; k < a->dim; ++k) v2 += a->v[k * a->st + i] * a->v[k * a->st + i];
+  a->e[i] = a->E[i] - 0.5 * v2;
+  const int ok = store_outputs(&a->mats[a->mat[i]], &a->o, i, a->m[i], a->rho[i], a->e[i]);
+  if (a->evolve_h) a->h[i] = csph_smoothing_length(a->k_h, a->o.vol[i], a->dim);
+  return ok && a->rho[i] > 0.0 && isfinite(a->rho[i]);
+}
+
+/* The derived state of every particle (derive_particle) in one pass that also checks it: returns the
+ * first particle whose state is bad, or n. In a scene with strength (where e_floor exists) the pass
+ * also finds the first particle whose e is below the lowest its EOS admits (eos.h, csph_solid_e_lowest)
+ * and puts it in *low (else n); the other scenes run a loop of their own without that test. */
+static int64_t derive_state(csph_sim *sim, int64_t *low) {
+  const int64_t n = sim->n;
+  derive_args a = derive_args_of(sim); /* firstprivate: each thread's copy is known not to alias the fields */
   int64_t bad = n, below = n;
-#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n)) reduction(min : bad, below)
-  for (int64_t i = 0; i < n; ++i) {
-    rho[i] = rho0[i] * exp(-eps[i]);
-    double v2 = 0.0;
-    for (int k = 0; k < dim; ++k) v2 += v[k * st + i] * v[k * st + i];
-    e[i] = E[i] - 0.5 * v2;
-    const csph_material *mt = &sim->mats[mat[i]];
-    const int ok = store_outputs(mt, &o, i, m[i], rho[i], e[i]);
-    if (evolve_h) h[i] = csph_smoothing_length(k_h, o.vol[i], dim);
-    if (!ok || !(rho[i] > 0.0) || !isfinite(rho[i])) bad = i < bad ? i : bad;
-    if (admissible && !(e[i] >= csph_solid_e_lowest(mt, rho[i], csph_elastic_energy(mt, rho[i], S, st, i), e_floor[i])))
-      below = i < below ? i : below;
+  if (!sim->field[CSPH_F_E_FLOOR]) {
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n)) firstprivate(a) reduction(min : bad)
+    for (int64_t i = 0; i < n; ++i)
+      if (!derive_particle(&a, i)) bad = i < bad ? i : bad;
+  } else {
+    const double *S = CSPH_R(sim, S), *e_floor = CSPH_R(sim, E_FLOOR);
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n)) firstprivate(a) reduction(min : bad, below)
+    for (int64_t i = 0; i < n; ++i) {
+      if (!derive_particle(&a, i)) bad = i < bad ? i : bad;
+      const csph_material *mt = &a.mats[a.mat[i]];
+      const double rho = a.rho[i];
+      if (!(a.e[i] >= csph_solid_e_lowest(mt, rho, csph_elastic_energy(mt, rho, S, a.st, i), e_floor[i])))
+        below = i < below ? i : below;
+    }
   }
   *low = below;
   return bad;
-}
-
-static int64_t derive_state(csph_sim *sim, int64_t *low) {
-  return sim->field[CSPH_F_E_FLOOR] ? derive_state_of(sim, 1, low) : derive_state_of(sim, 0, low);
 }
 
 /* The state after an update, derived (derive_state) and checked: CSPH_ERR_PHYSICS naming the
