@@ -21,6 +21,7 @@ from . import __version__, _core, build_info, cases, materials
 from .errors import PhysicsError
 from .io import cli_commands
 from .io.checkpoint import CheckpointError, Checkpoints
+from .io.snapshots import Snapshots
 from .io.cli_commands import positive_int, positive_time
 
 __all__ = ["main", "script_main"]
@@ -132,13 +133,21 @@ def _run_module(module, name, args, stored):
         print(f"pycsph run: {name} failed: {err}{hint}", file=sys.stderr)
         return 1
     print("\n".join(result.lines()))
-    folder = args.out_dir if args.out_dir is not None else DEFAULT_OUT
-    out = args.out if args.out is not None else folder / f"{result.tag}.png"
+    out = args.out if args.out is not None else _plot_folder(args, options["output"]) / f"{result.tag}.png"
     try:
         print(f"wrote {result.plot(out)}")
     except ImportError as err:  # an optional extra: the results above stand
         print(f"pycsph run: no plot written: {err}", file=sys.stderr)
     return 0
+
+
+def _plot_folder(args, outputs):
+    """Where the case's PNG goes: --out-dir; with --restart and no --out-dir, the directory of the
+    snapshots the continuation writes (the interrupted run's, which holds its PNG); else ./csph-out."""
+    if args.out_dir is not None:
+        return args.out_dir
+    folders = [s.directory for s in outputs if isinstance(s, Snapshots)]
+    return folders[0] if folders else DEFAULT_OUT
 
 
 def _interrupted(name, err, outputs):

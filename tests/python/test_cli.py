@@ -169,8 +169,12 @@ def test_restart_takes_the_case_and_its_options_from_the_checkpoint(tmp_path):
     from pycsph.io import load, open_run
     checkpoint = open_run(tmp_path / "run").checkpoints[0]
     assert load(checkpoint).metadata["case_options"] == {"test": 2, "n": 60, "scheme": "csph"}
+    plot = tmp_path / "run" / "toro_1d_test2.png"
+    plot.unlink(missing_ok=True)
     again = pycsph("run", "--restart", str(checkpoint), "--quiet", "--threads", "1", cwd=tmp_path)
     assert again.returncode == 0, again.stderr
+    if "no plot written" not in again.stderr:  # the PNG joins the run's outputs, not ./csph-out
+        assert plot.exists() and not (tmp_path / "csph-out").exists()
     # the same final state: walls and time, errors, minima (the heading has h/dx at the start
     # of each run, at the checkpoint for the continuation)
     assert again.stdout.splitlines()[1:4] == first.stdout.splitlines()[1:4]
