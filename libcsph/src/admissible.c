@@ -11,8 +11,9 @@
  * CSPH_ENERGY_SLACK times the material's energy scale, the largest initial v^2/2 + e_cold + e_el of its
  * particles or, if larger, cs_floor^2 (the energy of the slowest speed the material resolves; a body
  * at rest has no other). The scheme's account of e lags the state's elastic energy by a discretisation
- * error: in the bent free-free plate (cases/beam_2d, n = 6) by up to 0.3 of that scale with minmod and
- * 0.9 with artificial stress, runs that lose energy; with van Leer it grows without bound (docs/materials.md). */
+ * error: in the bent free-free plate (cases/beam_2d, n = 6, steel: scale cs_floor^2 = 21 J/kg) by up to
+ * 0.47 J/kg with minmod and 4.2 J/kg with artificial stress, runs that lose energy; with van Leer it
+ * grows without bound (docs/materials.md). */
 #define CSPH_ENERGY_SLACK 4.0
 
 int csph_energy_floors(csph_sim *sim) {

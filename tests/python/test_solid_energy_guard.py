@@ -37,7 +37,7 @@ def test_bent_plate_with_van_leer_stops_before_its_energy_explodes():
 
 @pytest.mark.parametrize("limiter, artificial_stress", [(None, 0.0), (None, 1.0), ("vanleer", 1.0)])
 def test_bent_plate_with_stable_schemes_runs_three_periods(limiter, artificial_stress):
-    # their deficits of thermal energy stay within a quarter of the guard's tolerance
+    # their deficits of thermal energy (at most 0.47 and 4.2 J/kg) stay far within the tolerance (85 J/kg)
     run = BEAM.run(6, threads=1, periods=3.0, limiter=limiter, artificial_stress=artificial_stress)
     assert run.metrics["energy end"] < 1.0
 
