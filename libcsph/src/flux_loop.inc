@@ -17,7 +17,9 @@
  *   normal_states   the normal velocities and pressures fed to the solver, MUSCL-limited (4.3)
  *   contact         normal_contact (plain fluid), c2_pressure_contact (fluid with TKC) or
  *                   elastic_contact (strength): U*, T* by the acoustic solver (3.3, 5.2-5.3),
- *                   for fluids optionally with the two-shock impedances (pair/contact.h)
+ *                   for fluids optionally with the two-shock impedances (pair/contact.h); a
+ *                   fluid's through fluid_contact, which bounds the MUSCL face pressure of an
+ *                   expanding side to its EOS range (4.3, csph_bound_face)
  *   optional terms  open interfaces, artificial stress, heat conduction
  *   accumulate      continuity, momentum, energy, contact velocity gradient (3.5, 3.6, 5.3); in r-z
  *                   the hoop sources of continuity and radial momentum (7.2, hoop_sources)
