@@ -64,7 +64,6 @@ struct csph_sim {
 
   csph_material *mats;
   double *shock_slopes; /* alpha, beta of csph_eos_shock_slopes per material, for the two-shock solver */
-  double *p_lowest;     /* csph_eos_p_lowest per material, for the MUSCL face pressures' bound */
   int nmat;
 
   int64_t n;       /* real particles */

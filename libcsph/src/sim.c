@@ -33,7 +33,6 @@ int csph_sim_destroy(csph_sim **sim) {
     csph_fields_free(s);
     free(s->mats);
     free(s->shock_slopes);
-    free(s->p_lowest);
     free(s->ghost);
     free(s->nb_start);
     free(s->nb_list);
@@ -76,10 +75,6 @@ int csph_sim_add_material(csph_sim *sim, const csph_material *mat, int *id) {
   if (!slopes) return csph_error(sim->ctx, CSPH_ERR_NOMEM, "out of memory for materials");
   sim->shock_slopes = slopes;
   csph_eos_shock_slopes(mat, &slopes[2 * sim->nmat], &slopes[2 * sim->nmat + 1]);
-  double *lowest = realloc(sim->p_lowest, (size_t)(sim->nmat + 1) * sizeof(*lowest));
-  if (!lowest) return csph_error(sim->ctx, CSPH_ERR_NOMEM, "out of memory for materials");
-  sim->p_lowest = lowest;
-  lowest[sim->nmat] = csph_eos_p_lowest(mat);
   *id = sim->nmat++;
   return CSPH_OK;
 }
