@@ -18,18 +18,20 @@ from pycsph import cases
 N = 16
 
 
-def rz_box(scheme, state="random", seed=3, n=N):
-    """The gas box [0, 1]^2 in (r, z): the axis at r = 0, a symmetry plane at r = 1, periodic in z."""
+def rz_box(scheme, material=None, state="random", seed=3, n=N, **block):
+    """The box [0, 1]^2 in (r, z) of material (a gas by default): the axis at r = 0, a symmetry
+    plane at r = 1, periodic in z; a random state or a uniform block (block: its rho, p, e)."""
+    material = cs.IdealGas() if material is None else material
     rng = np.random.default_rng(seed)
     scene = cs.Scene(geometry="rz", scheme=cases.scheme(scheme))
     if state == "random":
         cells = np.stack(np.meshgrid(np.arange(n), np.arange(n), indexing="ij"), axis=-1).reshape(-1, 2)
         x = (cells + 0.5 + 0.4 * (rng.random(cells.shape) - 0.5)) / n
         rho = 0.8 + 0.4 * rng.random(len(x))
-        scene.add_particles(cs.IdealGas(), x=x, m=2 * np.pi * x[:, 0] * rho / n**2, rho=rho,
+        scene.add_particles(material, x=x, m=2 * np.pi * x[:, 0] * rho / n**2, rho=rho,
                             p=0.5 + rng.random(len(x)), v=0.6 * (rng.random(x.shape) - 0.5))
     else:
-        scene.add_block(cs.IdealGas(), lo=(0, 0), hi=(1, 1), rho=1.0, p=1.0, dx=1 / n)
+        scene.add_block(material, lo=(0, 0), hi=(1, 1), dx=1 / n, **(block or {"rho": 1.0, "p": 1.0}))
     scene.set_boundary(0, hi="symmetry", bounds=(0.0, 1.0))
     scene.set_boundary(1, "periodic", "periodic", bounds=(0.0, 1.0))
     return cs.Simulation(scene, threads=1, progress=False)

@@ -17,27 +17,7 @@ import numpy as np
 import pytest
 
 import pycsph as cs
-from pycsph import cases
-
-N = 16
-
-
-def solid_box(scheme, material, state="random", seed=5, n=N, **block):
-    """The box [0, 1]^2 in (r, z): the axis at r = 0, a symmetry plane at r = 1, periodic in z."""
-    rng = np.random.default_rng(seed)
-    scene = cs.Scene(geometry="rz", scheme=cases.scheme(scheme))
-    if state == "random":
-        cells = np.stack(np.meshgrid(np.arange(n), np.arange(n), indexing="ij"), axis=-1).reshape(-1, 2)
-        x = (cells + 0.5 + 0.4 * (rng.random(cells.shape) - 0.5)) / n
-        rho = 0.8 + 0.4 * rng.random(len(x))
-        scene.add_particles(material, x=x, m=2 * np.pi * x[:, 0] * rho / n**2, rho=rho,
-                            p=0.5 + rng.random(len(x)), v=0.6 * (rng.random(x.shape) - 0.5))
-    else:
-        scene.add_block(material, lo=(0, 0), hi=(1, 1), dx=1 / n, **block)
-    scene.set_boundary(0, hi="symmetry", bounds=(0.0, 1.0))
-    scene.set_boundary(1, "periodic", "periodic", bounds=(0.0, 1.0))
-    return cs.Simulation(scene, threads=1, progress=False)
-
+from test_rz import N, rz_box
 
 PLASTIC = cs.MieGruneisen(rho0=1.0, c0=1.0, s=1.5, gamma0=2.0, shear_modulus=0.5, yield_stress=0.05)
 ELASTIC = cs.LinearElastic(rho0=1.0, c0=1.0, shear_modulus=0.3)
@@ -45,7 +25,7 @@ ELASTIC = cs.LinearElastic(rho0=1.0, c0=1.0, shear_modulus=0.3)
 
 @pytest.mark.parametrize("scheme", ["csph", "tkc-muscl"])
 def test_axial_momentum_and_energy_of_an_elastoplastic_box_are_conserved(scheme):
-    sim = solid_box(scheme, PLASTIC)
+    sim = rz_box(scheme, PLASTIC, seed=5)
     assert sim.core.pair_loop()["compiled"]
     m = sim.m
     pz0, e0, scale = np.sum(m * sim.v[1]), np.sum(m * sim.field("E")), np.sum(m * np.abs(sim.v[1]))
@@ -65,7 +45,7 @@ def test_axial_momentum_and_energy_of_an_elastoplastic_box_are_conserved(scheme)
 @pytest.mark.parametrize("scheme", ["csph", "tkc-muscl"])
 def test_uniformly_stressed_solid_at_rest_next_to_the_axis_stays_at_rest(scheme):
     steps = 1000
-    sim = solid_box(scheme, ELASTIC, state="uniform", rho=1.2, e=0.0)  # p = rho0 c0^2 (rho/rho0 - 1) = 0.2
+    sim = rz_box(scheme, ELASTIC, state="uniform", rho=1.2, e=0.0)  # p = rho0 c0^2 (rho/rho0 - 1) = 0.2
     s_rr = 0.05
     S = sim.field("S")
     S[:] = 0.0
@@ -85,7 +65,7 @@ def test_uniformly_stressed_solid_at_rest_next_to_the_axis_stays_at_rest(scheme)
 def test_hoop_rate_of_a_uniform_radial_expansion():
     """u_r = a r: D_rr = D_tt = a, D_zz = 0, so dS_tt/dt = dS_rr/dt = 2 G a / 3 and dS_zz/dt =
     -4 G a / 3 away from the axis (METHOD 7.4); the hoop rate is U^r k_a."""
-    sim = solid_box("tkc-muscl", ELASTIC, state="uniform", rho=1.0, e=0.0)
+    sim = rz_box("tkc-muscl", ELASTIC, state="uniform", rho=1.0, e=0.0)
     a, G = 1e-3, 0.3
     sim.v[0] = a * sim.x[0]
     sim.v[1] = 0.0
