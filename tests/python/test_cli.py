@@ -145,6 +145,7 @@ def test_run_without_matplotlib_reports_and_exits_0(tmp_path):
     assert not (tmp_path / "csph-out").exists()
 
 
+@pytest.mark.slow
 def test_out_dir_holds_the_plot_and_the_snapshots_mark_the_tube(tmp_path):
     pytest.importorskip("h5py")
     done = pycsph("run", "sod_1d", "--n", "50", "--quiet", "--threads", "1", "--out-dir", "run",
@@ -161,6 +162,7 @@ def test_out_dir_holds_the_plot_and_the_snapshots_mark_the_tube(tmp_path):
     assert done.returncode == 0, done.stderr
 
 
+@pytest.mark.slow
 def test_restart_takes_the_case_and_its_options_from_the_checkpoint(tmp_path):
     pytest.importorskip("h5py")
     first = pycsph("run", "toro_1d", "--test", "2", "--n", "60", "--scheme", "csph", "--quiet",
@@ -203,6 +205,7 @@ def test_named_schemes_mean_the_same_for_every_material():
     assert cases.scheme("tkc-muscl-shock").limiter == "vanleer-shock"
 
 
+@pytest.mark.slow
 def test_scheme_tkc_muscl_on_the_command_line_gives_a_solid_minmod(tmp_path):
     """`pycsph run rings_2d --scheme tkc-muscl` (elastic rings): the run's settings, as
     its checkpoint stores them, have the limiter Scheme() gives a solid."""

@@ -46,6 +46,7 @@ def loaded(snap):
     return ({name: snap[name] for name in snap}, snap.units, snap.meta["clock"], snap.metadata)
 
 
+@pytest.mark.slow
 def test_random_byte_flips_are_refused_by_name_or_change_nothing(checkpoint, tmp_path):
     """One bit flipped at each of 200 seeded random offsets. HDF5 leaves unused
     space in the file (free space of the chunk indices, padding), so a flip may

@@ -11,6 +11,9 @@ import pytest
 
 from pycsph import cli
 
+# every row runs a case: the sanitizer CI leaves them to the release build
+pytestmark = pytest.mark.slow
+
 README = pathlib.Path(__file__).resolve().parents[2] / "README.md"
 
 

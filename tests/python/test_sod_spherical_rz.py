@@ -22,6 +22,7 @@ def reference():
     return SPH.reference()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("n", sorted(MEASURED_L1_RHO))
 def test_shock_radius_within_one_percent(n, reference):
     r = SPH.run(n, "tkc-muscl", threads=1, ref=reference)

@@ -35,6 +35,7 @@ def test_bent_plate_with_van_leer_stops_before_its_energy_explodes():
     assert sim.stats()["kinetic"] < 2.0 * kinetic0  # the last good step, before the energy grows
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("limiter, artificial_stress", [(None, 0.0), (None, 1.0), ("vanleer", 1.0)])
 def test_bent_plate_with_stable_schemes_runs_three_periods(limiter, artificial_stress):
     # their deficits of thermal energy (at most 0.47 and 4.2 J/kg) stay far within the tolerance (85 J/kg)

@@ -56,6 +56,7 @@ def test_copper_tkc_muscl_beats_csph(copper):
             assert r.errors["sigma_xx"] < L1_MEASURED["csph"][RESOLUTIONS.index(n)] / 2
 
 
+@pytest.mark.slow
 def test_copper_precursor_tkc_muscl():
     """Precursor amplitude within 10 % from 1600 particles, both fronts within 2 % at 3200."""
     r = COPPER.run(1600, "tkc-muscl", threads=1)
@@ -114,6 +115,7 @@ def test_rings_bounce(rings):
     assert rings.metrics["reversed"]
 
 
+@pytest.mark.slow
 def test_rings_bounce_with_artificial_stress():
     """The remedy of the README: 5 layers, TKC-MUSCL with van Leer and artificial stress 1."""
     scheme, limiter, eps = RINGS.REMEDY
