@@ -60,7 +60,8 @@ CSPH_API const char *csph_status_name(int status);
  * particle is a ring and its mass m the full ring's, 2 pi r rho A with A its area in the (r, z)
  * plane; the field vol holds A. Axis 0 is r, starting at the axis r = 0 (bc_lo[0] symmetry,
  * box_lo[0] = 0: mirror ghosts); gas, stiffened gas and strength (the hoop deviator S_tt is the
- * zz component of S, METHOD 7.4); heat conduction is refused with CSPH_ERR_UNSUPPORTED. */
+ * zz component of S, METHOD 7.4), heat conduction; physical viscosity is refused with
+ * CSPH_ERR_UNSUPPORTED. */
 enum csph_geometry { CSPH_GEOM_1D = 1, CSPH_GEOM_2D = 2, CSPH_GEOM_3D = 3, CSPH_GEOM_RZ = 4 };
 enum csph_kernel { CSPH_KERNEL_CUBIC = 0, CSPH_KERNEL_WENDLAND_C2 = 1 };
 enum csph_integrator { CSPH_INT_EULER = 0, CSPH_INT_RK2 = 1 };

@@ -436,9 +436,13 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
         acc_E[l] += w * A.inv_rho * (tsn * us);       /* abstract (8) */
       }
       for (int k = 0; k < D; ++k) acc_v[k][l] += w * A.inv_rho * Tstar[k]; /* abstract (7) */
-      if (T & CSPH_T_CONDUCT)
-        acc_E[l] += csph_conduction_rate(fv->cfg->conduction, fv->mat[b] == A.mat ? 1.0 : 0.0, fv->m[b], A.rho, fv->rho[b],
-                                         A.p, fv->p[b], A.e, fv->e[b], P.F);
+      if (T & CSPH_T_CONDUCT) {
+        /* r-z: m_b becomes rho_b A_b r_c / r_a, the ring weight's (METHOD 7.2), so that m_a times
+         * the rate is pi rho_a rho_b A_a A_b (r_a + r_b) (...) and stays odd in a, b */
+        const double m_b = CSPH_RZ ? 0.5 * (fv->rho[b] * fv->vol[b] + fv->m[b] * A.inv_r * (1.0 / CSPH_TWO_PI)) : fv->m[b];
+        acc_E[l] += csph_conduction_rate(fv->cfg->conduction, fv->mat[b] == A.mat ? 1.0 : 0.0, m_b, A.rho, fv->rho[b], A.p,
+                                         fv->p[b], A.e, fv->e[b], P.F);
+      }
       /* signal speed for the time step (METHOD 10.3), only pairs inside the support; c_b is loaded
        * outside the condition (a conditional load would keep the lane loop from vectorising) */
       const double approach = P.ua - P.ub > 0.0 ? P.ua - P.ub : 0.0, c_b = cw[b];

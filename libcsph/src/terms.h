@@ -72,12 +72,12 @@ static inline int csph_terms_compiled(int mask) {
          (!(mask & CSPH_T_VISC) || !(mask & CSPH_T_OPTIONAL & ~CSPH_T_VISC));
 }
 
-/* The axisymmetric (r-z) geometry: the terms it does not have yet (heat conduction needs the ring
- * weights; viscosity the hoop rate U^r / r in its deviator, METHOD 6.1) and the masks with a
+/* The axisymmetric (r-z) geometry: the term it does not have yet (viscosity needs the hoop rate
+ * U^r / r in its deviator, METHOD 6.1) and the masks with a
  * compiled r-z pair loop, few to keep the build short: first-order and TKC-MUSCL gas and strength
  * (minmod, the solids' default; with or without the open interfaces of a rigid wall or a second
  * body), with the cubic spline. The others run the generic loop (reported, as above). */
-#define CSPH_T_RZ_MISSING (CSPH_T_CONDUCT | CSPH_T_VISC)
+#define CSPH_T_RZ_MISSING CSPH_T_VISC
 static inline int csph_terms_compiled_rz(int mask) {
   const int solid = mask & (CSPH_T_STRENGTH | CSPH_T_CONTACT), rest = mask & ~solid;
   return csph_terms_valid(mask) && (rest == 0 || rest == (CSPH_T_TKC | CSPH_T_MUSCL) ||

@@ -19,11 +19,12 @@ N = 16
 
 
 def rz_box(scheme, material=None, state="random", seed=3, n=N, **block):
-    """The box [0, 1]^2 in (r, z) of material (a gas by default): the axis at r = 0, a symmetry
-    plane at r = 1, periodic in z; a random state or a uniform block (block: its rho, p, e)."""
+    """The box [0, 1]^2 in (r, z) of material (a gas by default), scheme a Scheme or a name of
+    pycsph.cases.SCHEMES: the axis at r = 0, a symmetry plane at r = 1, periodic in z; a random
+    state or a uniform block (block: its rho, p, e)."""
     material = cs.IdealGas() if material is None else material
     rng = np.random.default_rng(seed)
-    scene = cs.Scene(geometry="rz", scheme=cases.scheme(scheme))
+    scene = cs.Scene(geometry="rz", scheme=scheme if isinstance(scheme, cs.Scheme) else cases.scheme(scheme))
     if state == "random":
         cells = np.stack(np.meshgrid(np.arange(n), np.arange(n), indexing="ij"), axis=-1).reshape(-1, 2)
         x = (cells + 0.5 + 0.4 * (rng.random(cells.shape) - 0.5)) / n
@@ -90,10 +91,10 @@ def test_ring_masses_and_the_axis():
         cs.Scene(3, geometry="rz")
 
 
-def test_rz_refuses_conduction_and_a_particle_on_the_axis():
-    scene = cs.Scene(geometry="rz", scheme=cs.Scheme(conduction=0.5))
-    scene.add_block(cs.IdealGas(), lo=(0, 0), hi=(1, 1), rho=1.0, p=1.0, dx=0.25)
-    with pytest.raises(NotImplementedError, match="r-z.*heat conduction"):
+def test_rz_refuses_viscosity_and_a_particle_on_the_axis():
+    scene = cs.Scene(geometry="rz")
+    scene.add_block(cs.IdealGas(viscosity=0.01), lo=(0, 0), hi=(1, 1), rho=1.0, p=1.0, dx=0.25)
+    with pytest.raises(NotImplementedError, match="r-z.*viscosity"):
         cs.Simulation(scene, threads=1, progress=False)
     scene = cs.Scene(geometry="rz")
     scene.add_particles(cs.IdealGas(), x=[[0.0, 0.5], [0.2, 0.5]], m=1.0, rho=1.0, p=1.0)

@@ -198,20 +198,12 @@ def parameter_cases():
         ("r-z add_block with lo = (-0.5, 0)",
          lambda: cs.Scene(geometry="rz").add_block(cs.IdealGas(), lo=(-0.5, 0), hi=(1, 1), rho=1.0, p=1.0,
                                                    dx=0.25)),
-        ("r-z scene with heat conduction", lambda: _rz_conduction()),
         ("IdealGas(viscosity=-1)", lambda: cs.IdealGas(viscosity=-1.0)),
         ("a solid with viscosity", lambda: _viscous(cs.LinearElastic(rho0=1.0, c0=1.0, shear_modulus=1.0,
                                                                       viscosity=1.0), "cartesian")),
         ("r-z scene with a viscous fluid", lambda: _viscous(cs.IdealGas(viscosity=1.0), "rz")),
         ("Prescribed(Prescribed(IdealGas()))", lambda: cs.Prescribed(cs.Prescribed(cs.IdealGas()))),
     ]
-
-
-def _rz_conduction():
-    """An r-z gas scene with heat conduction: refused (the r-z geometry has no conduction yet)."""
-    scene = cs.Scene(geometry="rz", scheme=cs.Scheme(conduction=0.5))
-    scene.add_block(cs.IdealGas(), lo=(0, 0), hi=(1, 1), rho=1.0, p=1.0, dx=0.25)
-    return cs.Simulation(scene, threads=1, progress=False)
 
 
 def _viscous(material, geometry):
