@@ -69,6 +69,31 @@ def test_uniform_gas_at_rest_next_to_the_axis_stays_at_rest(scheme):
     assert first.sum() == N and np.abs(sim.field("dv")[0][first]).max() < 1e-12
 
 
+@pytest.mark.parametrize("scheme", ["csph", "tkc-muscl"])
+def test_uniform_gas_at_rest_stays_at_rest_over_1000_steps_on_a_stable_lattice(scheme):
+    """METHOD 7.5's test over the issue's 1000 steps, at k_h = 1.2: the default k_h = 1.55 lies in
+    a band of k_h where the square lattice at rest is unstable, in 2D Cartesian as in r-z
+    (docs/theory/axisymmetric.md, 'Round-off growth'; the next test)."""
+    sim = rz_box(cases.scheme(scheme, k_h=1.2), state="uniform")
+    sim.run(1e9, max_steps=1000)
+    assert sim.step == 1000
+    assert np.abs(sim.v).max() < 1e-12 * np.sqrt(1.4)
+    assert np.abs(sim.rho - 1.0).max() < 1e-12
+
+
+@pytest.mark.parametrize("k_h, grows", [(1.2, False), (1.55, True)])
+def test_a_perturbed_lattice_at_rest_decays_at_k_h_1_2_and_grows_at_1_55(k_h, grows):
+    """A random velocity of 1e-8 c on the uniform r-z box (first-order CSPH): measured max |v| / c
+    after 400 steps 2.6e-10 at k_h = 1.2 (it decays) and 9.2e-2 at 1.55 (the lattice rearranges)."""
+    c = np.sqrt(1.4)
+    rng = np.random.default_rng(1)
+    sim = rz_box(cases.scheme("csph", k_h=k_h), state="uniform", rho=1.0, p=1.0,
+                 v=lambda x: 1e-8 * c * (rng.random(x.shape) - 0.5))
+    sim.run(1e9, max_steps=400)
+    vmax = np.abs(sim.v).max() / c
+    assert (vmax > 1e-4) if grows else (vmax < 1e-9)
+
+
 def test_ring_masses_and_the_axis():
     scene = cs.Scene(geometry="rz")
     assert scene.dim == 2
