@@ -34,3 +34,11 @@ def test_reference_shock_radius_is_converged(reference):
     coarse = SPH.reference(cells=SPH.REFERENCE_CELLS // 2)
     fine = SPH.shock_radius(reference.r, reference.rho, SPH.OUTSIDE[0])
     assert abs(SPH.shock_radius(coarse.r, coarse.rho, SPH.OUTSIDE[0]) / fine - 1.0) < 1e-3
+
+
+def test_shock_scheme_with_conduction(reference):
+    """tkc-muscl-shock (heat conduction with the ring weights): measured -0.007 % and L1(rho)
+    4.688e-3 at n = 50."""
+    r = SPH.run(50, "tkc-muscl-shock", threads=1, ref=reference)
+    assert abs(r.metrics["error"]) < 0.01
+    assert r.errors["L1(rho)"] < HEADROOM * 4.688e-3
