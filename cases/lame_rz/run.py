@@ -5,7 +5,7 @@ plane strain), loaded on its inner surface by a plug r < a of the same material 
 initial stress (a shrink fit, README.md): the static state is Lame's, sigma_rr = A (1 - b^2/r^2),
 sigma_tt = A (1 + b^2/r^2), A = P a^2 / (b^2 - a^2), with the contact pressure P of the fit. The
 static state is reached by dynamic relaxation (the velocities damped with time constant TAU).
-Usage: python run.py [--n 20] [--scheme tkc-muscl]; python run.py --table (README.md).
+Usage: python run.py [--n 20] [--scheme tkc-muscl] [--at-rest]; python run.py --table (README.md).
 """
 
 import dataclasses
@@ -147,6 +147,21 @@ def run(n=20, scheme="tkc-muscl", t_end=None, threads=None, progress=False):
     return LameRun(n, scheme, sim, cases.Timing(wall, int(steps), sim.n), errors, metrics)
 
 
+def rates_at_rest(sim, n):
+    """The relaxed state with its velocities set to 0, one more step: per lattice column near
+    r = a, (r, dv_r / P, dS_tt / P, dS_rr / P), the rates per unit time the discrete equations give
+    a body at rest (README.md, "Relaxation"). Changes sim."""
+    dx = (B_OUT - A_IN) / n
+    p_exact, _ = fit()
+    sim.v[:] = 0.0
+    sim.run(1e9, max_steps=sim.step + 1)
+    col = np.round(sim.x[0] / dx - 0.5).astype(int)
+    dv, dS = sim.field("dv"), sim.field("dS")
+    first = int(round(A_IN / dx))
+    return [(sim.x[0][col == k].mean(), dv[0][col == k].mean() / p_exact, dS[2][col == k].mean() / p_exact,
+             dS[0][col == k].mean() / p_exact) for k in range(first - 3, first + 4)]
+
+
 def table(resolutions=(10, 20, 40), scheme="tkc-muscl"):
     """Print the table of README.md."""
     print("| scheme | n | rings | steps | P (error) | sigma_rr all / interior | sigma_tt all / interior | "
@@ -168,6 +183,9 @@ def main(argv):
         return
     r = run(int(args.get("--n", 20)), args.get("--scheme", "tkc-muscl"), threads=1)
     print("\n".join(r.lines()))
+    if "--at-rest" in argv:
+        for row in rates_at_rest(r.sim, r.n):
+            print("r = {:.4f}: at rest dv_r / P {:+.2e}, dS_tt / P {:+.2e}, dS_rr / P {:+.2e} per unit time".format(*row))
 
 
 if __name__ == "__main__":
