@@ -76,12 +76,15 @@ static inline int csph_terms_compiled(int mask) {
  * U^r / r in its deviator, METHOD 6.1) and the masks with a
  * compiled r-z pair loop, few to keep the build short: first-order and TKC-MUSCL gas and strength
  * (minmod, the solids' default; with or without the open interfaces of a rigid wall or a second
- * body), with the cubic spline. The others run the generic loop (reported, as above). */
+ * body), TKC-MUSCL gas with van Leer and the fluid shock scheme (tkc-muscl-shock: vanleer-shock
+ * and heat conduction), with the cubic spline. The others run the generic loop (reported). */
 #define CSPH_T_RZ_MISSING CSPH_T_VISC
 static inline int csph_terms_compiled_rz(int mask) {
   const int solid = mask & (CSPH_T_STRENGTH | CSPH_T_CONTACT), rest = mask & ~solid;
-  return csph_terms_valid(mask) && (rest == 0 || rest == (CSPH_T_TKC | CSPH_T_MUSCL) ||
-                                    (!solid && rest == (CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_VANLEER)));
+  const int muscl_vanleer = CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_VANLEER;
+  return csph_terms_valid(mask) &&
+         (rest == 0 || rest == (CSPH_T_TKC | CSPH_T_MUSCL) ||
+          (!solid && (rest == muscl_vanleer || rest == (muscl_vanleer | CSPH_T_SHOCKLIM | CSPH_T_CONDUCT))));
 }
 
 /* The terms the gradient pre-pass depends on (0: it does not run): L_a with TKC, the particle

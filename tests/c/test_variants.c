@@ -188,6 +188,7 @@ int main(void) {
   }
   /* r-z: its compiled variants (csph_terms_compiled_rz), the others generic */
   csph_sim *rz = rz_box(ctx, 16, 991u);
+  rz->cfg.conduction = 0.5; /* read by the masks with conduction only (a solid box refuses it at create) */
   for (int mask = 0; mask <= CSPH_T_ALL; ++mask) {
     int compiled = -1;
     csph_pair_loop fn = csph_flux_loop(CSPH_GEOM_RZ, mask, &compiled);

@@ -40,5 +40,6 @@ def test_shock_scheme_with_conduction(reference):
     """tkc-muscl-shock (heat conduction with the ring weights): measured -0.007 % and L1(rho)
     4.688e-3 at n = 50."""
     r = SPH.run(50, "tkc-muscl-shock", threads=1, ref=reference)
+    assert r.sim.core.pair_loop()["compiled"]
     assert abs(r.metrics["error"]) < 0.01
     assert r.errors["L1(rho)"] < HEADROOM * 4.688e-3
