@@ -262,8 +262,9 @@ def main(argv=None):
 def script_main(module, argv=None, commands=None):
     """Entry point of a case script run as ``python run.py [options]`` (the options of
     ``pycsph run``); ``commands`` maps further flags to functions of the script
-    (``{"table": table}``: ``--table`` calls ``table()``; ``cfl_scan``: ``--cfl-scan``).
-    Returns the exit status."""
+    (``{"table": table}``: ``--table`` calls ``table()``; ``cfl_scan``: ``--cfl-scan``), each
+    called with the run options given that it names as parameters (``--table --scheme csph``
+    calls ``table(scheme="csph")``). Returns the exit status."""
     name = pathlib.Path(module.__file__).parent.name
     parser = argparse.ArgumentParser(prog=f"python {name}/run.py",
                                      description=(module.__doc__ or "").strip().splitlines()[0])
@@ -274,8 +275,12 @@ def script_main(module, argv=None, commands=None):
     args = _parse(parser, argv)
     for flag, function in (commands or {}).items():
         if getattr(args, flag):
+            accepted = inspect.signature(function).parameters
+            given = {k: getattr(args, k) for k in _CASE_OPTIONS
+                     if k in accepted and getattr(args, k) is not None}
+
             def command(_):  # the script's command prints its results; status 0
-                function()
+                function(**given)
                 return 0
             return _finish(command, args)
     try:

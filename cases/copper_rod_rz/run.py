@@ -107,14 +107,6 @@ def table(resolutions=(6, 10, 16), scheme="tkc-muscl"):
               f"{m['max eps_p']:.2f} | {r.sim.drift()['energy']:.1e} | {r.timing.wall:.1f} |", flush=True)
 
 
-def main(argv):
-    args = {k: v for k, v in zip(argv, argv[1:]) if k in ("--n", "--scheme")}
-    if "--table" in argv:
-        table(scheme=args.get("--scheme", "tkc-muscl"))
-        return
-    r = run(int(args.get("--n", 10)), args.get("--scheme", "tkc-muscl"), threads=1)
-    print("\n".join(r.lines()))
-
-
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    from pycsph.cli import script_main
+    sys.exit(script_main(sys.modules[__name__], commands={"table": table}))

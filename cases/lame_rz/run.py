@@ -176,17 +176,15 @@ def table(resolutions=(10, 20, 40), scheme="tkc-muscl"):
               flush=True)
 
 
-def main(argv):
-    args = {k: v for k, v in zip(argv, argv[1:]) if k in ("--n", "--scheme")}
-    if "--table" in argv:
-        table(scheme=args.get("--scheme", "tkc-muscl"))
-        return
-    r = run(int(args.get("--n", 20)), args.get("--scheme", "tkc-muscl"), threads=1)
+def at_rest(n=20, scheme="tkc-muscl", threads=1):
+    """Run, then print the rates the discrete equations give the relaxed body at rest, per
+    column near r = a (README.md, "Relaxation")."""
+    r = run(n, scheme, threads=threads)
     print("\n".join(r.lines()))
-    if "--at-rest" in argv:
-        for row in rates_at_rest(r.sim, r.n):
-            print("r = {:.4f}: at rest dv_r / P {:+.2e}, dS_tt / P {:+.2e}, dS_rr / P {:+.2e} per unit time".format(*row))
+    for row in rates_at_rest(r.sim, r.n):
+        print("r = {:.4f}: at rest dv_r / P {:+.2e}, dS_tt / P {:+.2e}, dS_rr / P {:+.2e} per unit time".format(*row))
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    from pycsph.cli import script_main
+    sys.exit(script_main(sys.modules[__name__], commands={"table": table, "at_rest": at_rest}))

@@ -156,24 +156,17 @@ def table(schemes=("csph", "tkc-muscl"), resolutions=(50, 100)):
                   f"{e['L1(rho)']:.3e} | {e['L1(p)']:.3e} | {r.timing.wall:.1f} |", flush=True)
 
 
-def main(argv):
-    args = {k: v for k, v in zip(argv, argv[1:]) if k in ("--n", "--scheme")}
-    if "--table" in argv:
-        table()
-        return
-    if "--cartesian" in argv:  # r-z against 3D at the same spacing (README.md)
-        n = int(args.get("--n", 25)) if "--n" in argv else 25
-        ref = reference()
-        sim, error, l1, seconds = cartesian(n, ref)
-        print(f"3D octant, n = {n}: {sim.n} particles, {sim.step} steps, {seconds:.1f} s, shock radius {error:+.2%}, "
-              f"L1(rho) in R < 1.1 {l1:.3e}")
-        r = run(n, "tkc-muscl", threads=1, ref=ref)
-        print(f"r-z, n = {n}: {r.sim.n} particles, {r.sim.step} steps, {r.timing.wall:.1f} s, shock radius "
-              f"{r.metrics['error']:+.2%}, L1(rho) in R < 1.1 {sphere_l1(r.sim, r.radius, ref):.3e}")
-        return
-    r = run(int(args.get("--n", 50)), args.get("--scheme", "tkc-muscl"), threads=1)
-    print("\n".join(r.lines()))
+def compare_cartesian(n=25):
+    """Print the r-z run beside the 3D octant at the same spacing (README.md)."""
+    ref = reference()
+    sim, error, l1, seconds = cartesian(n, ref)
+    print(f"3D octant, n = {n}: {sim.n} particles, {sim.step} steps, {seconds:.1f} s, shock radius {error:+.2%}, "
+          f"L1(rho) in R < 1.1 {l1:.3e}")
+    r = run(n, "tkc-muscl", threads=1, ref=ref)
+    print(f"r-z, n = {n}: {r.sim.n} particles, {r.sim.step} steps, {r.timing.wall:.1f} s, shock radius "
+          f"{r.metrics['error']:+.2%}, L1(rho) in R < 1.1 {sphere_l1(r.sim, r.radius, ref):.3e}")
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    from pycsph.cli import script_main
+    sys.exit(script_main(sys.modules[__name__], commands={"table": table, "cartesian": compare_cartesian}))
