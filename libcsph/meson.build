@@ -43,9 +43,11 @@ config_h = configure_file(input : 'include/csph_config.h.in', output : 'csph_con
 csph_inc = include_directories('include', '.')
 csph_sources = files(
   'src/ctx.c', 'src/memory.c', 'src/fields.c', 'src/params.c', 'src/options.c', 'src/eos.c', 'src/sim.c', 'src/init.c',
-  'src/parts.c', 'src/comm_serial.c', 'src/boundaries.c', 'src/grid.c', 'src/neighbors.c', 'src/neighbor_lists.c',
+  'src/parts.c', 'src/boundaries.c', 'src/grid.c', 'src/neighbors.c', 'src/neighbor_lists.c',
   'src/step.c', 'src/integrate.c', 'src/prescribed.c', 'src/writes.c', 'src/admissible.c', 'src/scales.c', 'src/estimate.c',
   'src/pass_strength.c', 'src/flux_dispatch.c', 'src/terms.c')
+# The parallel boundary (src/comm.h): on an MPI communicator when MPI is found, else one rank.
+csph_sources += files(mpi_dep.found() ? 'src/comm_mpi.c' : 'src/comm_serial.c')
 # The pair loops: -O3 for the loop vectoriser's full cost model. Their neighbour sums are
 # fixed-order lane sums (src/lanes.h) that vectorise without reassociation, so reassociation is
 # off here: every compiled variant then equals the generic loop bit for bit. The strength+MUSCL
@@ -73,7 +75,7 @@ if dispatch
   csph_c_args += ['-DCSPH_DISPATCH_X86_64_V3']
   flux_flags += ['-ffp-contract=off']
 endif
-csph_deps = [m_dep, omp_dep]
+csph_deps = [m_dep, omp_dep, mpi_dep]
 
 flux_lib_1d = static_library('csph_flux_1d', flux_sources[0], config_h, variants_h,
   include_directories : csph_inc, c_args : csph_c_args + flux_flags, dependencies : csph_deps,

@@ -49,6 +49,15 @@ CSPH_API const char *csph_ctx_last_error(const csph_ctx *ctx);
 CSPH_API int csph_ctx_set_threads(csph_ctx *ctx, int nthreads);
 /** Threads that loops will actually use. */
 CSPH_API int csph_ctx_get_threads(const csph_ctx *ctx, int *nthreads);
+/** Create a context whose simulations are split over the ranks of an MPI communicator, given by
+ *  its Fortran handle (MPI_Fint: MPI_Comm_c2f(comm) in C, comm.py2f() in mpi4py), so that this
+ *  header needs no mpi.h. The communicator is duplicated (csph_ctx_destroy frees the copy). Every
+ *  rank owns the particles of its region: csph_sim_resize and the field views are the rank's own,
+ *  and every call on a simulation of the context is collective (all ranks make it, in the same
+ *  order; docs/parallel.md). CSPH_ERR_UNSUPPORTED in a build without MPI. */
+CSPH_API int csph_ctx_create_mpi(csph_ctx **ctx, int comm);
+/** This rank and the number of ranks of the context (0 and 1 for a context without a communicator). */
+CSPH_API int csph_ctx_ranks(const csph_ctx *ctx, int *rank, int *size);
 /** Build description: version, OpenMP, MPI, precision, optimisation level, sanitizers,
  *  dispatch, compiler flags. Static string. */
 CSPH_API const char *csph_build_info(void);

@@ -40,7 +40,7 @@ int csph_boundary_ghosts(csph_sim *sim) {
 #pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, n)) reduction(max : hmax)
   for (int64_t i = 0; i < n; ++i) hmax = hr[i] > hmax ? hr[i] : hmax;
   csph_comm_reduce(sim, &hmax, 1, CSPH_COMM_MAX);
-  sim->ng = 0;
+  sim->ng = sim->nimport; /* the copies of other ranks' particles come first and get images too */
   for (int k = 0; k < sim->dim; ++k) {
     int lo = cfg->bc_lo[k], hi = cfg->bc_hi[k];
     if (lo == CSPH_BC_FREE && hi == CSPH_BC_FREE) continue;
@@ -81,9 +81,10 @@ static const double parity_sign[8] = {1.0, -1.0, -1.0, 1.0, -1.0, 1.0, 1.0, -1.0
 
 void csph_boundary_fill(csph_sim *sim, int what) {
   const csph_config *cfg = &sim->cfg;
-  const int64_t n = sim->n, ng = sim->ng, st = sim->stride;
+  const int64_t n = sim->n, ng = sim->ng, st = sim->stride, g0 = sim->nimport; /* the imports are filled */
   const csph_ghost *gh = sim->ghost;
-  /* one row at a time: rows are independent (owners are real particles), so no barrier between */
+  /* one row at a time: rows are independent (owners are real particles or imports, filled before), so no
+   * barrier between */
 #pragma omp parallel num_threads(csph_team(sim->ctx, sim->n))
   for (int f = 0; f < CSPH_NFIELDS; ++f) {
     if (!(csph_fields_halo(f) & what) || !sim->field[f]) continue;
@@ -94,24 +95,31 @@ void csph_boundary_fill(csph_sim *sim, int what) {
       if (mirror == CSPH_MIRROR_POINT) { /* a position: reflected about the wall, shifted by the period */
         double *q = (double *)row;
 #pragma omp for schedule(static) nowait
-        for (int64_t g = 0; g < ng; ++g) q[n + g] = ghost_coord(cfg, c, gh[g].op[c], q[gh[g].src]);
+        for (int64_t g = g0; g < ng; ++g) q[n + g] = ghost_coord(cfg, c, gh[g].op[c], q[gh[g].src]);
       } else if (mirror) {
         double *q = (double *)row;
 #pragma omp for schedule(static) nowait
-        for (int64_t g = 0; g < ng; ++g) q[n + g] = parity_sign[gh[g].flip & mirror] * q[gh[g].src];
+        for (int64_t g = g0; g < ng; ++g) q[n + g] = parity_sign[gh[g].flip & mirror] * q[gh[g].src];
       } else if (es == sizeof(int32_t)) {
         int32_t *q = (int32_t *)row;
         /* an image in a rigid wall is another body to the open-interface rule (flux_loop.inc) */
         const int32_t mark = f == CSPH_F_MAT && (sim->terms & CSPH_T_CONTACT) ? CSPH_MAT_RIGID_IMAGE : 0;
 #pragma omp for schedule(static) nowait
-        for (int64_t g = 0; g < ng; ++g) q[n + g] = q[gh[g].src] | (gh[g].rigid ? mark : 0);
+        for (int64_t g = g0; g < ng; ++g) q[n + g] = q[gh[g].src] | (gh[g].rigid ? mark : 0);
       } else {
         uint64_t *q = (uint64_t *)row;
 #pragma omp for schedule(static) nowait
-        for (int64_t g = 0; g < ng; ++g) q[n + g] = q[gh[g].src];
+        for (int64_t g = g0; g < ng; ++g) q[n + g] = q[gh[g].src];
       }
     }
   }
+}
+
+int64_t csph_boundary_key(const csph_sim *sim, int64_t b) {
+  const int64_t *id = CSPH_I64(sim, ID);
+  if (b < sim->n) return id[b] * 128;
+  const csph_ghost *g = &sim->ghost[b - sim->n];
+  return id[g->src] * 128 + g->op[0] + 5 * g->op[1] + 25 * g->op[2]; /* ops < 5: the code < 125 */
 }
 
 void csph_boundary_wrap(csph_sim *sim) {

@@ -26,11 +26,17 @@ typedef struct csph_ghost {
 /* Whether a boundary kind makes mirror ghosts: the symmetry plane and the rigid wall. */
 static inline int csph_boundary_mirrors(int kind) { return kind == CSPH_BC_SYMMETRY || kind == CSPH_BC_RIGID; }
 
-/* The ghosts of the real particles near walls and periodic ends, from x_ref/h_ref: sets sim->ng
- * (their storage is sized by the caller). */
+/* The ghosts of the real and imported particles (the first sim->nimport ghosts, copies of other
+ * ranks' particles with src = their own index) near walls and periodic ends, from x_ref/h_ref,
+ * after the imports: sets sim->ng (their storage is sized by the caller). */
 int csph_boundary_ghosts(struct csph_sim *sim);
-/* Copy the fields of the halo groups `what` (fields.def) from the owners into the ghosts. */
+/* Copy the fields of the halo groups `what` (fields.def) from the owners into the boundary ghosts
+ * (the imports must hold them already). */
 void csph_boundary_fill(struct csph_sim *sim, int what);
+/* The canonical order key of particle or ghost b: 128 times its global id plus the code of its
+ * image (0 for the particle itself, real or imported). Ids and images are the same whichever rank
+ * holds a particle, so lists sorted by it do not depend on the split (comm.h). */
+int64_t csph_boundary_key(const struct csph_sim *sim, int64_t b);
 /* Bring real particles that left a periodic box back into it. */
 void csph_boundary_wrap(struct csph_sim *sim);
 

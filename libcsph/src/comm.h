@@ -12,6 +12,10 @@
  * rank's own particles, and a tripped one is a failed call of that rank. Inside a rank, threads
  * reduce first (OpenMP, in an order that does not depend on the thread count); the rank-level
  * combine goes through these functions.
+ *
+ * comm_mpi.c implements it on an MPI communicator (docs/parallel.md); a context without one
+ * behaves there exactly as comm_serial.c. Every function here is collective when the context has
+ * a communicator: all its ranks call it, in the same order.
  */
 #ifndef CSPH_COMM_H
 #define CSPH_COMM_H
@@ -19,6 +23,23 @@
 #include <stdint.h>
 
 struct csph_sim;
+struct csph_ctx;
+
+/* ---- the communicator */
+/* This rank and the number of ranks of a context (0 and 1 without a communicator). */
+void csph_comm_ranks(const struct csph_ctx *ctx, int *rank, int *size);
+/* Release a context's communicator and a simulation's exchange plan (NULL-safe, not collective). */
+void csph_comm_free(struct csph_ctx *ctx);
+void csph_comm_release(struct csph_sim *sim);
+/* The global index of this rank's first particle: the particle counts of the lower ranks summed
+ * (init numbers the particles from it, so ids are the input order over the ranks). */
+int64_t csph_comm_first_index(const struct csph_sim *sim);
+/* Whether the neighbour lists are ordered canonically (by csph_boundary_key): with a communicator
+ * of any size, so that every sum over neighbours is the same whatever the split; never without. */
+int csph_comm_canonical(const struct csph_sim *sim);
+/* The status of the lowest rank whose status is not CSPH_OK (with its message on every rank), or
+ * CSPH_OK: for the checks a rank makes alone before the ranks meet again. */
+int csph_comm_agree(struct csph_sim *sim, int status);
 
 /* ---- reductions over all ranks: each rank passes its own values and gets the global ones */
 enum { CSPH_COMM_MIN, CSPH_COMM_MAX, CSPH_COMM_SUM };
@@ -55,7 +76,9 @@ enum {
 int csph_halo_build(struct csph_sim *sim);
 /* Copy the fields of the halo groups `what` from the owners into the ghosts, transformed. */
 void csph_halo_update(struct csph_sim *sim, int what);
-/* Bring real particles that left a periodic box back into it (at a sorted rebuild). */
-void csph_halo_wrap(struct csph_sim *sim);
+/* At a sorted rebuild: bring real particles that left a periodic box back into it and, with several
+ * ranks, move every real particle to the rank that owns its region (recursive coordinate
+ * bisection of the particles by count). */
+int csph_halo_wrap(struct csph_sim *sim);
 
 #endif /* CSPH_COMM_H */

@@ -4,6 +4,31 @@
 #include "comm.h"
 #include "impl.h"
 
+int csph_ctx_create_mpi(csph_ctx **ctx, int comm) {
+  (void)comm;
+  if (ctx) *ctx = NULL;
+  return CSPH_ERR_UNSUPPORTED;
+}
+
+int csph_ctx_ranks(const csph_ctx *ctx, int *rank, int *size) {
+  CSPH_CHECK_HANDLE(ctx);
+  if (!rank || !size) return CSPH_ERR_ARG;
+  csph_comm_ranks(ctx, rank, size);
+  return CSPH_OK;
+}
+
+void csph_comm_ranks(const csph_ctx *ctx, int *rank, int *size) {
+  (void)ctx;
+  *rank = 0;
+  *size = 1;
+}
+
+void csph_comm_free(csph_ctx *ctx) { (void)ctx; }
+void csph_comm_release(csph_sim *sim) { (void)sim; }
+int64_t csph_comm_first_index(const csph_sim *sim) { (void)sim; return 0; }
+int csph_comm_canonical(const csph_sim *sim) { (void)sim; return 0; }
+int csph_comm_agree(csph_sim *sim, int status) { (void)sim; return status; }
+
 void csph_comm_reduce(const csph_sim *sim, double *values, int count, int op) {
   (void)sim, (void)values, (void)count, (void)op;
 }
@@ -24,4 +49,7 @@ int csph_halo_build(csph_sim *sim) {
 
 void csph_halo_update(csph_sim *sim, int what) { csph_boundary_fill(sim, what); }
 
-void csph_halo_wrap(csph_sim *sim) { csph_boundary_wrap(sim); }
+int csph_halo_wrap(csph_sim *sim) {
+  csph_boundary_wrap(sim);
+  return CSPH_OK;
+}

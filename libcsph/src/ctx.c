@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "comm.h"
 #include "impl.h"
 
 #ifdef CSPH_HAVE_OPENMP
@@ -17,6 +18,7 @@ int csph_ctx_create(csph_ctx **ctx) {
 
 int csph_ctx_destroy(csph_ctx **ctx) {
   if (!ctx) return CSPH_ERR_ARG;
+  if (*ctx) csph_comm_free(*ctx);
   free(*ctx);
   *ctx = NULL;
   return CSPH_OK;

@@ -50,9 +50,13 @@ enum { CSPH_CHECK_NONE = 0, CSPH_CHECK_STATE = 1, CSPH_CHECK_RATE = 2 };
 
 #define CSPH_KAPPA 2.0 /* kernel support radius in units of h */
 
+struct csph_comm; /* the communicator of a context (comm_mpi.c); NULL: one rank, no MPI */
+struct csph_exchange; /* a simulation's halo and migration plan with other ranks (comm_mpi.c) */
+
 struct csph_ctx {
   char msg[1024];
   int nthreads; /* 0: OpenMP runtime default */
+  struct csph_comm *comm;
 };
 
 struct csph_ghost; /* one ghost: its owner and transform (boundaries.h) */
@@ -82,6 +86,8 @@ struct csph_sim {
 
   struct csph_ghost *ghost;
   int64_t ghost_cap;
+  int64_t nimport; /* the first ghosts: copies of other ranks' particles, before the boundary images */
+  struct csph_exchange *exchange;
 
   /* neighbour lists (CSR over real particles; entries index real or ghost particles) */
   int lists_stale; /* particles were added or removed since the lists were built */

@@ -109,10 +109,11 @@ static int resolve_sound_floors(csph_sim *sim) {
 static int finish_setup(csph_sim *sim, int sort) {
   CSPH_CALL(csph_check_periodic_extent(sim));
   sim->initialized = 1;
-  int rc = csph_neighbors_check_resolution(sim, CSPH_ERR_INPUT);
+  int rc = csph_comm_agree(sim, csph_neighbors_check_resolution(sim, CSPH_ERR_INPUT));
   if (rc == CSPH_OK) rc = sort ? csph_neighbors_build(sim, 1) : csph_neighbors_rebuild_lists(sim);
   if (rc == CSPH_OK) rc = csph_neighbors_check_overlap(sim);
   if (rc == CSPH_OK) rc = csph_check_output_scales(sim);
+  rc = csph_comm_agree(sim, rc);
   if (rc != CSPH_OK) sim->initialized = 0;
   sim->written = 0;
   return rc;
@@ -122,11 +123,12 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
   CSPH_CHECK_HANDLE(sim);
   csph_clear_error(sim->ctx);
   if (sim->initialized) return csph_error(sim->ctx, CSPH_ERR_STATE, "the simulation is already initialised");
-  if (sim->n < 1) return csph_error(sim->ctx, CSPH_ERR_STATE, "no particles: call csph_sim_resize first");
+  CSPH_CALL(csph_comm_agree(sim, sim->n >= 1 ? CSPH_OK : csph_error(sim->ctx, CSPH_ERR_STATE,
+      "no particles: call csph_sim_resize first (with several ranks: on every rank)")));
   if (sim->nmat < 1) return csph_error(sim->ctx, CSPH_ERR_STATE, "no materials: call csph_sim_add_material first");
   if (energy_from != CSPH_INIT_FROM_ENERGY && energy_from != CSPH_INIT_FROM_PRESSURE)
     return csph_error(sim->ctx, CSPH_ERR_ARG, "energy_from = %d is neither energy nor pressure", energy_from);
-  CSPH_CALL(validate_inputs(sim, energy_from, 0));
+  CSPH_CALL(csph_comm_agree(sim, validate_inputs(sim, energy_from, 0)));
   const int64_t n = sim->n, st = sim->stride;
   const int dim = sim->dim;
   double *v = CSPH_R(sim, V), *m = CSPH_R(sim, M), *rho = CSPH_R(sim, RHO);
@@ -136,9 +138,10 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
   int64_t *id = CSPH_I64(sim, ID);
   const int32_t *mat = CSPH_I32(sim, MAT);
   const int with_h = h_given(sim);
+  const int64_t first = csph_comm_first_index(sim); /* ids: the input order over the ranks */
   for (int64_t i = 0; i < n; ++i) {
     const csph_material *mt = &sim->mats[mat[i]];
-    id[i] = i;
+    id[i] = first + i;
     if (energy_from == CSPH_INIT_FROM_PRESSURE) e[i] = csph_eos_e(mt, rho[i], p[i]);
     else p[i] = csph_eos_p(mt, rho[i], e[i]);
     rho0[i] = rho[i];
@@ -151,7 +154,7 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
       h[i] = csph_smoothing_length(sim->cfg.k_h, measure, dim);
     }
   }
-  CSPH_CALL(csph_check_input_scales(sim, energy_from));
+  CSPH_CALL(csph_comm_agree(sim, csph_check_input_scales(sim, energy_from)));
   CSPH_CALL(resolve_sound_floors(sim));
   CSPH_CALL(csph_energy_floors(sim)); /* after cs_floor, which scales them */
   CSPH_CALL(finish_setup(sim, 1));

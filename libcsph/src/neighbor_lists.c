@@ -7,11 +7,14 @@
  * strongly (an 8x density contrast in 1D gives 8x in h) the candidates follow the local h, not
  * the global largest one. The order of each list (cells in fixed order, members by index) does
  * not depend on the thread count, so the lists, and everything summed over them, are
- * reproducible. */
+ * reproducible. With a communicator the lists are then sorted by global id and image
+ * (csph_boundary_key), so that they do not depend on the split of the particles among ranks
+ * either (docs/parallel.md). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "boundaries.h"
 #include "grid.h"
 #include "comm.h"
 #include "impl.h"
@@ -189,6 +192,31 @@ static int make_search_grid(csph_sim *sim, search_grid *s) {
   return CSPH_OK;
 }
 
+/* Every list in the order of csph_boundary_key (insertion sort: lists are short and come in the
+ * order of the cells, mostly sorted already along rows). */
+static int canonical_order(csph_sim *sim) {
+  const int64_t n = sim->n, all = n + sim->ng;
+  CSPH_CALL(csph_grow(sim->ctx, &sim->scratch, &sim->scratch_cap, all, sizeof(int64_t), "list order keys"));
+  int64_t *key = (int64_t *)sim->scratch;
+#pragma omp parallel num_threads(csph_team(sim->ctx, n))
+  {
+#pragma omp for schedule(static)
+    for (int64_t b = 0; b < all; ++b) key[b] = csph_boundary_key(sim, b);
+#pragma omp for schedule(dynamic, 256)
+    for (int64_t a = 0; a < n; ++a) {
+      int32_t *list = sim->nb_list + sim->nb_start[a];
+      const int64_t len = sim->nb_start[a + 1] - sim->nb_start[a];
+      for (int64_t j = 1; j < len; ++j) {
+        const int32_t b = list[j];
+        int64_t i = j;
+        for (; i > 0 && key[list[i - 1]] > key[b]; --i) list[i] = list[i - 1];
+        list[i] = b;
+      }
+    }
+  }
+  return CSPH_OK;
+}
+
 int csph_neighbors_rebuild_lists(csph_sim *sim) {
   const int64_t n = sim->n;
   CSPH_CALL(csph_halo_build(sim));
@@ -206,6 +234,7 @@ int csph_neighbors_rebuild_lists(csph_sim *sim) {
                       "neighbour lists"));
   memset(sim->nb_list + sim->nb_start[n], 0, CSPH_LANES * sizeof(int32_t));
   scan_cells(sim, &s, mcap, 1);
+  if (csph_comm_canonical(sim)) CSPH_CALL(canonical_order(sim));
   sim->clock.rebuilds++;
   sim->lists_stale = 0;
   return CSPH_OK;

@@ -17,16 +17,14 @@ static int sort_particles(csph_sim *sim, double cell) {
 }
 
 int csph_neighbors_build(csph_sim *sim, int sort) {
+  if (sort) CSPH_CALL(csph_halo_wrap(sim)); /* with several ranks particles move: n and the storage change */
   const int64_t n = sim->n, st = sim->stride;
   double hmax = 0.0; /* local: the cells of the sort order this rank's particles */
   const double *h = CSPH_R(sim, H);
 #pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, n)) reduction(max : hmax)
   for (int64_t i = 0; i < n; ++i) hmax = h[i] > hmax ? h[i] : hmax;
   const double cell = (CSPH_KAPPA + sim->cfg.skin) * hmax;
-  if (sort) {
-    csph_halo_wrap(sim);
-    CSPH_CALL(sort_particles(sim, cell));
-  }
+  if (sort) CSPH_CALL(sort_particles(sim, cell));
   {
     const double *x = CSPH_R(sim, X);
     double *xr = CSPH_R(sim, X_REF), *hr = CSPH_R(sim, H_REF);

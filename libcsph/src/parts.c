@@ -12,6 +12,7 @@ int csph_parts_reset(csph_sim *sim, int64_t n) {
   sim->cap = 0;
   sim->n = 0;
   sim->ng = 0;
+  sim->nimport = 0;
   int64_t first;
   return csph_parts_add(sim, n, &first);
 }
@@ -46,6 +47,7 @@ int csph_parts_add(csph_sim *sim, int64_t count, int64_t *first) {
   }
   sim->n = total;
   sim->ng = 0;
+  sim->nimport = 0;
   sim->lists_stale = 1;
   sim->generation++;
   *first = n;
@@ -62,6 +64,7 @@ int csph_parts_remove(csph_sim *sim, const uint8_t *keep) {
   if (sim->initialized) sim->next_id = next_id(sim); /* the largest id may be among the removed */
   sim->n = kept;
   sim->ng = 0;
+  sim->nimport = 0;
   sim->lists_stale = 1;
   return csph_fields_permute(sim, perm);
 }

@@ -2,6 +2,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "comm.h"
 #include "eos.h"
 #include "impl.h"
 
@@ -35,6 +36,7 @@ int csph_sim_destroy(csph_sim **sim) {
     free(s->shock_slopes);
     free(s->viscosity);
     free(s->ghost);
+    csph_comm_release(s);
     free(s->nb_start);
     free(s->nb_list);
     free(s->cell_start);
