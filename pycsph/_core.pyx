@@ -104,13 +104,24 @@ cdef class Context:
     """Error state and thread count shared by the simulations created with it.
 
     Use one context per thread of Python code: the message of the last failure
-    is stored in the context.
+    is stored in the context. ``comm``: the Fortran handle of an MPI
+    communicator (mpi4py's ``comm.py2f()``) whose ranks share the simulations
+    of the context (docs/parallel.md); None: one rank.
     """
     cdef c.csph_ctx *ptr
 
-    def __cinit__(self):
-        if c.csph_ctx_create(&self.ptr) != c.CSPH_OK:
-            raise MemoryError("cannot create a libcsph context")
+    def __cinit__(self, comm=None):
+        if comm is None:
+            if c.csph_ctx_create(&self.ptr) != c.CSPH_OK:
+                raise MemoryError("cannot create a libcsph context")
+            return
+        rc = c.csph_ctx_create_mpi(&self.ptr, <int>comm)
+        if rc == c.CSPH_ERR_UNSUPPORTED:
+            raise NotImplementedError("this build of libcsph has no MPI: rebuild with MPI (docs/install.md)")
+        if rc == c.CSPH_ERR_STATE:
+            raise RuntimeError("MPI is not initialised (import mpi4py.MPI first)")
+        if rc != c.CSPH_OK:
+            raise ValueError(f"comm = {comm!r} is not a valid MPI communicator handle")
 
     def __dealloc__(self):
         c.csph_ctx_destroy(&self.ptr)
@@ -125,6 +136,13 @@ cdef class Context:
     @threads.setter
     def threads(self, int n):
         _check(self, c.csph_ctx_set_threads(self.ptr, n))
+
+    @property
+    def ranks(self):
+        """(rank, size) of the context's communicator; (0, 1) without one."""
+        cdef int rank = 0, size = 1
+        _check(self, c.csph_ctx_ranks(self.ptr, &rank, &size))
+        return rank, size
 
     @property
     def last_error(self):

@@ -24,6 +24,8 @@ cdef extern from "csph.h" nogil:
         pass
 
     int csph_ctx_create(csph_ctx **ctx)
+    int csph_ctx_create_mpi(csph_ctx **ctx, int comm)
+    int csph_ctx_ranks(const csph_ctx *ctx, int *rank, int *size)
     int csph_ctx_destroy(csph_ctx **ctx)
     const char *csph_ctx_last_error(const csph_ctx *ctx)
     int csph_ctx_set_threads(csph_ctx *ctx, int nthreads)

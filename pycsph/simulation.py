@@ -60,6 +60,13 @@ class Simulation:
         and checkpoint (e.g. ``{"case": "sod_1d"}``); the key "riemann"
         (:func:`pycsph.io.metadata.riemann_metadata`) marks a shock tube for
         the plots. Kept in :attr:`metadata`.
+    comm : mpi4py communicator, optional
+        Split the particles over the ranks of ``comm`` (e.g.
+        ``MPI.COMM_WORLD``; docs/parallel.md): every rank makes the same
+        calls, rank 0's scene supplies the particles (scattered), each rank
+        then owns the particles of its region. :attr:`n` and the
+        diagnostics are global, field views hold the rank's own particles,
+        snapshots are gathered to rank 0. mpi4py is imported only then.
 
     Notes
     -----
@@ -83,7 +90,7 @@ class Simulation:
     """
 
     def __init__(self, scene, threads=None, progress="auto", output=None, log="auto",
-                 metadata=None):
+                 metadata=None, comm=None):
         if not isinstance(scene, Scene):
             raise TypeError(f"Simulation needs a pycsph.Scene, got {type(scene).__name__}")
         options = session.take()
@@ -94,10 +101,12 @@ class Simulation:
             metadata = {**options["metadata"], **(metadata or {})}
             progress = options["progress"] if options["progress"] is not None else progress
             restart = options["restart"]
-        self._configure(threads, progress, output, log, metadata)
+        self._configure(threads, progress, output, log, metadata, comm)
         self.scene = scene
         self.scheme = dataclasses.replace(scene.scheme)
         self.materials = scene.materials
+        if restart is not None and comm is not None:
+            raise NotImplementedError("restart on several ranks is not available yet (docs/parallel.md)")
         if restart is not None:
             from .io import checkpoint, restart as resume
             state = checkpoint.read_checkpoint(restart)
@@ -110,11 +119,17 @@ class Simulation:
             raise InputError(self._locate(str(err))) from None
         self._initial = self.stats()
         v = self.v
-        self._momentum_scale = float(np.sum(self.m * np.sqrt(np.sum(v * v, axis=0))))
+        self._momentum_scale = self._sum(np.sum(self.m * np.sqrt(np.sum(v * v, axis=0))))
         if self._momentum_scale == 0.0:  # at rest: from the energy, or (E0 <= 0) the sound speed
             energy = self._initial["energy"]
             self._momentum_scale = (math.sqrt(2.0 * self._initial["mass"] * energy) if energy > 0.0
-                                    else float(np.sum(self.m * self.cs)))
+                                    else self._sum(np.sum(self.m * self.cs)))
+
+    def _sum(self, local):
+        """A sum over the particles: this rank's, and with a communicator the ranks' in rank order."""
+        if self.comm is None:
+            return float(local)
+        return float(sum(self.comm.allgather(float(local))))
 
     def _init_core(self, scene):
         """The library simulation of the scene, initialised: its settings, materials and
@@ -127,8 +142,13 @@ class Simulation:
         n = scene.n
         if n > 0:  # the library's storage and the scene's arrays joined for it: x, v, m, rho, e or p, h, mat
             memory.check_fits(self.core.memory_estimate(n) + n * 8 * (2 * scene.dim + 5), n)
-        data = scene.particles()
-        self._initial_state = initial_state_digests(data)  # checked by a restart given a scene
+        if self.comm is None:
+            data = scene.particles()
+            self._initial_state = initial_state_digests(data)  # checked by a restart given a scene
+        else:
+            from .parallel import scatter_particles
+            data = scatter_particles(self.comm, scene)
+            self._initial_state = None
         self.core.resize(data["x"].shape[0])
         names = ["x", "v", "m", "rho", "mat", "p" if data["from_pressure"] else "e"]
         if data["h"] is not None:
@@ -136,8 +156,10 @@ class Simulation:
         for name in names:
             self.core.field(name)[...] = data[name].T
         self.core.init(data["from_pressure"])
+        if self.comm is not None:  # a split run keeps its particle count, summed once
+            self._n_all = self.comm.allreduce(self.core.n)
 
-    def _configure(self, threads, progress, output, log, metadata):
+    def _configure(self, threads, progress, output, log, metadata, comm=None):
         """Check and keep the options shared by a new and a restarted simulation."""
         check_mode(progress)
         if threads is not None and (isinstance(threads, bool) or not isinstance(threads, (int, np.integer))
@@ -154,7 +176,13 @@ class Simulation:
         self.restarted_from = None
         self._active = ()  # the output series of the run going on
         self._busy = BusyGuard("Simulation")
-        self._context = _core.Context()
+        self.comm = comm
+        if comm is not None:
+            from .parallel import check_comm
+            check_comm(comm, self.outputs)
+            if comm.rank != 0:  # rank 0 reports and logs for all
+                self.progress, self.log = False, None
+        self._context = _core.Context(None if comm is None else comm.py2f())
         self._context.threads = 0 if threads is None else int(threads)
 
     @staticmethod
@@ -250,7 +278,8 @@ class Simulation:
 
     # ------------------------------------------------------------ state
     dim = property(lambda self: self.core.dim, doc="Dimension, 1, 2 or 3.")
-    n = property(lambda self: self.core.n, doc="Number of particles.")
+    n = property(lambda self: self.core.n if self.comm is None else self._n_all,
+                 doc="Number of particles (of all ranks; the field views hold the rank's own).")
     t = property(lambda self: self.core.clock()["t"], doc="Simulated time (s).")
     step = property(lambda self: self.core.clock()["step"], doc="Steps taken since the start.")
 
@@ -487,10 +516,15 @@ class Simulation:
                 to_next = s.steps_to_next(self.step)
                 if to_next is not None:
                     k = min(k, to_next)
+            if self.comm is not None:  # every rank the same call
+                k = self.comm.bcast(k, root=0)
             step0, wall0 = self.step, time.perf_counter()
             try:
                 self.core.advance(t_stop, k, dt_cap)
             except (PhysicsError, InputError) as err:  # a guard, or a bad value written to a field
+                if self.comm is not None and self.comm.size > 1:  # the others wait in the step
+                    from .parallel import abort
+                    abort(self.comm, f"{type(err).__name__}: {self._locate(str(err))}")
                 raise type(err)(self._locate(str(err))) from None
             taken, wall = self.step - step0, time.perf_counter() - wall0
             if taken == 0:
@@ -501,7 +535,8 @@ class Simulation:
             chunk = max(1, min(4 * chunk, int(_CHUNK_SECONDS / per_step) if per_step > 0 else 4 * chunk))
             for s in series:
                 s.after_advance(self)
-            if report.due():  # a pass over the particles: only when shown or logged
+            due = report.due() if self.comm is None else self.comm.bcast(report.due(), root=0)
+            if due:  # a pass over the particles (on every rank): only when shown or logged
                 stats = self.stats()
                 report.update(stats, self.drift(stats))
 

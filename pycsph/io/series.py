@@ -130,6 +130,8 @@ class OutputSeries:
             raise ValueError(f"{self!r} already writes the output of another simulation; "
                              "use one series object per simulation")
         self._sim = weakref.ref(sim)
+        if getattr(sim, "comm", None) is not None and sim.comm.rank != 0:
+            return  # rank 0 of a split run owns the files
         self.directory.mkdir(parents=True, exist_ok=True)
         for step, path in self.files():
             if step > sim.step:

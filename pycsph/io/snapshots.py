@@ -124,6 +124,12 @@ def write_attributes(attrs, meta, kind, version):
         put_json(attrs, key, meta[key])
 
 
+def _writes(sim):
+    """Whether this process writes the files of sim: rank 0 of a split run, else always."""
+    comm = getattr(sim, "comm", None)
+    return comm is None or comm.rank == 0
+
+
 def write_snapshot(sim, path, fields=None, compression=None):
     """Write one snapshot of a simulation's current state (atomically).
 
@@ -145,6 +151,12 @@ def write_snapshot(sim, path, fields=None, compression=None):
     meta = run_metadata(sim)
     ids = sim.core.field("id")
     n, dim = sim.n, sim.dim
+    comm = getattr(sim, "comm", None)
+    if comm is not None:  # a split run: every field gathered to rank 0, which writes the file
+        from ..parallel import gather_field
+        gathered = {name: gather_field(comm, sim.core.field(name), ids) for name in names}
+        if comm.rank != 0:
+            return path
     rz = meta["settings"]["dim"] == GEOMETRY_RZ
     axes = _AXES_RZ if rz else _AXES
     with hdf5_file(path) as f:
@@ -154,7 +166,7 @@ def write_snapshot(sim, path, fields=None, compression=None):
         group = f.create_group("fields")
         for name in names:
             info = sim.core.field_info(name)
-            data = _global_order(sim.core.field(name), ids)
+            data = _global_order(sim.core.field(name), ids) if comm is None else gathered[name]
             ds = group.create_dataset(name, data=data, compression=compression)
             ds.attrs["units"] = info["units"]
             ds.attrs["doc"] = info["doc"]
@@ -245,6 +257,8 @@ class Snapshots(OutputSeries):
         if known:
             return
         snapshot_fields(sim, self.fields)  # a bad field list fails before the run
+        if not _writes(sim):
+            return
         h5py = require_h5py()
         self._entries = {}
         for step, path in self.files():
@@ -257,6 +271,8 @@ class Snapshots(OutputSeries):
 
     def write_file(self, sim, path):
         write_snapshot(sim, path, self.fields, self.compression)
+        if not _writes(sim):
+            return path
         with require_h5py().File(path, "r") as f:
             self._entries[sim.step] = grid_entry(f, path.name)
         write_index(self.index, list(self._entries.values()))

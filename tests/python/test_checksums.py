@@ -29,8 +29,9 @@ REFERENCE = json.loads((HERE / "reference.json").read_text())
 
 def arithmetic(info):
     """The parts of a build description that decide the bits of a run: the optimisation level,
-    the sanitizers, the instruction-set dispatch and the floating-point flags (not the version)."""
-    return [item for item in info.split() if not item.startswith("version=")]
+    the sanitizers, the instruction-set dispatch and the floating-point flags (not the version, nor
+    MPI: a run without a communicator takes the one-rank path of comm_mpi.c, docs/parallel.md)."""
+    return [item for item in info.split() if not item.startswith(("version=", "mpi="))]
 
 
 pytestmark = pytest.mark.skipif(
