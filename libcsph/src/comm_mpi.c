@@ -385,15 +385,17 @@ void csph_halo_update(csph_sim *sim, int what) {
 /* The rank of every real particle (dest): recursive coordinate bisection of the current
  * positions. A group of ranks [g, end[g]) with more than one rank cuts its particles across the
  * longest side of their bounding box so that the lower floor(size/2) ranks get their share by
- * count; the cut is found by bisection on the coordinate with global counts. Every rank computes
- * the same cuts (integer counts, exact minima and maxima). */
+ * count; the cut is found by a search on the coordinate with global counts, CUTS - 1 trial cuts
+ * per round (a round is one reduction, so about 53 / log2(CUTS) rounds to the double's
+ * precision). Every rank computes the same cuts (integer counts, exact minima and maxima). */
+#define CUTS 16
 static int bisect(csph_sim *sim, int32_t *dest) {
   const struct csph_comm *cm = comm_of(sim);
   const int P = cm->size, dim = sim->dim;
   const int64_t n = sim->n, st = sim->stride;
   const double *x = CSPH_R(sim, X);
   double *lo = malloc((size_t)P * 8 * sizeof(double));
-  int64_t *cnt = malloc((size_t)P * 2 * sizeof(int64_t));
+  int64_t *cnt = malloc((size_t)P * CUTS * sizeof(int64_t));
   int *end = malloc((size_t)P * 2 * sizeof(int));
   if (!lo || !cnt || !end) {
     free(lo), free(cnt), free(end);
@@ -430,26 +432,30 @@ static int bisect(csph_sim *sim, int32_t *dest) {
       a[g] = lo[3 * g + axis[g]];                  /* below a: fewer than the share */
       b[g] = nextafter(hi[3 * g + axis[g]], INFINITY); /* below b: all, at least the share */
     }
-    for (;;) { /* bisection, every group at once, until a and b are neighbouring doubles */
+    for (;;) { /* every group at once, until no trial cut lies strictly between a and b */
       int open = 0;
       for (int g = 0; g < P; ++g) {
-        below[g] = 0;
+        for (int j = 0; j < CUTS - 1; ++j) below[g * (CUTS - 1) + j] = 0;
         open |= end[g] > g + 1 && cnt[g] > 0 && 0.5 * (a[g] + b[g]) > a[g] && 0.5 * (a[g] + b[g]) < b[g];
       }
       if (!open) break;
       for (int64_t i = 0; i < n; ++i) {
         const int g = dest[i];
-        below[g] += end[g] > g + 1 && x[axis[g] * st + i] < 0.5 * (a[g] + b[g]);
+        if (end[g] <= g + 1) continue;
+        const double xi = x[axis[g] * st + i], w = (b[g] - a[g]) / CUTS;
+        for (int j = 0; j < CUTS - 1; ++j) below[g * (CUTS - 1) + j] += xi < fmin(a[g] + (j + 1) * w, b[g]);
       }
-      MPI_Allreduce(MPI_IN_PLACE, below, P, MPI_INT64_T, MPI_SUM, cm->comm);
+      MPI_Allreduce(MPI_IN_PLACE, below, P * (CUTS - 1), MPI_INT64_T, MPI_SUM, cm->comm);
       for (int g = 0; g < P; ++g) {
         if (end[g] <= g + 1 || cnt[g] == 0) continue;
         const int size = end[g] - g, low = size / 2;
         const int64_t share = (cnt[g] * low + size / 2) / size;
-        const double mid = 0.5 * (a[g] + b[g]);
-        if (!(mid > a[g] && mid < b[g])) continue;
-        if (below[g] >= share) b[g] = mid;
-        else a[g] = mid;
+        const double w = (b[g] - a[g]) / CUTS, a0 = a[g];
+        /* below a: fewer than the share, below b: at least; the first trial cut with at least */
+        int j = 0;
+        while (j < CUTS - 1 && below[g * (CUTS - 1) + j] < share) ++j;
+        if (j > 0) a[g] = fmax(a[g], fmin(a0 + j * w, b[g]));
+        if (j < CUTS - 1) b[g] = fmin(a0 + (j + 1) * w, b[g]);
       }
     }
     for (int64_t i = 0; i < n; ++i) {

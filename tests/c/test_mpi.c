@@ -6,6 +6,7 @@
  * how far the run without a communicator (the cell order of the lists) is from it. Bad use: a
  * rank without particles makes init fail on every rank with the same message. */
 #include <mpi.h>
+#include <stdlib.h>
 
 #include "scenes.h"
 
@@ -155,6 +156,11 @@ static void run_case(const test_case *tc, int rank, int size) {
   csph_sim_count(sim, &n);
   const int64_t *id = test_field(ctx, sim, "id", NULL);
   for (int64_t i = 0; i < n; ++i) owned[id[i]] = 1;
+  /* split by count: the jitter (+-0.2 dx) keeps the lattice's layers apart, so a cut falls between
+   * two layers and a rank is off its share by at most a layer per cut */
+  int64_t row = 1;
+  for (int k = 1; k < tc->dim; ++k) row *= tc->side;
+  CHECK(llabs(n * size - total) <= 2 * row * size);
   OK(ctx, csph_sim_advance(sim, 1e30, tc->steps, 0.0));
   csph_stats got;
   OK(ctx, csph_sim_stats(sim, &got));
