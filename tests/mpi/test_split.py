@@ -131,6 +131,8 @@ def test_a_failing_rank_stops_every_rank(tmp_path):
         print("not reached", flush=True)
     """))
     env = dict(os.environ, OMP_NUM_THREADS="1")
+    if os.geteuid() == 0:  # Open MPI refuses root without these
+        env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     proc = subprocess.run(["mpirun", "-n", "2", "--oversubscribe", sys.executable, str(script)], env=env,
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode != 0
