@@ -83,6 +83,7 @@ struct csph_sim {
   int initialized;
   int written; /* a writable field was handed out since the last advance (csph_apply_writes) */
   int64_t next_id; /* global id of the next added particle; 0: not yet known (parts.c) */
+  int64_t index_base; /* the global index of this rank's particle 0 (init: its id to be) */
 
   struct csph_ghost *ghost;
   int64_t ghost_cap;

@@ -10,7 +10,8 @@
 
 int csph_bad_real(csph_sim *sim, int64_t i, const char *field, int comp, double value, const char *rule) {
   const int64_t *id = CSPH_I64(sim, ID);
-  long long pid = sim->initialized ? (long long)id[i] : (long long)i; /* ids are assigned by init */
+  /* ids are assigned by init: before, the global index (the id to be) */
+  long long pid = sim->initialized ? (long long)id[i] : (long long)(sim->index_base + i);
   if (comp >= 0)
     return csph_error(sim->ctx, CSPH_ERR_INPUT, "particle %lld: field '%s'[%d] = %.17g %s", pid, field, comp, value, rule);
   return csph_error(sim->ctx, CSPH_ERR_INPUT, "particle %lld: field '%s' = %.17g %s", pid, field, value, rule);
@@ -58,7 +59,7 @@ static int validate_inputs(csph_sim *sim, int energy_from, int resuming) {
     if (mat[i] < 0 || mat[i] >= sim->nmat) {
       const int64_t *id = CSPH_I64(sim, ID);
       return csph_error(sim->ctx, CSPH_ERR_INPUT, "particle %lld: field 'mat' = %d is not a registered material (%d exist)",
-                        (long long)(sim->initialized ? id[i] : i), mat[i], sim->nmat);
+                        (long long)(sim->initialized ? id[i] : sim->index_base + i), mat[i], sim->nmat);
     }
     if (with_h && (!(h[i] > 0.0) || !isfinite(h[i])))
       return csph_bad_real(sim, i, "h", -1, h[i], "must be positive and finite (or leave every h at 0 to derive it)");
@@ -128,6 +129,7 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
   if (sim->nmat < 1) return csph_error(sim->ctx, CSPH_ERR_STATE, "no materials: call csph_sim_add_material first");
   if (energy_from != CSPH_INIT_FROM_ENERGY && energy_from != CSPH_INIT_FROM_PRESSURE)
     return csph_error(sim->ctx, CSPH_ERR_ARG, "energy_from = %d is neither energy nor pressure", energy_from);
+  sim->index_base = csph_comm_first_index(sim); /* ids: the input order over the ranks */
   CSPH_CALL(csph_comm_agree(sim, validate_inputs(sim, energy_from, 0)));
   const int64_t n = sim->n, st = sim->stride;
   const int dim = sim->dim;
@@ -138,10 +140,9 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
   int64_t *id = CSPH_I64(sim, ID);
   const int32_t *mat = CSPH_I32(sim, MAT);
   const int with_h = h_given(sim);
-  const int64_t first = csph_comm_first_index(sim); /* ids: the input order over the ranks */
   for (int64_t i = 0; i < n; ++i) {
     const csph_material *mt = &sim->mats[mat[i]];
-    id[i] = first + i;
+    id[i] = sim->index_base + i;
     if (energy_from == CSPH_INIT_FROM_PRESSURE) e[i] = csph_eos_e(mt, rho[i], p[i]);
     else p[i] = csph_eos_p(mt, rho[i], e[i]);
     rho0[i] = rho[i];

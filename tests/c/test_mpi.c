@@ -4,7 +4,8 @@
  * diagnostics within 1e-12 relative, with rebuilds and migration during the run: 2D and 3D gas
  * (TKC-MUSCL) and a 2D elastoplastic solid, each with a periodic axis and rigid walls. It prints
  * how far the run without a communicator (the cell order of the lists) is from it. Bad use: a
- * rank without particles makes init fail on every rank with the same message. */
+ * rank without particles, or a bad particle on one rank, makes init fail on every rank with the
+ * same message. */
 #include <mpi.h>
 #include <stdlib.h>
 
@@ -235,6 +236,25 @@ static void empty_rank(int rank, int size) {
   csph_ctx_destroy(&ctx);
 }
 
+/* A bad particle on the last rank: init fails on every rank with its message, which names the
+ * particle by its global index (the id it would get). */
+static void bad_particle(int rank, int size) {
+  const test_case tc = {"bad particle", 2, 8, 0, 1};
+  csph_ctx *ctx;
+  OK(ctx, csph_ctx_create_mpi(&ctx, (int)MPI_Comm_c2f(MPI_COMM_WORLD)));
+  const int64_t first = 64 * rank / size, count = 64 * (rank + 1) / size - first;
+  csph_sim *sim = make(ctx, &tc, first, count);
+  if (rank == size - 1) ((double *)test_field(ctx, sim, "m", NULL))[2] = -1.0;
+  CHECK(csph_sim_init(sim, CSPH_INIT_FROM_PRESSURE) == CSPH_ERR_INPUT);
+  char want[128];
+  snprintf(want, sizeof(want), "rank %d: particle %lld: field 'm' = -1 must be positive", size - 1,
+           (long long)(64 * (size - 1) / size + 2));
+  CHECK(strstr(csph_ctx_last_error(ctx), want) != NULL);
+  if (rank == 0) printf("bad particle: %s\n", csph_ctx_last_error(ctx));
+  csph_sim_destroy(&sim);
+  csph_ctx_destroy(&ctx);
+}
+
 int main(int argc, char **argv) {
   MPI_Init(&argc, &argv);
   int rank, size;
@@ -251,6 +271,7 @@ int main(int argc, char **argv) {
                              {"2D elastoplastic", 2, 20, 1, 60}};
   for (int c = 0; c < 3; ++c) run_case(&cases[c], rank, size);
   empty_rank(rank, size);
+  bad_particle(rank, size);
   int failed = check_failures;
   MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
   MPI_Finalize();
