@@ -50,9 +50,13 @@ enum { CSPH_CHECK_NONE = 0, CSPH_CHECK_STATE = 1, CSPH_CHECK_RATE = 2 };
 
 #define CSPH_KAPPA 2.0 /* kernel support radius in units of h */
 
+struct csph_comm; /* the communicator of a context (comm_mpi.c); NULL: one rank, no MPI */
+struct csph_exchange; /* a simulation's halo and migration plan with other ranks (comm_mpi.c) */
+
 struct csph_ctx {
   char msg[1024];
   int nthreads; /* 0: OpenMP runtime default */
+  struct csph_comm *comm;
 };
 
 struct csph_ghost; /* one ghost: its owner and transform (boundaries.h) */
@@ -79,9 +83,12 @@ struct csph_sim {
   int initialized;
   int written; /* a writable field was handed out since the last advance (csph_apply_writes) */
   int64_t next_id; /* global id of the next added particle; 0: not yet known (parts.c) */
+  int64_t index_base; /* the global index of this rank's particle 0 (init: its id to be) */
 
   struct csph_ghost *ghost;
   int64_t ghost_cap;
+  int64_t nimport; /* the first ghosts: copies of other ranks' particles, before the boundary images */
+  struct csph_exchange *exchange;
 
   /* neighbour lists (CSR over real particles; entries index real or ghost particles) */
   int lists_stale; /* particles were added or removed since the lists were built */

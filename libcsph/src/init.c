@@ -10,7 +10,8 @@
 
 int csph_bad_real(csph_sim *sim, int64_t i, const char *field, int comp, double value, const char *rule) {
   const int64_t *id = CSPH_I64(sim, ID);
-  long long pid = sim->initialized ? (long long)id[i] : (long long)i; /* ids are assigned by init */
+  /* ids are assigned by init: before, the global index (the id to be) */
+  long long pid = sim->initialized ? (long long)id[i] : (long long)(sim->index_base + i);
   if (comp >= 0)
     return csph_error(sim->ctx, CSPH_ERR_INPUT, "particle %lld: field '%s'[%d] = %.17g %s", pid, field, comp, value, rule);
   return csph_error(sim->ctx, CSPH_ERR_INPUT, "particle %lld: field '%s' = %.17g %s", pid, field, value, rule);
@@ -58,7 +59,7 @@ static int validate_inputs(csph_sim *sim, int energy_from, int resuming) {
     if (mat[i] < 0 || mat[i] >= sim->nmat) {
       const int64_t *id = CSPH_I64(sim, ID);
       return csph_error(sim->ctx, CSPH_ERR_INPUT, "particle %lld: field 'mat' = %d is not a registered material (%d exist)",
-                        (long long)(sim->initialized ? id[i] : i), mat[i], sim->nmat);
+                        (long long)(sim->initialized ? id[i] : sim->index_base + i), mat[i], sim->nmat);
     }
     if (with_h && (!(h[i] > 0.0) || !isfinite(h[i])))
       return csph_bad_real(sim, i, "h", -1, h[i], "must be positive and finite (or leave every h at 0 to derive it)");
@@ -109,10 +110,11 @@ static int resolve_sound_floors(csph_sim *sim) {
 static int finish_setup(csph_sim *sim, int sort) {
   CSPH_CALL(csph_check_periodic_extent(sim));
   sim->initialized = 1;
-  int rc = csph_neighbors_check_resolution(sim, CSPH_ERR_INPUT);
+  int rc = csph_comm_agree(sim, csph_neighbors_check_resolution(sim, CSPH_ERR_INPUT));
   if (rc == CSPH_OK) rc = sort ? csph_neighbors_build(sim, 1) : csph_neighbors_rebuild_lists(sim);
   if (rc == CSPH_OK) rc = csph_neighbors_check_overlap(sim);
   if (rc == CSPH_OK) rc = csph_check_output_scales(sim);
+  rc = csph_comm_agree(sim, rc);
   if (rc != CSPH_OK) sim->initialized = 0;
   sim->written = 0;
   return rc;
@@ -122,11 +124,13 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
   CSPH_CHECK_HANDLE(sim);
   csph_clear_error(sim->ctx);
   if (sim->initialized) return csph_error(sim->ctx, CSPH_ERR_STATE, "the simulation is already initialised");
-  if (sim->n < 1) return csph_error(sim->ctx, CSPH_ERR_STATE, "no particles: call csph_sim_resize first");
+  CSPH_CALL(csph_comm_agree(sim, sim->n >= 1 ? CSPH_OK : csph_error(sim->ctx, CSPH_ERR_STATE,
+      "no particles: call csph_sim_resize first (with several ranks: on every rank)")));
   if (sim->nmat < 1) return csph_error(sim->ctx, CSPH_ERR_STATE, "no materials: call csph_sim_add_material first");
   if (energy_from != CSPH_INIT_FROM_ENERGY && energy_from != CSPH_INIT_FROM_PRESSURE)
     return csph_error(sim->ctx, CSPH_ERR_ARG, "energy_from = %d is neither energy nor pressure", energy_from);
-  CSPH_CALL(validate_inputs(sim, energy_from, 0));
+  sim->index_base = csph_comm_first_index(sim); /* ids: the input order over the ranks */
+  CSPH_CALL(csph_comm_agree(sim, validate_inputs(sim, energy_from, 0)));
   const int64_t n = sim->n, st = sim->stride;
   const int dim = sim->dim;
   double *v = CSPH_R(sim, V), *m = CSPH_R(sim, M), *rho = CSPH_R(sim, RHO);
@@ -138,7 +142,7 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
   const int with_h = h_given(sim);
   for (int64_t i = 0; i < n; ++i) {
     const csph_material *mt = &sim->mats[mat[i]];
-    id[i] = i;
+    id[i] = sim->index_base + i;
     if (energy_from == CSPH_INIT_FROM_PRESSURE) e[i] = csph_eos_e(mt, rho[i], p[i]);
     else p[i] = csph_eos_p(mt, rho[i], e[i]);
     rho0[i] = rho[i];
@@ -151,7 +155,7 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
       h[i] = csph_smoothing_length(sim->cfg.k_h, measure, dim);
     }
   }
-  CSPH_CALL(csph_check_input_scales(sim, energy_from));
+  CSPH_CALL(csph_comm_agree(sim, csph_check_input_scales(sim, energy_from)));
   CSPH_CALL(resolve_sound_floors(sim));
   CSPH_CALL(csph_energy_floors(sim)); /* after cs_floor, which scales them */
   CSPH_CALL(finish_setup(sim, 1));
