@@ -8,8 +8,9 @@ elastoplastic: exact wave structure of a symmetric elastoplastic impact (Mie-Gru
 elastic:       small-amplitude elastic waves.
 beam:          first bending mode of a free-free beam in plane strain (FE, Timoshenko, Euler-Bernoulli).
 channel:       start-up Couette and plane Poiseuille flow of a viscous fluid (Morris, Fox & Zhu 1997).
+sedov:         the Sedov-Taylor point blast (planar, cylindrical, spherical), strong-shock limit.
 """
 
-from . import beam, channel, elastic, elastoplastic, noh, radial, riemann
+from . import beam, channel, elastic, elastoplastic, noh, radial, riemann, sedov
 
-__all__ = ["beam", "channel", "elastic", "elastoplastic", "noh", "radial", "riemann"]
+__all__ = ["beam", "channel", "elastic", "elastoplastic", "noh", "radial", "riemann", "sedov"]
