@@ -14,6 +14,7 @@ import sys
 import numpy as np
 
 from pycsph import Scene, Simulation, norms
+from pycsph.errors import PhysicsError
 from pycsph.analytic.noh import Noh, jump_residuals
 from pycsph.cases import CaseRun, scheme as named_scheme, timed_run
 from pycsph.materials import IdealGas
@@ -150,7 +151,12 @@ def table(schemes=("csph", "tkc", "muscl", "tkc-muscl", "tkc-muscl-shock", "tkc-
     for name in schemes:
         previous = None
         for n in resolutions:
-            r = run(n, name, threads=threads)
+            try:
+                r = run(n, name, threads=threads)
+            except PhysicsError as err:  # a run the guards stop is a result of the table
+                print(f"| {name} | {n} | stopped: {str(err).split(' [')[0]} ||||||||||||||", flush=True)
+                previous = None
+                continue
             m = r.metrics
             order = "" if previous is None else \
                 f"{norms.convergence_order(previous[0], previous[1], n, r.errors['rho']):.2f}"

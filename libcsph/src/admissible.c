@@ -1,5 +1,5 @@
-/* admissible.c - the admissible internal energy of solids (docs/materials.md, "Admissible states"):
- * the floors of the linear EOS set at init, and the error that names a particle below its bound. */
+/* admissible.c - the admissible internal energy of solids and gases (docs/materials.md, "Admissible
+ * states"): the floors of the linear EOS set at init, and the error that names a particle below its bound. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -47,9 +47,9 @@ int csph_energy_floors(csph_sim *sim) {
 }
 
 double csph_energy_lowest(const csph_sim *sim, int64_t i) {
-  if (!sim->field[CSPH_F_E_FLOOR]) return -INFINITY;
   const csph_material *mt = &sim->mats[CSPH_I32(sim, MAT)[i]];
   const double rho = CSPH_R(sim, RHO)[i];
+  if (!sim->field[CSPH_F_E_FLOOR]) return csph_gas_e_lowest(mt, rho);
   return csph_solid_e_lowest(mt, rho, csph_elastic_energy(mt, rho, CSPH_R(sim, S), sim->stride, i),
                              CSPH_R(sim, E_FLOOR)[i]);
 }
@@ -65,9 +65,11 @@ int64_t csph_first_inadmissible(const csph_sim *sim) {
 int csph_energy_error(csph_sim *sim, int64_t i, int status, const char *where) {
   const int m = CSPH_I32(sim, MAT)[i];
   const double e = CSPH_R(sim, E_INT)[i], lowest = csph_energy_lowest(sim, i);
-  const char *rule = sim->mats[m].eos == CSPH_EOS_MIE_GRUNEISEN
-                         ? "where its squared sound speed turns negative"
-                         : "its initial thermal energy e - e_cold - S:S/(4 G rho) less the tolerance";
+  const int eos = sim->mats[m].eos;
+  const char *rule = eos == CSPH_EOS_MIE_GRUNEISEN ? "where its squared sound speed turns negative"
+                     : eos == CSPH_EOS_LINEAR
+                         ? "its initial thermal energy e - e_cold - S:S/(4 G rho) less the tolerance"
+                         : "a gas: rho e = p_inf, where its pressure reaches the bottom -p_inf of its range";
   if (status == CSPH_ERR_INPUT)
     return csph_error(sim->ctx, status,
                       "particle %lld (material %d): field 'e' = %.9g is below the lowest internal energy its EOS "

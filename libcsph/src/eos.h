@@ -95,8 +95,16 @@ static inline double csph_eos_p_lowest(const csph_material *m) {
   return (m->eos == CSPH_EOS_IDEAL || m->eos == CSPH_EOS_STIFFENED) ? -m->p_inf : -INFINITY;
 }
 
-/* ---- the admissible energy of a solid (docs/materials.md, "Admissible states"): checked after every
- * state update of a scene with strength (integrate.c) and after written fields (writes.c) */
+/* ---- the admissible energy (docs/materials.md, "Admissible states"): a gas's checked after every state
+ * update, a solid's after every state update of a scene with strength (integrate.c) and after written
+ * fields (writes.c) */
+
+/* Lowest internal energy of an ideal or stiffened gas at density rho: p = (gamma - 1) rho e - gamma p_inf
+ * is at or above the bottom -p_inf of its range (csph_eos_p_lowest) where rho e >= p_inf; e = 0 for an
+ * ideal gas. Below it csph_eos_store clamps p, and the state is not one of the EOS. Other EOS: none. */
+static inline double csph_gas_e_lowest(const csph_material *m, double rho) {
+  return (m->eos == CSPH_EOS_IDEAL || m->eos == CSPH_EOS_STIFFENED) ? m->p_inf / rho : -INFINITY;
+}
 
 /* Stored elastic (deviatoric) energy per unit mass S:S/(4 G rho) of particle i (METHOD 1.3: the
  * work of dS = 2 G dD' per unit volume is d(S:S)/(4 G)); 0 for G = 0. S in fields.def order. */
@@ -122,7 +130,7 @@ static inline double csph_linear_e_cold(const csph_material *m, double rho) {
  * energy of P_c is e_H + (P_c - P_H)/(Gamma0 rho0); none (-inf) if the floor p_min >= P_c keeps c^2 >= 0.
  * Linear: p does not depend on e, so the EOS fixes no zero of e; the thermal energy e - e_cold - e_el must
  * stay at or above the particle's floor e_floor (its initial one less a tolerance, csph_energy_floors).
- * Other EOS: none. */
+ * Other EOS: the gas's (csph_gas_e_lowest). */
 static inline double csph_solid_e_lowest(const csph_material *m, double rho, double e_el, double e_floor) {
   switch (m->eos) {
     case CSPH_EOS_MIE_GRUNEISEN: {
@@ -132,7 +140,7 @@ static inline double csph_solid_e_lowest(const csph_material *m, double rho, dou
       return m->p_min >= pc ? -INFINITY : e_el + eh + (pc - ph) / dpde;
     }
     case CSPH_EOS_LINEAR: return e_floor + csph_linear_e_cold(m, rho) + e_el;
-    default: return -INFINITY;
+    default: return csph_gas_e_lowest(m, rho);
   }
 }
 

@@ -82,6 +82,7 @@ typedef struct csph_flux_view {
   const csph_config *cfg; /* the settings: the coefficients of the optional terms */
   const double *shock_slopes; /* alpha, beta per material (csph_eos_shock_slopes), two-shock solver */
   const double *viscosity;    /* dynamic viscosity per material, the viscous stress (METHOD 6.1) */
+  const double *p_lowest;     /* the bottom of each material's EOS range (csph_eos_p_lowest), MUSCL */
   double q_core;     /* the pair weights take F(max(q, q_core)): 0, or the kernel's peak (kernel_core) */
   const int64_t *id, *start;
   const int32_t *mat, *list;

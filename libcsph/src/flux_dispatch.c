@@ -15,6 +15,7 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
   fv->cfg = &sim->cfg;
   fv->shock_slopes = sim->shock_slopes;
   fv->viscosity = sim->viscosity;
+  fv->p_lowest = sim->p_lowest;
   fv->q_core = sim->cfg.kernel_core == CSPH_CORE_PEAK
                    ? csph_kernel_peak_q(sim->cfg.kernel == CSPH_KERNEL_WENDLAND_C2, sim->dim)
                    : 0.0;

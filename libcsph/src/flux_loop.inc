@@ -17,7 +17,9 @@
  *   normal_states   the normal velocities and pressures fed to the solver, MUSCL-limited (4.3)
  *   contact         normal_contact (plain fluid), c2_pressure_contact (fluid with TKC) or
  *                   elastic_contact (strength): U*, T* by the acoustic solver (3.3, 5.2-5.3),
- *                   for fluids optionally with the two-shock impedances (pair/contact.h)
+ *                   for fluids optionally with the two-shock impedances (pair/contact.h); a
+ *                   fluid's through fluid_contact, which bounds the MUSCL face pressure of an
+ *                   expanding side to its EOS range (4.3, csph_bound_face)
  *   optional terms  open interfaces, artificial stress, physical viscosity, heat conduction
  *   accumulate      continuity, momentum, energy, contact velocity gradient (3.5, 3.6, 5.3); in r-z
  *                   the hoop sources of continuity and radial momentum (7.2, hoop_sources)
@@ -221,10 +223,11 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_contact_, D)(const csph_fl
  * The solver is linear in the tractions, so T* = s* n~ + Z_L Z_R (u_R - u_L)/(Z_L + Z_R) n, with s*
  * the contact traction of the amplitudes: the dissipative term is not corrected (abstract (15)).
  * The tangential contact velocity is the fluid-fluid rule (METHOD 3.3), as is s*, the mean of the
- * amplitudes. U* and T* in a's frame. */
+ * amplitudes. U* and T* in a's frame, *un the normal contact velocity. */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(c2_pressure_contact_, D)(const csph_flux_view *fv, const PART *A,
                                                                       int32_t b, const PAIR *P, const int T,
-                                                                      double *Ustar, double *Tstar, double *nt) {
+                                                                      double *Ustar, double *Tstar, double *nt,
+                                                                      double *un) {
   const int64_t st = fv->st;
   const int s = P->swap;
   double Cb[D * D], mu = (T & CSPH_T_TKC) ? 0.0 : 1.0;
@@ -242,6 +245,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(c2_pressure_contact_, D)(const cs
   const double inv_z = 1.0 / (ZL + ZR);
   const double jump = P->ubr - P->uar;
   const double us = (s ? -1.0 : 1.0) * csph_contact_velocity(ZL, ZR, uL, uR, mu * (sR - sL), inv_z);
+  *un = us;
   const double sstar = csph_contact_mean(ZR, ZL, sL, sR, inv_z);
   const double diss = ZL * ZR * jump * inv_z;
   for (int k = 0; k < D; ++k) {
@@ -249,6 +253,39 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(c2_pressure_contact_, D)(const cs
     const double ut = csph_contact_mean(ZL, ZR, s ? vtb : vta, s ? vta : vtb, inv_z);
     Ustar[k] = us * P->n[k] + ut;
     Tstar[k] = sstar * nt[k] + diss * P->n[k];
+  }
+}
+
+/* A fluid pair's contact (c2_pressure_contact with TKC, else normal_contact): U* and T* in a's
+ * frame, *us the normal contact velocity, *tsn the normal traction (without TKC). With MUSCL the
+ * face pressure of a side that is expanding (its velocity divergence, the trace of its MUSCL
+ * gradient, > 0) and that the pair expands (u* - u_a > 0 along n for a, u* - u_b < 0 for b) is
+ * bounded to its EOS range (csph_bound_face) and the contact solved again: the work P* (u* - u_a)
+ * on such a side then vanishes with its own pressure, so that e stays positive at a free gas
+ * surface (docs/theory/strong-shocks.md, "Positivity of e"). A compressed side keeps its face
+ * pressure: the shock into cold gas needs it. The tests and the bound use only each side's own
+ * values and the canonical u*, the same on both visits of a pair, so it stays conservative. */
+static inline CSPH_ALWAYS_INLINE void CSPH_CAT(fluid_contact_, D)(const csph_flux_view *fv, const PART *A, int32_t b,
+                                                                PAIR *P, const int T, double *Ustar, double *Tstar,
+                                                                double *nt, double *us, double *tsn) {
+  for (int pass = 0; pass < 2; ++pass) {
+    if (T & (CSPH_T_TKC | CSPH_T_VISC)) CSPH_CAT(c2_pressure_contact_, D)(fv, A, b, P, T, Ustar, Tstar, nt, us);
+    else {
+      CSPH_CAT(normal_contact_, D)(fv, A, b, P, T, us, tsn);
+      for (int k = 0; k < D; ++k) Tstar[k] = *tsn * P->n[k];
+    }
+    if (!(T & CSPH_T_MUSCL) || pass) return;
+    double div_a = 0.0, div_b = 0.0;
+    for (int k = 0; k < D; ++k) {
+      div_a += A->gv[k * D + k];
+      div_b += fv->gv[(k * D + k) * fv->st + b];
+    }
+    const int bound_a = *us > P->ua && div_a > 0.0, bound_b = *us < P->ub && div_b > 0.0;
+    const double pa = bound_a ? csph_bound_face(A->p, fv->p_lowest[A->mat], P->par) : P->par;
+    const double pb = bound_b ? csph_bound_face(fv->p[b], fv->p_lowest[fv->mat[b]], P->pbr) : P->pbr;
+    if (pa == P->par && pb == P->pbr) return;
+    P->par = pa;
+    P->pbr = pb;
   }
 }
 
@@ -383,11 +420,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
       P.swap = fv->id[b] < A.id;
       double Ustar[D] = {0}, Tstar[D], nt[D] = {0}, us = 0.0, tsn = 0.0;
       if (T & CSPH_T_STRENGTH) CSPH_CAT(elastic_contact_, D)(fv, &A, b, &P, T, Ustar, Tstar, nt, &tsn);
-      else if (T & (CSPH_T_TKC | CSPH_T_VISC)) CSPH_CAT(c2_pressure_contact_, D)(fv, &A, b, &P, T, Ustar, Tstar, nt);
-      else {
-        CSPH_CAT(normal_contact_, D)(fv, &A, b, &P, T, &us, &tsn);
-        for (int k = 0; k < D; ++k) Tstar[k] = tsn * P.n[k];
-      }
+      else CSPH_CAT(fluid_contact_, D)(fv, &A, b, &P, T, Ustar, Tstar, nt, &us, &tsn);
       /* r-z: the radial direction of a unit pressure's traction (n, or the C2 normal with TKC),
        * weighted by the r_c / r_a part of the pair weight (hoop_sources) */
       if (CSPH_RZ) acc_hoop[l] += P.w_geo * ((T & CSPH_T_TKC) ? nt[0] : P.n[0]);

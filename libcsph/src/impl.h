@@ -67,6 +67,7 @@ struct csph_sim {
   csph_material *mats;
   double *shock_slopes; /* alpha, beta of csph_eos_shock_slopes per material, for the two-shock solver */
   double *viscosity;    /* the dynamic viscosity of each material (METHOD 6.1), for the pair loops */
+  double *p_lowest;     /* csph_eos_p_lowest per material, for the MUSCL face pressures' bound */
   int nmat;
 
   int64_t n;       /* real particles */
@@ -207,7 +208,7 @@ int csph_apply_writes(csph_sim *sim);
 /* ---- the admissible energy of solids (admissible.c, eos.h csph_solid_e_lowest), in scenes with strength */
 /* The floors e_floor of the linear-EOS particles from their initial state (init; -inf for other EOS). */
 int csph_energy_floors(csph_sim *sim);
-/* Particle i's lowest admissible internal energy (-inf without strength), the first particle below its
+/* Particle i's lowest admissible internal energy (without strength only a gas's, csph_gas_e_lowest), the first particle below its
  * own or -1, and the error naming particle i, its material, e and that bound: status CSPH_ERR_INPUT for
  * written fields, CSPH_ERR_PHYSICS in a step (its number, time and `where`). */
 double csph_energy_lowest(const csph_sim *sim, int64_t i);

@@ -86,17 +86,19 @@ static inline int derive_particle(const derive_args *a, int64_t i) {
 }
 
 /* The derived state of every particle (derive_particle) in one pass that also checks it: returns the
- * first particle whose state is bad, or n. In a scene with strength (where e_floor exists) the pass
- * also finds the first particle whose e is below the lowest its EOS admits (eos.h, csph_solid_e_lowest)
- * and puts it in *low (else n); the other scenes run a loop of their own without that test. */
+ * first particle whose state is bad, or n, and puts the first particle whose e is below the lowest its
+ * EOS admits in *low (else n): a gas's (eos.h, csph_gas_e_lowest) or, in a scene with strength (where
+ * e_floor exists, in a loop of its own), a solid's (csph_solid_e_lowest). */
 static int64_t derive_state(csph_sim *sim, int64_t *low) {
   const int64_t n = sim->n;
   derive_args a = derive_args_of(sim); /* firstprivate: each thread's copy is known not to alias the fields */
   int64_t bad = n, below = n;
   if (!sim->field[CSPH_F_E_FLOOR]) {
-#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n)) firstprivate(a) reduction(min : bad)
-    for (int64_t i = 0; i < n; ++i)
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n)) firstprivate(a) reduction(min : bad, below)
+    for (int64_t i = 0; i < n; ++i) {
       if (!derive_particle(&a, i)) bad = i < bad ? i : bad;
+      if (!(a.e[i] >= csph_gas_e_lowest(&a.mats[a.mat[i]], a.rho[i]))) below = i < below ? i : below;
+    }
   } else {
     const double *S = CSPH_R(sim, S), *e_floor = CSPH_R(sim, E_FLOOR);
 #pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n)) firstprivate(a) reduction(min : bad, below)
@@ -115,7 +117,7 @@ static int64_t derive_state(csph_sim *sim, int64_t *low) {
 /* The state after an update, derived (derive_state) and checked: CSPH_ERR_PHYSICS naming the
  * first particle with a non-finite field that fields.def checks at a state update, or with a bad
  * derived state; at one particle the field, the cause, is named (E, not the pressure from it);
- * then the first solid below its admissible energy. */
+ * then the first particle below its admissible energy. */
 static int update_state(csph_sim *sim, const char *where) {
   int64_t low;
   const int64_t derived = derive_state(sim, &low);

@@ -34,6 +34,7 @@ int csph_sim_destroy(csph_sim **sim) {
     free(s->mats);
     free(s->shock_slopes);
     free(s->viscosity);
+    free(s->p_lowest);
     free(s->ghost);
     free(s->nb_start);
     free(s->nb_list);
@@ -84,6 +85,10 @@ int csph_sim_add_material(csph_sim *sim, const csph_material *mat, int *id) {
   if (!eta) return csph_error(sim->ctx, CSPH_ERR_NOMEM, "out of memory for materials");
   sim->viscosity = eta;
   eta[sim->nmat] = mat->viscosity;
+  double *lowest = realloc(sim->p_lowest, (size_t)(sim->nmat + 1) * sizeof(*lowest));
+  if (!lowest) return csph_error(sim->ctx, CSPH_ERR_NOMEM, "out of memory for materials");
+  sim->p_lowest = lowest;
+  lowest[sim->nmat] = csph_eos_p_lowest(mat);
   *id = sim->nmat++;
   return CSPH_OK;
 }

@@ -11,6 +11,7 @@ import pathlib
 import pytest
 
 from pycsph import cases
+from pycsph.errors import PhysicsError
 from pycsph.analytic.noh import Noh, jump_residuals
 
 NOH_CASE = cases.load("noh_1d", pathlib.Path(__file__).resolve().parents[2] / "cases")
@@ -60,7 +61,6 @@ def noh_run(scheme, n):
 MEASURED = {
     "tkc-muscl-strong": dict(plateau=-0.0107, l1={100: 6.172e-2, 200: 4.502e-2}),
     "tkc-muscl-shock": dict(plateau=-0.0616, l1={100: 1.837e-1, 200: 1.758e-1}),
-    "tkc-muscl": dict(plateau=-0.0243, l1={100: 1.188e-1, 200: 9.377e-2}),
 }
 
 
@@ -70,6 +70,16 @@ def test_plateau_and_l1_no_worse_than_measured(scheme):
         r = noh_run(scheme, n)
         assert abs(r.metrics["plateau error"]) < HEADROOM * abs(MEASURED[scheme]["plateau"])
         assert r.errors["rho"] < HEADROOM * MEASURED[scheme]["l1"][n]
+
+
+def test_the_gas_guard_stops_the_default_where_its_e_leaves_the_ideal_gas():
+    # ahead of the shock the default's reconstructed face pressures cross and its pair work drives
+    # particle 3's e below 0 in step 3 (measured -2.4e-6 in the RK2 predictor; e0 = 1.5e-6); the
+    # run had gone on with p clamped at 0 (plateau -2.43 %, min e -3.3e-6;
+    # docs/theory/strong-shocks.md, "The gas guard")
+    with pytest.raises(PhysicsError, match=r"step 3, .*particle 3 \(material 0\) has internal "
+                       r"energy e = -\S+ below the lowest its EOS admits there, 0 "):
+        NOH_CASE.run(100, "tkc-muscl", threads=1)
 
 
 def test_two_shock_scheme_meets_the_noh_targets():

@@ -25,4 +25,16 @@ static inline void csph_reconstruct(int vanleer, double half, double qa, double 
   *qr = qb - half * csph_limit(vanleer, dqb, jump);
 }
 
+/* The positivity bound of a reconstructed pressure (docs/theory/strong-shocks.md, "Positivity of
+ * e"): the half increment q_f - q_a of side a is at most q_a - lowest in size, lowest the bottom of
+ * a's EOS range (csph_eos_p_lowest), so that the linear profile through a stays in that range at
+ * its opposite face too (q_a - (q_f - q_a) >= lowest). Without it the face value of a particle much
+ * colder than its neighbour (a free gas end, the gas ahead of a shock) can reach the neighbour's
+ * value, and the pair's work q_f (u* - u_a) drains the particle's e below 0. Per side, from the
+ * side's own values: both visits of a pair get the same face values. */
+static inline double csph_bound_face(double qa, double lowest, double qf) {
+  const double room = qa - lowest, dq = qf - qa;
+  return qa + (dq > room ? room : (dq < -room ? -room : dq));
+}
+
 #endif /* CSPH_PAIR_RECONSTRUCT_H */
