@@ -154,7 +154,8 @@ def table(schemes=("csph", "tkc", "muscl", "tkc-muscl", "tkc-muscl-shock", "tkc-
             try:
                 r = run(n, name, threads=threads)
             except PhysicsError as err:  # a run the guards stop is a result of the table
-                print(f"| {name} | {n} | stopped: {str(err).split(' [')[0]} ||||||||||||||", flush=True)
+                reason = str(err).split(" [")[0].split(" below the lowest")[0]
+                print(f"| {name} | {n} | stopped: {reason} ||||||||||||||", flush=True)
                 previous = None
                 continue
             m = r.metrics
