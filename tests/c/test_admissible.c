@@ -1,4 +1,4 @@
-/* test_admissible.c - the lowest admissible internal energy of solids (eos.h, csph_solid_e_lowest;
+/* test_admissible.c - the lowest admissible internal energy of solids and gases (eos.h, csph_solid_e_lowest;
  * docs/materials.md "Admissible states of solids"): where Mie-Grueneisen's squared sound speed
  * turns negative, none under a spall floor above that pressure, and the linear EOS's cold curve
  * plus the stored elastic energy above the particle's floor. */
@@ -58,10 +58,18 @@ static void linear_bound_is_the_floor_plus_cold_and_elastic_energy(void) {
   CHECK(csph_elastic_energy(&m, rho, S, 1, 0) == 0.0);
 }
 
-static void gases_have_no_bound_here(void) {
+/* A gas's bound is the bottom of its EOS range, p = -p_inf: rho e = p_inf (csph_gas_e_lowest), the
+ * same in a scene with strength; an ideal gas's is e = 0. */
+static void gases_are_bounded_by_their_pressure_range(void) {
   csph_material m;
   csph_material_default(&m);
-  CHECK(csph_solid_e_lowest(&m, 1.0, 0.0, 0.0) == -INFINITY);
+  CHECK(csph_solid_e_lowest(&m, 1.0, 0.0, 0.0) == 0.0 && csph_gas_e_lowest(&m, 2.0) == 0.0);
+  m.eos = CSPH_EOS_STIFFENED, m.gamma = 4.4, m.p_inf = 6e8;
+  const double rho = 1000.0, e = csph_gas_e_lowest(&m, rho);
+  CHECK(e == m.p_inf / rho && csph_solid_e_lowest(&m, rho, 0.0, 0.0) == e);
+  CHECK(fabs((m.gamma - 1.0) * rho * e - m.gamma * m.p_inf - csph_eos_p_lowest(&m)) <= 1e-6 * m.p_inf);
+  m.eos = CSPH_EOS_LINEAR;
+  CHECK(csph_gas_e_lowest(&m, rho) == -INFINITY);
 }
 
 int main(void) {
@@ -70,6 +78,6 @@ int main(void) {
   mie_gruneisen_bound_is_where_c2_vanishes(1.3);
   spall_floor_above_the_tensile_end_removes_the_bound();
   linear_bound_is_the_floor_plus_cold_and_elastic_energy();
-  gases_have_no_bound_here();
+  gases_are_bounded_by_their_pressure_range();
   CHECK_DONE();
 }
