@@ -101,9 +101,13 @@ static inline double csph_eos_p_lowest(const csph_material *m) {
 
 /* Lowest internal energy of an ideal or stiffened gas at density rho: p = (gamma - 1) rho e - gamma p_inf
  * is at or above the bottom -p_inf of its range (csph_eos_p_lowest) where rho e >= p_inf; e = 0 for an
- * ideal gas. Below it csph_eos_store clamps p, and the state is not one of the EOS. Other EOS: none. */
+ * ideal gas. Below it csph_eos_store clamps p, and the state is not one of the EOS. None (-inf) where a
+ * floor p_min > -p_inf (a liquid's cavitation cut-off) is the model of those states: the clamped p keeps
+ * c^2 = gamma (p + p_inf) / rho > 0, as Mie-Grueneisen's spall floor does (csph_solid_e_lowest). Other
+ * EOS: none. */
 static inline double csph_gas_e_lowest(const csph_material *m, double rho) {
-  return (m->eos == CSPH_EOS_IDEAL || m->eos == CSPH_EOS_STIFFENED) ? m->p_inf / rho : -INFINITY;
+  const int gas = m->eos == CSPH_EOS_IDEAL || m->eos == CSPH_EOS_STIFFENED;
+  return gas && !(m->p_min > -m->p_inf) ? m->p_inf / rho : -INFINITY;
 }
 
 /* Stored elastic (deviatoric) energy per unit mass S:S/(4 G rho) of particle i (METHOD 1.3: the

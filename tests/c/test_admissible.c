@@ -59,16 +59,21 @@ static void linear_bound_is_the_floor_plus_cold_and_elastic_energy(void) {
 }
 
 /* A gas's bound is the bottom of its EOS range, p = -p_inf: rho e = p_inf (csph_gas_e_lowest), the
- * same in a scene with strength; an ideal gas's is e = 0. */
+ * same in a scene with strength; an ideal gas's is e = 0 (its floor p_min = 0 is that bottom); a
+ * cavitation floor above -p_inf removes it. */
 static void gases_are_bounded_by_their_pressure_range(void) {
   csph_material m;
   csph_material_default(&m);
   CHECK(csph_solid_e_lowest(&m, 1.0, 0.0, 0.0) == 0.0 && csph_gas_e_lowest(&m, 2.0) == 0.0);
-  m.eos = CSPH_EOS_STIFFENED, m.gamma = 4.4, m.p_inf = 6e8;
+  m.eos = CSPH_EOS_STIFFENED, m.gamma = 4.4, m.p_inf = 6e8, m.p_min = -INFINITY;
   const double rho = 1000.0, e = csph_gas_e_lowest(&m, rho);
   CHECK(e == m.p_inf / rho && csph_solid_e_lowest(&m, rho, 0.0, 0.0) == e);
   CHECK(fabs((m.gamma - 1.0) * rho * e - m.gamma * m.p_inf - csph_eos_p_lowest(&m)) <= 1e-6 * m.p_inf);
-  m.eos = CSPH_EOS_LINEAR;
+  m.p_min = 0.0;
+  CHECK(csph_gas_e_lowest(&m, rho) == -INFINITY);
+  m.p_min = -m.p_inf;
+  CHECK(csph_gas_e_lowest(&m, rho) == e);
+  m.eos = CSPH_EOS_LINEAR, m.p_min = -INFINITY;
   CHECK(csph_gas_e_lowest(&m, rho) == -INFINITY);
 }
 

@@ -51,8 +51,13 @@ def test_far_static_particle_is_named():
 
 
 def test_particle_flying_off_is_named_where_doubles_stop_resolving_it():
-    sim = sl.start(row("v", 5, 1e150, bc="free"))
-    with pytest.raises(cs.PhysicsError, match=r"step \d+, t = .*: particle 5: field 'x'\[0\] = .* is too far out "
+    # a lone particle: with neighbours, the work of its pairs drives their e below 0 in the first
+    # step, and the gas guard stops the run there (the error table's row)
+    scene = cs.Scene(dim=1)
+    scene.add_particles(cs.IdealGas(), x=[[0.0], [100.0]], m=[0.01, 0.01], rho=1.0, p=1.0,
+                        v=[[0.0], [1e150]])
+    sim = sl.start(scene)
+    with pytest.raises(cs.PhysicsError, match=r"step \d+, t = .*: particle 1: field 'x'\[0\] = .* is too far out "
                                               r"for its smoothing length"):
         sim.run(0.01)
     sl.assert_finite(sim)  # the last good step
