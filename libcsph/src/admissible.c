@@ -69,7 +69,9 @@ int csph_energy_error(csph_sim *sim, int64_t i, int status, const char *where) {
   const char *rule = eos == CSPH_EOS_MIE_GRUNEISEN ? "where its squared sound speed turns negative"
                      : eos == CSPH_EOS_LINEAR
                          ? "its initial thermal energy e - e_cold - S:S/(4 G rho) less the tolerance"
-                         : "a gas: rho e = p_inf, where its pressure reaches the bottom -p_inf of its range";
+                         : "a gas: rho e = p_inf, where its pressure reaches the bottom -p_inf of its range; a "
+                           "strong shock or expansion into cold gas is held by the two-shock solver with the shock "
+                           "limiter and conduction, pycsph's scheme tkc-muscl-strong, docs/theory/strong-shocks.md";
   if (status == CSPH_ERR_INPUT)
     return csph_error(sim->ctx, status,
                       "particle %lld (material %d): field 'e' = %.9g is below the lowest internal energy its EOS "
