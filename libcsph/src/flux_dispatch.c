@@ -15,6 +15,8 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
   fv->cfg = &sim->cfg;
   fv->shock_slopes = sim->shock_slopes;
   fv->viscosity = sim->viscosity;
+  fv->prescribed = sim->prescribed;
+  fv->walls = csph_prescribed_any(sim);
   fv->q_core = sim->cfg.kernel_core == CSPH_CORE_PEAK
                    ? csph_kernel_peak_q(sim->cfg.kernel == CSPH_KERNEL_WENDLAND_C2, sim->dim)
                    : 0.0;

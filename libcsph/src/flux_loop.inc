@@ -400,7 +400,21 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
         for (int k = 0; k < D * D; ++k) Gb[k] = fv->gv[k * fv->st + b];
         for (int k = 0; k < D; ++k) dv[k] = fv->v[k * fv->st + b] - A.v[k];
         const double inv_r = P.q > 0.0 ? 1.0 / (P.q * 0.5 * (A.h + fv->h[b])) : 0.0; /* 0 for padding lanes */
-        csph_pair_velocity_gradient(D, A.gv, Gb, dv, inv_r, P.n, g);
+        const double *ga = A.gv, *gb = Gb;
+        if (fv->walls && fv->prescribed[A.mat] != fv->prescribed[fv->mat[b]]) {
+          /* a free and a prescribed particle: the free one's gradient and the wall's extrapolated
+           * velocity (csph_wall_beta), the same numbers from either side of the pair */
+          const int a_free = !fv->prescribed[A.mat];
+          double wn[D], xfw[D];
+          for (int k = 0; k < D; ++k) {
+            wn[k] = fv->wall_n[k * fv->st + (a_free ? a : b)];
+            xfw[k] = a_free ? -P.d[k] : P.d[k];
+          }
+          const double beta = csph_wall_beta(D, wn, xfw);
+          for (int k = 0; k < D; ++k) dv[k] *= beta;
+          ga = gb = a_free ? A.gv : Gb;
+        }
+        csph_pair_velocity_gradient(D, ga, gb, dv, inv_r, P.n, g);
         csph_viscous_traction(D, 0.5 * (fv->viscosity[A.mat] + fv->viscosity[fv->mat[b]]), g, nt, tv);
         for (int k = 0; k < D; ++k) Tstar[k] += tv[k];
       }

@@ -6,8 +6,54 @@
  * viscosity (METHOD 6.1).
  */
 #include "pair/correction.h"
+#include "pair/viscosity.h"
 
 #define D CSPH_DIM
+
+/* The particle spacing V^(1/d) of a volume. */
+static inline double CSPH_CAT(spacing_, D)(double vol) { return D == 1 ? vol : D == 2 ? sqrt(vol) : cbrt(vol); }
+
+/* The wall of the viscous gradient seen by a free particle a (docs/theory/viscosity.md, "Walls"):
+ * the normal m = the unit vector of sum_w V_w F_aw (x_a - x_w) / r_aw over its prescribed
+ * neighbours w (from the wall into the fluid; exact at a flat wall by symmetry), the distance to
+ * the wall's surface d_a = min_w (x_a - x_w) . m - s_w / 2 (the surface half a spacing s_w in front
+ * of the outer row of prescribed particles, the lattice convention of Scene.add_block), at least
+ * half a's own spacing; wn = m / d_a, 0 without prescribed neighbours (csph_wall_beta). */
+static inline void CSPH_CAT(wall_normal_, D)(const csph_flux_view *fv, int64_t a, int wendland, const double *xa,
+                                             double *wn) {
+  const int64_t st = fv->st, j_end = fv->start[a + 1];
+  double m[D] = {0}, m2 = 0.0;
+  for (int k = 0; k < D; ++k) wn[k] = 0.0;
+  for (int64_t j = fv->start[a]; j < j_end; ++j) {
+    const int32_t b = fv->list[j];
+    if (!fv->prescribed[fv->mat[b]]) continue;
+    double d[D], r2 = 0.0;
+    for (int k = 0; k < D; ++k) {
+      d[k] = xa[k] - fv->x[k * st + b];
+      r2 += d[k] * d[k];
+    }
+    const double hab = 0.5 * (fv->h[a] + fv->h[b]), q = sqrt(r2) / hab;
+    if (r2 <= 0.0 || q >= CSPH_KAPPA) continue;
+    double inv_hd1 = 1.0 / (hab * hab);
+    for (int k = 1; k < D; ++k) inv_hd1 /= hab;
+    const double VF = -fv->vol[b] * inv_hd1 * csph_kernel_dw(wendland, D, q) / sqrt(r2);
+    for (int k = 0; k < D; ++k) m[k] += VF * d[k];
+  }
+  for (int k = 0; k < D; ++k) m2 += m[k] * m[k];
+  if (!(m2 > 0.0)) return;
+  const double inv_m = 1.0 / sqrt(m2);
+  double dist = INFINITY;
+  for (int64_t j = fv->start[a]; j < j_end; ++j) {
+    const int32_t b = fv->list[j];
+    if (!fv->prescribed[fv->mat[b]]) continue;
+    double s = -0.5 * CSPH_CAT(spacing_, D)(fv->vol[b]);
+    for (int k = 0; k < D; ++k) s += (xa[k] - fv->x[k * st + b]) * m[k] * inv_m;
+    dist = s < dist ? s : dist;
+  }
+  const double floor = 0.5 * CSPH_CAT(spacing_, D)(fv->vol[a]);
+  dist = dist > floor ? dist : floor;
+  for (int k = 0; k < D; ++k) wn[k] = m[k] * inv_m / dist;
+}
 
 /* Gradient sums of one real particle a, T a compile-time constant in every variant. */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph_flux_view *fv, const int64_t a,
@@ -30,6 +76,13 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
       va[k] = v[k * st + a];
     }
     const double h_a = h[a], p_a = p[a];
+    /* the wall of the viscous gradient (wall_normal): a free particle's pairs with prescribed ones
+     * take beta (v_w - v_a) (csph_wall_beta) */
+    const int wall_pairs = (T & CSPH_T_VISC) && fv->walls && !fv->prescribed[fv->mat[a]];
+    double wn[D] = {0};
+    if (wall_pairs) CSPH_CAT(wall_normal_, D)(fv, a, wendland, xa, wn);
+    if (T & CSPH_T_VISC)
+      for (int k = 0; k < D; ++k) fv->wall_n_out[k * st + a] = wn[k];
     int64_t count = 0;
     const int64_t j_end = start[a + 1];
     for (int64_t j0 = start[a]; j0 < j_end; j0 += CSPH_LANES)
@@ -52,9 +105,15 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
       if (T & CSPH_T_TKC)
         for (int i = 0; i < D; ++i)
           for (int k = 0; k < D; ++k) lL[i * D + k][ln] += VF * d[i] * d[k]; /* METHOD 5.1 */
+      double beta = 1.0;
+      if (wall_pairs && fv->prescribed[fv->mat[b]]) {
+        double xfw[D];
+        for (int k = 0; k < D; ++k) xfw[k] = -d[k];
+        beta = csph_wall_beta(D, wn, xfw);
+      }
       if (T & (CSPH_T_MUSCL | CSPH_T_VISC))
         for (int i = 0; i < D; ++i) {
-          const double dvi = v[i * st + b] - va[i];
+          const double dvi = beta * (v[i * st + b] - va[i]);
           for (int k = 0; k < D; ++k) lv[i * D + k][ln] += VF * dvi * d[k];
         }
       if (T & CSPH_T_MUSCL) {

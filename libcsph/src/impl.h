@@ -67,6 +67,7 @@ struct csph_sim {
   csph_material *mats;
   double *shock_slopes; /* alpha, beta of csph_eos_shock_slopes per material, for the two-shock solver */
   double *viscosity;    /* the dynamic viscosity of each material (METHOD 6.1), for the pair loops */
+  int32_t *prescribed;  /* 1 for each material with prescribed motion, else 0, for the pair loops */
   int nmat;
 
   int64_t n;       /* real particles */

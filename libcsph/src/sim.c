@@ -34,6 +34,7 @@ int csph_sim_destroy(csph_sim **sim) {
     free(s->mats);
     free(s->shock_slopes);
     free(s->viscosity);
+    free(s->prescribed);
     free(s->ghost);
     free(s->nb_start);
     free(s->nb_list);
@@ -84,6 +85,10 @@ int csph_sim_add_material(csph_sim *sim, const csph_material *mat, int *id) {
   if (!eta) return csph_error(sim->ctx, CSPH_ERR_NOMEM, "out of memory for materials");
   sim->viscosity = eta;
   eta[sim->nmat] = mat->viscosity;
+  int32_t *walls = realloc(sim->prescribed, (size_t)(sim->nmat + 1) * sizeof(*walls));
+  if (!walls) return csph_error(sim->ctx, CSPH_ERR_NOMEM, "out of memory for materials");
+  sim->prescribed = walls;
+  walls[sim->nmat] = mat->motion == CSPH_MOTION_PRESCRIBED;
   *id = sim->nmat++;
   return CSPH_OK;
 }

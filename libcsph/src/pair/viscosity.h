@@ -37,4 +37,18 @@ static inline void csph_viscous_traction(int d, double eta, const double *g, con
   }
 }
 
+/* The wall treatment of the viscous gradient (Morris, Fox & Zhu 1997 eq. (30); Takeda et al. 1994):
+ * for a pair of a free particle f and a prescribed one w, the prescribed particle's velocity in the
+ * viscous gradient is the continuation of the fluid's profile through the wall's velocity at the
+ * surface, v_w' = v_w - (d_w / d_f) (v_f - v_w), so the pair's difference is beta (v_w - v_f) with
+ * beta = 1 + d_w / d_f = ((x_f - x_w) . m) / d_f, m the wall normal and d_f, d_w the distances of
+ * the two particles to the surface: exact for a linear profile at a flat wall. wn = m / d_f is the
+ * free particle's field wall_n (the gradient pre-pass), xfw = x_f - x_w. At least 1: a prescribed
+ * particle in front of the surface keeps its own velocity. */
+static inline double csph_wall_beta(int d, const double *wn, const double *xfw) {
+  double beta = 0.0;
+  for (int k = 0; k < d; ++k) beta += wn[k] * xfw[k];
+  return beta > 1.0 ? beta : 1.0;
+}
+
 #endif /* CSPH_PAIR_VISCOSITY_H */
