@@ -45,7 +45,7 @@ csph_sources = files(
   'src/ctx.c', 'src/memory.c', 'src/fields.c', 'src/params.c', 'src/options.c', 'src/eos.c', 'src/sim.c', 'src/init.c',
   'src/parts.c', 'src/comm_serial.c', 'src/boundaries.c', 'src/grid.c', 'src/neighbors.c', 'src/neighbor_lists.c',
   'src/step.c', 'src/integrate.c', 'src/prescribed.c', 'src/writes.c', 'src/admissible.c', 'src/scales.c', 'src/estimate.c',
-  'src/pass_strength.c', 'src/flux_dispatch.c', 'src/terms.c')
+  'src/pass_strength.c', 'src/flux_dispatch.c', 'src/terms.c', 'src/viscosity_control.c')
 # The pair loops: -O3 for the loop vectoriser's full cost model. Their neighbour sums are
 # fixed-order lane sums (src/lanes.h) that vectorise without reassociation, so reassociation is
 # off here: every compiled variant then equals the generic loop bit for bit. The strength+MUSCL

@@ -33,7 +33,7 @@ OPTIONS_KEY = "case_options"
 
 # option -> keyword of the case's run(); a case takes only the options its run() accepts
 _CASE_OPTIONS = ("scheme", "n", "t_end", "threads", "test", "equal_mass", "cfl", "k_h", "limiter",
-                 "artificial_stress", "interfaces", "wall", "dim", "jitter", "seed", "full", "flow", "ratio")
+                 "artificial_stress", "interfaces", "wall", "dim", "jitter", "seed", "full", "flow", "ratio", "control")
 # options that change where and how fast a run goes, not what it computes (not stored)
 _MACHINE_OPTIONS = ("threads",)
 
@@ -80,6 +80,8 @@ def _add_run_options(parser):
     group.add_argument("--ratio", type=float, metavar="R",
                        help="the estimated numerical viscosity over the physical one, which sets the "
                             "sound speed (couette_2d; default 0.1)")
+    group.add_argument("--control", choices=["off", "on"],
+                       help="the scheme's numerical viscosity control, METHOD 6.3 (couette_2d; default off)")
     cli_commands.add_run_options(parser)
 
 

@@ -93,6 +93,17 @@ class Scheme:
         or "peak": F held at its maximum inside the q of the maximum (2/3 for the
         cubic spline), in the pair loop and the gradients alike
         (docs/theory/strong-shocks.md).
+    viscosity_control : {"off", "on"}
+        The numerical viscosity control (METHOD 6.3): the viscous stress of a pair
+        of one fluid takes eta - eta_num with eta_num = c Zbar h the scheme's own
+        shear viscosity (METHOD 6.2; ``pycsph.viscosity``), so that the effective
+        viscosity is the physical one. Off in pairs of two materials (walls of
+        prescribed particles included), in pairs approaching faster than a third
+        of the sound speed (shocks) and within about two rows of a free surface.
+        Only with a viscous material. Default "off" (docs/theory/viscosity.md).
+    viscosity_control_muscl : float or None
+        The share in (0, 1] of the first-order estimate that the control removes
+        in pairs reconstructed by MUSCL. None: 0.014, measured (van Leer).
     """
 
     integrator: str = "rk2"
@@ -111,6 +122,8 @@ class Scheme:
     conduction: float = 0.0
     solver: str = "acoustic"
     kernel_core: str = "none"
+    viscosity_control: str = "off"
+    viscosity_control_muscl: Optional[float] = None
 
     def __post_init__(self):
         self.validate()

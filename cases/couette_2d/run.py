@@ -10,7 +10,7 @@ sound speed chosen so that the scheme's estimated numerical viscosity (METHOD 6.
 pycsph.viscosity) is `ratio` times the physical one. Exact: pycsph.analytic.channel. Measured:
 max |u - u_exact| / u_peak over the fluid particles at t = 0.0225, 0.045, 0.1125 s and at
 t_end. Usage: python run.py [--n 40] [--flow couette] [--ratio 0.1] [--scheme csph-rk2]
-[--t-end 1.0] [--out FILE.png]; python run.py --table prints the README table.
+[--t-end 1.0] [--control off|on] [--out FILE.png]; python run.py --table prints the README table.
 """
 
 import dataclasses
@@ -45,11 +45,12 @@ def exact(flow, y, t):
     return channel.poiseuille(y, t, L, FORCE, NU), FORCE * L * L / (8.0 * NU)
 
 
-def scene(n, flow="couette", ratio=0.1, scheme="csph-rk2"):
-    """The channel at rest, the plates as prescribed particles (the upper one moving in Couette)."""
+def scene(n, flow="couette", ratio=0.1, scheme="csph-rk2", control="off"):
+    """The channel at rest, the plates as prescribed particles (the upper one moving in Couette);
+    control: the scheme's viscosity_control (METHOD 6.3)."""
     c = sound_speed(n, ratio)
     fluid = cs.LinearElastic(rho0=RHO, c0=c, viscosity=ETA, name="fluid")
-    sc = cs.Scene(dim=2, scheme=cases.scheme(scheme, k_h=K_H))
+    sc = cs.Scene(dim=2, scheme=cases.scheme(scheme, k_h=K_H, viscosity_control=control))
     dx = L / n
     width = PERIOD * dx
     sc.set_boundary(0, "periodic", "periodic", bounds=(0.0, width))
@@ -78,13 +79,14 @@ class ChannelRun(cases.CaseRun):
     flow: str
     ratio: float
     samples: list
+    control: str = "off"
 
     title = "start-up channel flow"
     tag = "couette_2d"
 
     def setup(self):
         return (f", {self.flow}, {self.n} particles across, eta_num / eta = {self.ratio:g} "
-                f"(c = {self.metrics['c']:.4g} m/s)")
+                f"(c = {self.metrics['c']:.4g} m/s), viscosity control {self.control}")
 
     def findings(self):
         m = self.metrics
@@ -112,12 +114,13 @@ class ChannelRun(cases.CaseRun):
         return _save(fig, path)
 
 
-def run(n=40, scheme="csph-rk2", t_end=None, threads=None, progress=False, flow="couette", ratio=0.1):
-    """The channel run; the error is sampled at TIMES (those before t_end) and at t_end."""
+def run(n=40, scheme="csph-rk2", t_end=None, threads=None, progress=False, flow="couette", ratio=0.1, control="off"):
+    """The channel run; the error is sampled at TIMES (those before t_end) and at t_end; control:
+    the scheme's viscosity_control."""
     if flow not in ("couette", "poiseuille"):
         raise ValueError(f"flow = {flow!r} must be 'couette' or 'poiseuille'")
     t_end = T_END if t_end is None else float(t_end)
-    sim = cs.Simulation(scene(n, flow, ratio, scheme), threads=threads, progress=progress)
+    sim = cs.Simulation(scene(n, flow, ratio, scheme, control), threads=threads, progress=progress)
     samples, wall, steps = [], 0.0, 0
     for t in [t for t in TIMES if t < t_end] + [t_end]:
         part = cases.timed_run(sim, t)
@@ -133,7 +136,7 @@ def run(n=40, scheme="csph-rk2", t_end=None, threads=None, progress=False, flow=
     if flow == "poiseuille":  # u = a y (L - y) + b in the steady state: eta_eff = rho F / (2 a)
         a, _ = np.linalg.lstsq(np.c_[y * (L - y), np.ones_like(y)], u, rcond=None)[0]
         metrics["eta eff"] = float(RHO * FORCE / (2.0 * a) / ETA)
-    return ChannelRun(n, scheme, sim, cases.Timing(wall, steps, sim.n), errors, metrics, flow, ratio, samples)
+    return ChannelRun(n, scheme, sim, cases.Timing(wall, steps, sim.n), errors, metrics, flow, ratio, samples, control)
 
 
 def table(ratios=(0.1, 1.0, 10.0), schemes=("csph-rk2", "tkc-muscl"), n=40, t_end=None, threads=1):

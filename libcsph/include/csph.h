@@ -89,6 +89,7 @@ enum csph_solver { CSPH_SOLVER_ACOUSTIC = 0, CSPH_SOLVER_TWO_SHOCK = 1 };
  * inside the q of that maximum (2/3 for the cubic spline), so that particles that come close keep
  * pushing each other apart (docs/theory/strong-shocks.md). */
 enum csph_kernel_core { CSPH_CORE_NONE = 0, CSPH_CORE_PEAK = 1 };
+enum csph_viscosity_control { CSPH_VCTL_OFF = 0, CSPH_VCTL_ON = 1 };
 
 /*
  * The scheme and scene settings, one row a member of csph_config in the struct's order:
@@ -144,6 +145,16 @@ enum csph_kernel_core { CSPH_CORE_NONE = 0, CSPH_CORE_PEAK = 1 };
               "pair weight near r -> 0: the kernel's F(q), or F at its maximum inside the q of the maximum (2/3 " \
               "for the cubic spline), so close particles repel (docs/theory/strong-shocks.md)", \
               "none", "peak") \
+  CHOICE(viscosity_control, 1, CSPH_ALL(CSPH_VCTL_OFF), 0, \
+              "numerical viscosity control (METHOD 6.3): the viscous stress of a pair uses eta - eta_num, eta_num = " \
+              "c Zbar h the scheme's estimated shear viscosity, so that the effective one is the physical one; not " \
+              "in pairs that approach fast, of two materials or near a free surface; viscous fluid scenes only " \
+              "(docs/theory/viscosity.md)", \
+              "off", "on") \
+  REAL(viscosity_control_muscl, 1, 0.0, 1.0, CSPH_PARAM_AUTO, CSPH_ALL(0.0), 0, \
+            "the share of the first-order estimate c_d Zbar h (METHOD 6.2) that the control removes in pairs " \
+            "reconstructed by MUSCL (METHOD 6.4: measured); 0: 0.014, measured with van Leer " \
+            "(docs/theory/viscosity.md)") \
   CHOICE(bc_lo, 3, CSPH_ALL(CSPH_BC_FREE), 0, "boundary at the lower end of each axis", "free", "symmetry", \
               "periodic", "rigid") \
   CHOICE(bc_hi, 3, CSPH_ALL(CSPH_BC_FREE), 0, "boundary at the upper end of each axis", "free", "symmetry", \

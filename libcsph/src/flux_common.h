@@ -67,10 +67,11 @@
 #define CSPH_FLUX_INPUTS(F)                                                                        \
   F(x, X) F(v, V) F(m, M) F(rho, RHO) F(p, P) F(e, E_INT) F(cs, CS) F(cl, CL) F(vol, VOL) F(Z, Z) \
   F(Zt, ZT) F(h, H) F(kgc, KGC) F(gv, GRAD_V) F(gp, GRAD_P) F(gS, GRAD_S) F(S, S) F(Rart, R_ART) \
-  F(wall_n, WALL_N)
+  F(wall_n, WALL_N) F(support, SUPPORT)
 #define CSPH_FLUX_OUTPUTS(F)                                                                          \
   F(deps, DEPS) F(dv, DV) F(dE, DE) F(vsig, VSIG) F(vgrad, VGRAD) F(kgc_out, KGC) F(gv_out, GRAD_V) \
-  F(gp_out, GRAD_P) F(gS_out, GRAD_S) F(hoop, HOOP) F(wall_n_out, WALL_N)
+  F(gp_out, GRAD_P) F(gS_out, GRAD_S) F(hoop, HOOP) F(wall_n_out, WALL_N) \
+  F(support_out, SUPPORT)
 
 /* Raw pointers of everything the pair loops read and write (DESIGN section 4: kernels see
  * only SoA arrays). Fields a scheme does not use are NULL. */
@@ -85,6 +86,7 @@ typedef struct csph_flux_view {
   const double *viscosity;    /* dynamic viscosity per material, the viscous stress (METHOD 6.1) */
   const int32_t *prescribed;  /* 1 for a material with prescribed motion (a wall of the viscous gradient), else 0 */
   int walls;                  /* a material has prescribed motion */
+  double ctl_first, ctl_muscl; /* the viscosity control's c of first-order and reconstructed pairs (METHOD 6.3) */
   double q_core;     /* the pair weights take F(max(q, q_core)): 0, or the kernel's peak (kernel_core) */
   const int64_t *id, *start;
   const int32_t *mat, *list;

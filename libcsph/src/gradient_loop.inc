@@ -3,7 +3,8 @@
  * geometry like flux_loop.inc: the renormalisation matrix L_a and its blended inverse C_a
  * (METHOD 5.1, 5.4) when TKC is on, and the particle gradients of velocity and pressure
  * (METHOD 4.2), corrected by C_a, when MUSCL is on; the velocity gradient alone with the physical
- * viscosity (METHOD 6.1).
+ * viscosity (METHOD 6.1), with the wall of the prescribed particles (wall_normal), and the Shepard
+ * sum of the viscosity control (METHOD 6.3).
  */
 #include "pair/correction.h"
 #include "pair/viscosity.h"
@@ -68,7 +69,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
   const double sigma = csph_kernel_sigma(wendland, D);
   {
     double xa[D], va[D], lL[D * D][CSPH_LANES] = {{0}}, lv[D * D][CSPH_LANES] = {{0}}, lp[D][CSPH_LANES] = {{0}};
-    double lS[6 * D][CSPH_LANES] = {{0}}, Sa[6] = {0};
+    double lS[6 * D][CSPH_LANES] = {{0}}, Sa[6] = {0}, lW[CSPH_LANES] = {0};
     if ((T & CSPH_T_STRENGTH) && (T & CSPH_T_MUSCL))
       for (int c = 0; c < 6; ++c) Sa[c] = S[c * st + a];
     for (int k = 0; k < D; ++k) {
@@ -102,6 +103,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
       const double inv_r = r2 > 0.0 ? 1.0 / r : 0.0;
       const double VF = vol[b] * F * inv_r; /* V_b F_ab / r_ab: multiplies d = r n */
       count += q < CSPH_KAPPA && b != a;
+      if (T & CSPH_T_VISCCTL) lW[ln] += b != a ? vol[b] * sigma * inv_hd1 * hab * csph_kernel_w(wendland, D, q) : 0.0;
       if (T & CSPH_T_TKC)
         for (int i = 0; i < D; ++i)
           for (int k = 0; k < D; ++k) lL[i * D + k][ln] += VF * d[i] * d[k]; /* METHOD 5.1 */
@@ -133,6 +135,11 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
     }
     for (int k = 0; k < D; ++k) rp[k] = csph_lane_sum(lp[k]);
 
+    if (T & CSPH_T_VISCCTL) { /* the Shepard sum with a's own term, the control's free-surface test */
+      double inv_hd = 1.0;
+      for (int k = 0; k < D; ++k) inv_hd /= h_a;
+      fv->support_out[a] = csph_lane_sum(lW) + vol[a] * sigma * inv_hd * csph_kernel_w(wendland, D, 0.0);
+    }
     double C[D * D];
     if (T & CSPH_T_TKC) {
       csph_correction_blend(D, L, count, C);

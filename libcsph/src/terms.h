@@ -55,7 +55,7 @@ static inline int csph_terms_valid(int mask) { return mask >= 0 && mask <= CSPH_
 /* The terms that only add physics to a scheme (not the reconstruction, the correction, the kernel
  * or strength): compiled variants carry them with the cubic spline only (csph_terms_compiled). */
 #define CSPH_T_OPTIONAL \
-  (CSPH_T_CONTACT | CSPH_T_ARTSTRESS | CSPH_T_SHOCKLIM | CSPH_T_CONDUCT | CSPH_T_TWOSHOCK | CSPH_T_VISC)
+  (CSPH_T_CONTACT | CSPH_T_ARTSTRESS | CSPH_T_SHOCKLIM | CSPH_T_CONDUCT | CSPH_T_TWOSHOCK | CSPH_T_VISC | CSPH_T_VISCCTL)
 
 /* Research options that run in the generic loop only (no compiled variant: the build stays as it
  * is, and a scene without them pays nothing): the kernel floor. */
@@ -63,13 +63,13 @@ static inline int csph_terms_valid(int mask) { return mask >= 0 && mask <= CSPH_
 
 /* Masks with a compiled pair loop: every valid mask with the cubic spline (the default kernel);
  * with the Wendland kernel those without optional terms; none with a generic-only term; the
- * physical viscosity only without the other optional terms (6 masks more). The others run the generic loop, which
+ * physical viscosity (with or without its control) only without the other optional terms (12 masks more). The others run the generic loop, which
  * the simulation reports (csph_sim_pair_loop): a slowdown is never silent. This keeps the build
  * at 74 variants per geometry (docs/architecture.md). */
 static inline int csph_terms_compiled(int mask) {
   return csph_terms_valid(mask) && !(mask & CSPH_T_GENERIC_ONLY) &&
          (!(mask & CSPH_T_WENDLAND) || !(mask & CSPH_T_OPTIONAL)) &&
-         (!(mask & CSPH_T_VISC) || !(mask & CSPH_T_OPTIONAL & ~CSPH_T_VISC));
+         (!(mask & CSPH_T_VISC) || !(mask & CSPH_T_OPTIONAL & ~(CSPH_T_VISC | CSPH_T_VISCCTL)));
 }
 
 /* The axisymmetric (r-z) geometry: the terms it does not have yet (heat conduction needs the ring
@@ -77,7 +77,7 @@ static inline int csph_terms_compiled(int mask) {
  * compiled r-z pair loop, few to keep the build short: first-order and TKC-MUSCL gas and strength
  * (minmod, the solids' default; with or without the open interfaces of a rigid wall or a second
  * body), with the cubic spline. The others run the generic loop (reported, as above). */
-#define CSPH_T_RZ_MISSING (CSPH_T_CONDUCT | CSPH_T_VISC)
+#define CSPH_T_RZ_MISSING (CSPH_T_CONDUCT | CSPH_T_VISC | CSPH_T_VISCCTL)
 static inline int csph_terms_compiled_rz(int mask) {
   const int solid = mask & (CSPH_T_STRENGTH | CSPH_T_CONTACT), rest = mask & ~solid;
   return csph_terms_valid(mask) && (rest == 0 || rest == (CSPH_T_TKC | CSPH_T_MUSCL) ||
@@ -86,10 +86,11 @@ static inline int csph_terms_compiled_rz(int mask) {
 
 /* The terms the gradient pre-pass depends on (0: it does not run): L_a with TKC, the particle
  * gradients with MUSCL, the velocity gradient with the physical viscosity (METHOD 6.1), the
+ * Shepard sum of the viscosity control (its free-surface test), the
  * gradient of S with MUSCL and strength, the kernel and its floor. */
 static inline int csph_terms_gradient(int mask) {
   if (!(mask & (CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_VISC))) return 0;
-  return mask & (CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_VISC | CSPH_T_WENDLAND | CSPH_T_CORE |
+  return mask & (CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_VISC | CSPH_T_VISCCTL | CSPH_T_WENDLAND | CSPH_T_CORE |
                  ((mask & CSPH_T_MUSCL) ? CSPH_T_STRENGTH : 0));
 }
 

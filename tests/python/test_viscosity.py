@@ -15,13 +15,13 @@ from pycsph.viscosity import estimates, lattice_coefficient
 RHO, ETA, LY, K_H = 1e3, 1e-3, 1e-3, 1.55
 
 
-def shear_wave(ratio, scheme, ny=32, amp=1e-6):
+def shear_wave(ratio, scheme, ny=32, amp=1e-6, control="off"):
     """u_x = amp sin(k y) in a periodic box (8 x ny), the sound speed set so that the first-order
     estimate eta_num is ratio * eta, run to nu k^2 t = 0.3; returns (nu_eff / nu, simulation)."""
     dx, k = LY / ny, 2.0 * math.pi / LY
     c = ratio * ETA / (lattice_coefficient(2, K_H) * RHO * K_H * dx)
     fluid = cs.LinearElastic(rho0=RHO, c0=c, viscosity=ETA)  # no background pressure (METHOD 6.4)
-    sc = cs.Scene(dim=2, scheme=cases.scheme(scheme, k_h=K_H))
+    sc = cs.Scene(dim=2, scheme=cases.scheme(scheme, k_h=K_H, viscosity_control=control))
     sc.set_boundary(0, "periodic", "periodic", bounds=(0.0, 8 * dx))
     sc.set_boundary(1, "periodic", "periodic", bounds=(0.0, LY))
     sc.add_block(fluid, (0.0, 0.0), (8 * dx, LY), rho=RHO, e=0.0, dx=dx,
@@ -45,14 +45,14 @@ def test_shear_wave_decay(scheme, ratio, expected):
     assert estimates(sim)[0]["ratio"] == pytest.approx(ratio, rel=1e-6)
 
 
-def random_box(dim, scheme, viscosity, seed=7, side={1: 64, 2: 16, 3: 7}):
+def random_box(dim, scheme, viscosity, seed=7, side={1: 64, 2: 16, 3: 7}, control="off"):
     """Jittered lattice in the periodic unit box, random density, pressure and velocity."""
     rng = np.random.default_rng(seed)
     n = side[dim]
     cells = np.stack(np.meshgrid(*[np.arange(n)] * dim, indexing="ij"), axis=-1).reshape(-1, dim)
     x = (cells + 0.5 + 0.4 * (rng.random(cells.shape) - 0.5)) / n
     rho = 0.8 + 0.4 * rng.random(len(x))
-    scene = cs.Scene(dim=dim, scheme=cases.scheme(scheme))
+    scene = cs.Scene(dim=dim, scheme=cases.scheme(scheme, viscosity_control=control))
     scene.add_particles(cs.IdealGas(viscosity=viscosity), x=x, m=rho / n**dim, rho=rho,
                         p=0.5 + rng.random(len(x)), v=0.6 * (rng.random(x.shape) - 0.5))
     for axis in range(dim):
@@ -74,6 +74,46 @@ def test_conservation_and_heating(dim, scheme):
     assert abs(drift["energy"]) < 1e-12
     ref_end = ref.run(end["t"])  # the inviscid box over the same time
     assert end["kinetic"] < 0.98 * ref_end["kinetic"]
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3])
+@pytest.mark.parametrize("scheme", ["csph-rk2", "tkc-muscl"])
+def test_conservation_with_the_control(dim, scheme):
+    """The control (METHOD 6.3) changes the pair's viscosity by the same number from both sides:
+    momentum and total energy stay to round-off, and the control did act (the run differs)."""
+    sim = random_box(dim, scheme, 0.05, control="on")
+    off = random_box(dim, scheme, 0.05)
+    end = sim.run(1e30, max_steps=60)
+    drift = sim.drift(end)
+    assert abs(drift["momentum"]) < 1e-12
+    assert abs(drift["energy"]) < 1e-12
+    off.run(end["t"])
+    assert np.max(np.abs(sim.v - off.v)) > 1e-6
+
+
+def test_shear_wave_with_the_control():
+    """First-order CSPH at eta_num / eta = 1 decays at 1.99 nu (test_shear_wave_decay); with the
+    control, which removes its estimate c_d Zbar h, at nu to the 1.5 % the estimate is right to."""
+    nu_eff, _ = shear_wave(1.0, "csph-rk2", control="on")
+    assert nu_eff == pytest.approx(1.0, abs=0.03)
+
+
+def test_free_surface_support():
+    """The control's free-surface test: the Shepard sum is below 0.95 on the two outer rows of a
+    free slab and above it inside and next to a plate of prescribed particles."""
+    fluid = cs.LinearElastic(rho0=RHO, c0=1.0, viscosity=ETA)
+    sc = cs.Scene(dim=2, scheme=cases.scheme("tkc-muscl", k_h=K_H, viscosity_control="on"))
+    dx = 1e-5
+    sc.set_boundary(0, "periodic", "periodic", bounds=(0.0, 8 * dx))
+    sc.add_block(fluid, (0.0, 0.0), (8 * dx, 12 * dx), rho=RHO, e=0.0, dx=dx)
+    sc.add_block(cs.Prescribed(fluid), (0.0, -4 * dx), (8 * dx, 0.0), rho=RHO, e=0.0, dx=dx)
+    sim = cs.Simulation(sc, threads=1, progress=False)
+    sim.run(1e30, max_steps=1)
+    support, row = sim.field("support"), np.rint(sim.x[1] / dx - 0.5).astype(int)
+    fluid_rows = sim.mat == 0
+    assert np.all(support[fluid_rows & (row >= 10)] < 0.95)
+    assert np.all(support[fluid_rows & (row < 9)] > 0.95)
+    assert "support" not in random_box(2, "csph-rk2", 0.05).field_names()
 
 
 def test_viscous_time_step():

@@ -51,4 +51,22 @@ static inline double csph_wall_beta(int d, const double *wn, const double *xfw) 
   return beta > 1.0 ? beta : 1.0;
 }
 
+/* The Shepard sum below which a particle counts as near a free surface for the control. */
+#define CSPH_VCTL_SUPPORT 0.95
+
+/* The numerical viscosity control (METHOD 6.3): the share of the pair's viscosity that the scheme
+ * already supplies, eta_num,ab = c Zbar h_ab, Zbar = 2 Z_a Z_b / (Z_a + Z_b) (METHOD 6.2), c that
+ * of first-order or of reconstructed pairs; 0 where the estimate does not hold: a pair of two
+ * materials (a velocity gradient that may jump; a free and a prescribed particle, a wall, count as
+ * one: same_material), a pair that
+ * approaches faster than a third of the slower sound speed (a shock: 3 (u_a - u_b) > min c, u
+ * along n from a to b, the same number from either side), or a particle near a free surface
+ * (Shepard sum below CSPH_VCTL_SUPPORT). Symmetric in the pair, so conservation is unchanged. */
+static inline double csph_viscosity_control(int same_material, double approach, double c_min, double support_a,
+                                            double support_b, double c, double Za, double Zb, double hab) {
+  const int on = same_material && 3.0 * approach <= c_min && support_a >= CSPH_VCTL_SUPPORT &&
+                 support_b >= CSPH_VCTL_SUPPORT;
+  return on ? c * 2.0 * Za * Zb / (Za + Zb) * hab : 0.0;
+}
+
 #endif /* CSPH_PAIR_VISCOSITY_H */
