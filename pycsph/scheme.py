@@ -99,7 +99,7 @@ class Scheme:
         shear viscosity (METHOD 6.2; ``pycsph.viscosity``), so that the effective
         viscosity is the physical one. Off in pairs of two materials (walls of
         prescribed particles included), in pairs approaching faster than a third
-        of the sound speed (shocks) and within about two rows of a free surface.
+        of the sound speed (shocks) and on the two outer rows at a free surface.
         Only with a viscous material. Default "off" (docs/theory/viscosity.md).
     viscosity_control_muscl : float or None
         The share in (0, 1] of the first-order estimate that the control removes

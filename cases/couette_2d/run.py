@@ -139,20 +139,27 @@ def run(n=40, scheme="csph-rk2", t_end=None, threads=None, progress=False, flow=
     return ChannelRun(n, scheme, sim, cases.Timing(wall, steps, sim.n), errors, metrics, flow, ratio, samples, control)
 
 
-def table(ratios=(0.1, 1.0, 10.0), schemes=("csph-rk2", "tkc-muscl"), n=40, t_end=None, threads=1):
+def table(ratios=(0.1, 1.0, 10.0), schemes=("csph-rk2", "tkc-muscl"), controls=("off",), n=40, t_end=None,
+          threads=1):
     """Print the README table: the error at the sample times and at t_end (default T_END, the
-    steady state)."""
+    steady state) per flow, scheme, control and ratio; for Poiseuille the effective viscosity of
+    the profile's curvature at t_end and the excess it implies as a share of the estimate
+    eta_num (meaningful in the steady state only)."""
     t_end = T_END if t_end is None else float(t_end)
     times = [t for t in TIMES if t < t_end] + [t_end]
-    print("| flow | scheme | eta_num / eta | c (m/s) | " + " | ".join(f"t = {t:g}" for t in times)
-          + " | run time (s) |")
-    print("|---|---|---:|---:|" + "---:|" * len(times) + "---:|")
+    print("| flow | scheme | control | eta_num / eta | c (m/s) | " + " | ".join(f"t = {t:g}" for t in times)
+          + " | eta_eff / eta | excess / eta_num | run time (s) |")
+    print("|---|---|---|---:|---:|" + "---:|" * len(times) + "---:|---:|---:|")
     for flow in ("couette", "poiseuille"):
         for name in schemes:
-            for ratio in ratios:
-                r = run(n, name, t_end=t_end, threads=threads, flow=flow, ratio=ratio)
-                e = " | ".join(f"{err:.2%}" for _, err in r.samples)
-                print(f"| {flow} | {name} | {ratio:g} | {r.metrics['c']:.4g} | {e} | {r.timing.wall:.1f} |", flush=True)
+            for control in controls:
+                for ratio in ratios:
+                    r = run(n, name, t_end=t_end, threads=threads, flow=flow, ratio=ratio, control=control)
+                    e = " | ".join(f"{err:.2%}" for _, err in r.samples)
+                    eff = r.metrics.get("eta eff")
+                    viscous = (f"{eff:.4f} | {(eff - 1.0) / ratio:+.4f}" if eff is not None else "- | -")
+                    print(f"| {flow} | {name} | {control} | {ratio:g} | {r.metrics['c']:.4g} | {e} | {viscous} | "
+                          f"{r.timing.wall:.1f} |", flush=True)
 
 
 if __name__ == "__main__":

@@ -65,7 +65,7 @@ static inline int csph_terms_valid(int mask) { return mask >= 0 && mask <= CSPH_
  * with the Wendland kernel those without optional terms; none with a generic-only term; the
  * physical viscosity (with or without its control) only without the other optional terms (12 masks more). The others run the generic loop, which
  * the simulation reports (csph_sim_pair_loop): a slowdown is never silent. This keeps the build
- * at 74 variants per geometry (docs/architecture.md). */
+ * at 80 variants per geometry (docs/architecture.md). */
 static inline int csph_terms_compiled(int mask) {
   return csph_terms_valid(mask) && !(mask & CSPH_T_GENERIC_ONLY) &&
          (!(mask & CSPH_T_WENDLAND) || !(mask & CSPH_T_OPTIONAL)) &&

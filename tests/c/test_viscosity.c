@@ -30,8 +30,8 @@ static void control_switches(void) {
   CHECK(csph_viscosity_control(1, 0.33, 1.0, 1.0, 1.0, 0.1, 2.0, 6.0, 0.5) == on); /* 3 x 0.33 < 1 */
   CHECK(csph_viscosity_control(1, 0.34, 1.0, 1.0, 1.0, 0.1, 2.0, 6.0, 0.5) == 0.0); /* a shock */
   CHECK(csph_viscosity_control(0, 0.0, 1.0, 1.0, 1.0, 0.1, 2.0, 6.0, 0.5) == 0.0);  /* two materials */
-  CHECK(csph_viscosity_control(1, 0.0, 1.0, 0.94, 1.0, 0.1, 2.0, 6.0, 0.5) == 0.0); /* a free surface */
-  CHECK(csph_viscosity_control(1, 0.0, 1.0, 1.0, 0.94, 0.1, 2.0, 6.0, 0.5) == 0.0);
+  CHECK(csph_viscosity_control(1, 0.0, 1.0, 0.97, 1.0, 0.1, 2.0, 6.0, 0.5) == 0.0); /* a free surface */
+  CHECK(csph_viscosity_control(1, 0.0, 1.0, 1.0, 0.97, 0.1, 2.0, 6.0, 0.5) == 0.0);
 }
 
 static void coefficient(void) {

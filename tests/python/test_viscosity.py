@@ -99,8 +99,9 @@ def test_shear_wave_with_the_control():
 
 
 def test_free_surface_support():
-    """The control's free-surface test: the Shepard sum is below 0.95 on the two outer rows of a
-    free slab and above it inside and next to a plate of prescribed particles."""
+    """The control's free-surface test: the Shepard sum is below 0.98 on the two outer rows of a
+    free slab (0.72, 0.97 at k_h = 1.55) and above it inside and next to a plate of prescribed
+    particles (1.003)."""
     fluid = cs.LinearElastic(rho0=RHO, c0=1.0, viscosity=ETA)
     sc = cs.Scene(dim=2, scheme=cases.scheme("tkc-muscl", k_h=K_H, viscosity_control="on"))
     dx = 1e-5
@@ -111,8 +112,8 @@ def test_free_surface_support():
     sim.run(1e30, max_steps=1)
     support, row = sim.field("support"), np.rint(sim.x[1] / dx - 0.5).astype(int)
     fluid_rows = sim.mat == 0
-    assert np.all(support[fluid_rows & (row >= 10)] < 0.95)
-    assert np.all(support[fluid_rows & (row < 9)] > 0.95)
+    assert np.all(support[fluid_rows & (row >= 10)] < 0.98)
+    assert np.all(support[fluid_rows & (row < 10)] > 0.98)
     assert "support" not in random_box(2, "csph-rk2", 0.05).field_names()
 
 

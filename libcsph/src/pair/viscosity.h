@@ -52,7 +52,7 @@ static inline double csph_wall_beta(int d, const double *wn, const double *xfw) 
 }
 
 /* The Shepard sum below which a particle counts as near a free surface for the control. */
-#define CSPH_VCTL_SUPPORT 0.95
+#define CSPH_VCTL_SUPPORT 0.98
 
 /* The numerical viscosity control (METHOD 6.3): the share of the pair's viscosity that the scheme
  * already supplies, eta_num,ab = c Zbar h_ab, Zbar = 2 Z_a Z_b / (Z_a + Z_b) (METHOD 6.2), c that
