@@ -1,7 +1,10 @@
 """The physical viscosity (METHOD 1.5, 6.1; docs/theory/viscosity.md): the decay of a shear wave
-against the physical and the estimated numerical viscosity (METHOD 6.2, 6.4), conservation of
-momentum and total energy in a closed periodic box to round-off (METHOD 3.7), the viscous
-time-step limit, what is refused, and that an inviscid scene has no velocity-gradient array."""
+against the physical and the estimated numerical viscosity (METHOD 6.2, 6.4), with and without
+the control of METHOD 6.3, conservation of momentum and total energy in a closed periodic box to
+round-off (METHOD 3.7) with and without the control, its switches (a viscous shock tube it
+leaves alone, the free-surface test; the pair-level switches in tests/c/test_viscosity.c), the
+viscous time-step limit, what is refused, and that an inviscid scene has no velocity-gradient
+array."""
 
 import math
 
@@ -96,6 +99,32 @@ def test_shear_wave_with_the_control():
     control, which removes its estimate c_d Zbar h, at nu to the 1.5 % the estimate is right to."""
     nu_eff, _ = shear_wave(1.0, "csph-rk2", control="on")
     assert nu_eff == pytest.approx(1.0, abs=0.03)
+
+
+def viscous_tube(control, n=200, eta=1e-3):
+    """Sod's tube (1D, n spacings over [-0.5, 0.5]) of a gas with eta = 1e-3 Pa s, about the
+    first-order estimate c_d rho c h = 1.3e-3 of its left state, at t = 0.2: x, rho sorted."""
+    gas = cs.IdealGas(gamma=1.4, viscosity=eta)
+    sc = cs.Scene(dim=1, scheme=cases.scheme("tkc-muscl", viscosity_control=control))
+    sc.add_block(gas, (-0.5,), (0.0,), rho=1.0, p=1.0, dx=1.0 / n)
+    sc.add_block(gas, (0.0,), (0.5,), rho=0.125, p=0.1, dx=1.0 / n)
+    sim = cs.Simulation(sc, threads=1, progress=False)
+    sim.run(0.2)
+    order = np.argsort(sim.x[0])
+    return sim.x[0][order], sim.rho[order]
+
+
+def test_shock_tube_unchanged_by_the_control():
+    """With TKC-MUSCL the control removes 1.4 % of the first-order estimate where it acts (the
+    rarefaction, the contact) and nothing in the shock (3 du > c there): measured max |d rho|
+    6.4e-4 at the rarefaction's head and 1.6e-4 around the shock (x in [0.3, 0.4]), of a jump of
+    0.875 (docs/theory/viscosity.md). The bounds are three times those."""
+    x, off = viscous_tube("off")
+    _, on = viscous_tube("on")
+    change = np.abs(on - off)
+    assert change.max() < 2e-3
+    assert change[(x > 0.3) & (x < 0.4)].max() < 5e-4
+    assert change.max() > 0.0  # the control acted
 
 
 def test_free_surface_support():
