@@ -51,6 +51,10 @@ static csph_sim *two_material_box(csph_ctx *ctx, int dim, int wendland, int n, u
   int64_t total = 1, st;
   for (int k = 0; k < dim; ++k) total *= n;
   OK(ctx, csph_sim_resize(sim, total));
+  /* the fields the VISC and VISCCTL variants read (wall_n, support; the library has them only in
+   * viscous scenes, which exclude strength) */
+  sim->need |= CSPH_NEED_VISC | CSPH_NEED_VISCCTL;
+  OK(ctx, csph_parts_reset(sim, total));
   /* the coefficient the CONDUCT variants read (set after resize: the library refuses it in a scene
    * with strength) */
   sim->cfg.conduction = 0.3;
@@ -86,6 +90,9 @@ static csph_sim *two_material_box(csph_ctx *ctx, int dim, int wendland, int n, u
       for (int k = 0; k < 3; ++k) s[k] -= tr;
       for (int k = 0; k < 6; ++k) S[k * st + i] = s[k];
     }
+  /* the viscosity control's bit: the pre-pass fills support (the jittered lattice's Shepard sums
+   * put pairs on both sides of its threshold) and the view gets the control's coefficients */
+  sim->terms |= CSPH_T_VISCCTL;
   OK(ctx, csph_rhs(sim));
   return sim;
 }
