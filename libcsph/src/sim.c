@@ -36,6 +36,7 @@ int csph_sim_destroy(csph_sim **sim) {
     free(s->shock_slopes);
     free(s->viscosity);
     free(s->p_lowest);
+    free(s->prescribed);
     free(s->ghost);
     csph_comm_release(s);
     free(s->nb_start);
@@ -91,6 +92,10 @@ int csph_sim_add_material(csph_sim *sim, const csph_material *mat, int *id) {
   if (!lowest) return csph_error(sim->ctx, CSPH_ERR_NOMEM, "out of memory for materials");
   sim->p_lowest = lowest;
   lowest[sim->nmat] = csph_eos_p_lowest(mat);
+  int32_t *walls = realloc(sim->prescribed, (size_t)(sim->nmat + 1) * sizeof(*walls));
+  if (!walls) return csph_error(sim->ctx, CSPH_ERR_NOMEM, "out of memory for materials");
+  sim->prescribed = walls;
+  walls[sim->nmat] = mat->motion == CSPH_MOTION_PRESCRIBED;
   *id = sim->nmat++;
   return CSPH_OK;
 }

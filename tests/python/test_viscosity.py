@@ -1,7 +1,10 @@
 """The physical viscosity (METHOD 1.5, 6.1; docs/theory/viscosity.md): the decay of a shear wave
-against the physical and the estimated numerical viscosity (METHOD 6.2, 6.4), conservation of
-momentum and total energy in a closed periodic box to round-off (METHOD 3.7), the viscous
-time-step limit, what is refused, and that an inviscid scene has no velocity-gradient array."""
+against the physical and the estimated numerical viscosity (METHOD 6.2, 6.4), with and without
+the control of METHOD 6.3, conservation of momentum and total energy in a closed periodic box to
+round-off (METHOD 3.7) with and without the control, its switches (a viscous shock tube it
+leaves alone, the free-surface test; the pair-level switches in tests/c/test_viscosity.c), the
+viscous time-step limit, what is refused, and that an inviscid scene has no velocity-gradient
+array."""
 
 import math
 
@@ -15,13 +18,13 @@ from pycsph.viscosity import estimates, lattice_coefficient
 RHO, ETA, LY, K_H = 1e3, 1e-3, 1e-3, 1.55
 
 
-def shear_wave(ratio, scheme, ny=32, amp=1e-6):
+def shear_wave(ratio, scheme, ny=32, amp=1e-6, control="off"):
     """u_x = amp sin(k y) in a periodic box (8 x ny), the sound speed set so that the first-order
     estimate eta_num is ratio * eta, run to nu k^2 t = 0.3; returns (nu_eff / nu, simulation)."""
     dx, k = LY / ny, 2.0 * math.pi / LY
     c = ratio * ETA / (lattice_coefficient(2, K_H) * RHO * K_H * dx)
     fluid = cs.LinearElastic(rho0=RHO, c0=c, viscosity=ETA)  # no background pressure (METHOD 6.4)
-    sc = cs.Scene(dim=2, scheme=cases.scheme(scheme, k_h=K_H))
+    sc = cs.Scene(dim=2, scheme=cases.scheme(scheme, k_h=K_H, viscosity_control=control))
     sc.set_boundary(0, "periodic", "periodic", bounds=(0.0, 8 * dx))
     sc.set_boundary(1, "periodic", "periodic", bounds=(0.0, LY))
     sc.add_block(fluid, (0.0, 0.0), (8 * dx, LY), rho=RHO, e=0.0, dx=dx,
@@ -45,14 +48,14 @@ def test_shear_wave_decay(scheme, ratio, expected):
     assert estimates(sim)[0]["ratio"] == pytest.approx(ratio, rel=1e-6)
 
 
-def random_box(dim, scheme, viscosity, seed=7, side={1: 64, 2: 16, 3: 7}):
+def random_box(dim, scheme, viscosity, seed=7, side={1: 64, 2: 16, 3: 7}, control="off"):
     """Jittered lattice in the periodic unit box, random density, pressure and velocity."""
     rng = np.random.default_rng(seed)
     n = side[dim]
     cells = np.stack(np.meshgrid(*[np.arange(n)] * dim, indexing="ij"), axis=-1).reshape(-1, dim)
     x = (cells + 0.5 + 0.4 * (rng.random(cells.shape) - 0.5)) / n
     rho = 0.8 + 0.4 * rng.random(len(x))
-    scene = cs.Scene(dim=dim, scheme=cases.scheme(scheme))
+    scene = cs.Scene(dim=dim, scheme=cases.scheme(scheme, viscosity_control=control))
     scene.add_particles(cs.IdealGas(viscosity=viscosity), x=x, m=rho / n**dim, rho=rho,
                         p=0.5 + rng.random(len(x)), v=0.6 * (rng.random(x.shape) - 0.5))
     for axis in range(dim):
@@ -74,6 +77,73 @@ def test_conservation_and_heating(dim, scheme):
     assert abs(drift["energy"]) < 1e-12
     ref_end = ref.run(end["t"])  # the inviscid box over the same time
     assert end["kinetic"] < 0.98 * ref_end["kinetic"]
+
+
+@pytest.mark.parametrize("dim", [1, 2, 3])
+@pytest.mark.parametrize("scheme", ["csph-rk2", "tkc-muscl"])
+def test_conservation_with_the_control(dim, scheme):
+    """The control (METHOD 6.3) changes the pair's viscosity by the same number from both sides:
+    momentum and total energy stay to round-off, and the control did act (the run differs)."""
+    sim = random_box(dim, scheme, 0.05, control="on")
+    off = random_box(dim, scheme, 0.05)
+    end = sim.run(1e30, max_steps=60)
+    drift = sim.drift(end)
+    assert abs(drift["momentum"]) < 1e-12
+    assert abs(drift["energy"]) < 1e-12
+    off.run(end["t"])
+    assert np.max(np.abs(sim.v - off.v)) > 1e-6
+
+
+def test_shear_wave_with_the_control():
+    """First-order CSPH at eta_num / eta = 1 decays at 1.99 nu (test_shear_wave_decay); with the
+    control, which removes its estimate c_d Zbar h, at nu to the 1.5 % the estimate is right to."""
+    nu_eff, _ = shear_wave(1.0, "csph-rk2", control="on")
+    assert nu_eff == pytest.approx(1.0, abs=0.03)
+
+
+def viscous_tube(control, n=200, eta=1e-3):
+    """Sod's tube (1D, n spacings over [-0.5, 0.5]) of a gas with eta = 1e-3 Pa s, about the
+    first-order estimate c_d rho c h = 1.3e-3 of its left state, at t = 0.2: x, rho sorted."""
+    gas = cs.IdealGas(gamma=1.4, viscosity=eta)
+    sc = cs.Scene(dim=1, scheme=cases.scheme("tkc-muscl", viscosity_control=control))
+    sc.add_block(gas, (-0.5,), (0.0,), rho=1.0, p=1.0, dx=1.0 / n)
+    sc.add_block(gas, (0.0,), (0.5,), rho=0.125, p=0.1, dx=1.0 / n)
+    sim = cs.Simulation(sc, threads=1, progress=False)
+    sim.run(0.2)
+    order = np.argsort(sim.x[0])
+    return sim.x[0][order], sim.rho[order]
+
+
+def test_shock_tube_unchanged_by_the_control():
+    """With TKC-MUSCL the control removes 1.4 % of the first-order estimate where it acts (the
+    rarefaction, the contact) and nothing in the shock (3 du > c there): measured max |d rho|
+    6.4e-4 at the rarefaction's head and 1.6e-4 around the shock (x in [0.3, 0.4]), of a jump of
+    0.875 (docs/theory/viscosity.md). The bounds are three times those."""
+    x, off = viscous_tube("off")
+    _, on = viscous_tube("on")
+    change = np.abs(on - off)
+    assert change.max() < 2e-3
+    assert change[(x > 0.3) & (x < 0.4)].max() < 5e-4
+    assert change.max() > 0.0  # the control acted
+
+
+def test_free_surface_support():
+    """The control's free-surface test: the Shepard sum is below 0.98 on the two outer rows of a
+    free slab (0.72, 0.97 at k_h = 1.55) and above it inside and next to a plate of prescribed
+    particles (1.003)."""
+    fluid = cs.LinearElastic(rho0=RHO, c0=1.0, viscosity=ETA)
+    sc = cs.Scene(dim=2, scheme=cases.scheme("tkc-muscl", k_h=K_H, viscosity_control="on"))
+    dx = 1e-5
+    sc.set_boundary(0, "periodic", "periodic", bounds=(0.0, 8 * dx))
+    sc.add_block(fluid, (0.0, 0.0), (8 * dx, 12 * dx), rho=RHO, e=0.0, dx=dx)
+    sc.add_block(cs.Prescribed(fluid), (0.0, -4 * dx), (8 * dx, 0.0), rho=RHO, e=0.0, dx=dx)
+    sim = cs.Simulation(sc, threads=1, progress=False)
+    sim.run(1e30, max_steps=1)
+    support, row = sim.field("support"), np.rint(sim.x[1] / dx - 0.5).astype(int)
+    fluid_rows = sim.mat == 0
+    assert np.all(support[fluid_rows & (row >= 10)] < 0.98)
+    assert np.all(support[fluid_rows & (row < 10)] > 0.98)
+    assert "support" not in random_box(2, "csph-rk2", 0.05).field_names()
 
 
 def test_viscous_time_step():
