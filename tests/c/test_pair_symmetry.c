@@ -37,6 +37,8 @@ static void randomise(csph_sim *sim, uint64_t *seed) {
     for (int k = 0; k < 3; ++k) tr += s[k] / 3.0;
     for (int k = 0; k < 6; ++k) S[k * st + i] = s[k] - (k < 3 ? tr : 0.0);
     for (int k = 0; k < 6; ++k) R[k * st + i] = 0.2 * (test_rand(seed) - 0.5);
+    /* Shepard sums on both sides of the viscosity control's free-surface threshold 0.98 */
+    CSPH_R(sim, SUPPORT)[i] = 0.9 + 0.2 * test_rand(seed);
   }
 }
 
@@ -84,6 +86,10 @@ int main(void) {
       OK(ctx, csph_sim_add_material(sim, &solid, &id));
       OK(ctx, csph_sim_add_material(sim, &gas, &id));
       OK(ctx, csph_sim_resize(sim, 2));
+      /* the fields the VISC and VISCCTL variants read (wall_n, support: the library has them only
+       * in viscous scenes, which exclude strength) */
+      sim->need |= CSPH_NEED_VISC | CSPH_NEED_VISCCTL;
+      OK(ctx, csph_parts_reset(sim, 2));
       sim->cfg.conduction = 0.7; /* read by the CONDUCT variants (refused with strength at resize) */
       int64_t st;
       double *x = test_field(ctx, sim, "x", &st), *m = test_field(ctx, sim, "m", NULL);
