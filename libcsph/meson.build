@@ -15,18 +15,21 @@ if get_option('native')
   hot_flags += cc.get_supported_arguments('-march=native')
 endif
 
-# Run-time dispatch (x86-64, not with -Dnative): the pair loops are compiled twice, for the
-# baseline and for x86-64-v3 (AVX2), and the loader picks one for the CPU (target_clones, ifunc).
-# FMA contraction is off in the pair loops of such a build, so that the result does not depend
-# on which one runs and every variant still equals the generic loop bit for bit.
+# Instruction-set clones (x86-64, not with -Dnative): the pair loops and the gradient pre-pass are
+# compiled once per clone, generic (the x86-64 baseline, SSE2, no FMA), v3 (x86-64-v3: AVX2, FMA)
+# and v4 (x86-64-v4: AVX-512, FMA, 512-bit vectors: one vector per CSPH_LANES lane block), and
+# src/isa.c picks the widest one the CPU has at run time (CSPH_ISA or csph_ctx_set_isa override).
+# The generic clone is the reference arithmetic (no contraction); v3 and v4 contract a*b+c into
+# FMA, which rounds once instead of twice (docs/architecture.md, "Instruction-set clones").
 dispatch = false
 if not get_option('native') and host_machine.cpu_family() == 'x86_64' and not get_option('dispatch').disabled()
-  dispatch = cc.links('''__attribute__((target_clones("default", "arch=x86-64-v3")))
-static int next(int x) { return x + 1; }
-int main(void) { return next(-1); }''', name : 'target_clones for x86-64-v3')
+  dispatch = cc.has_argument('-march=x86-64-v4') and cc.links('''int main(void) {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("x86-64-v3") + __builtin_cpu_supports("x86-64-v4") < 0; }''',
+    name : '-march=x86-64-v4 and __builtin_cpu_supports("x86-64-v4")')
 endif
 if get_option('dispatch').enabled() and not dispatch
-  error('-Ddispatch=enabled needs x86-64, gcc or clang with target_clones and ifunc, and -Dnative=false')
+  error('-Ddispatch=enabled needs x86-64, a gcc or clang that knows -march=x86-64-v4, and -Dnative=false')
 endif
 
 vs = meson.project_version().split('.')
@@ -45,7 +48,7 @@ csph_sources = files(
   'src/ctx.c', 'src/memory.c', 'src/fields.c', 'src/params.c', 'src/options.c', 'src/eos.c', 'src/sim.c', 'src/init.c',
   'src/parts.c', 'src/comm_serial.c', 'src/boundaries.c', 'src/grid.c', 'src/neighbors.c', 'src/neighbor_lists.c',
   'src/step.c', 'src/integrate.c', 'src/prescribed.c', 'src/writes.c', 'src/admissible.c', 'src/scales.c', 'src/estimate.c',
-  'src/pass_strength.c', 'src/flux_dispatch.c', 'src/terms.c')
+  'src/pass_strength.c', 'src/flux_dispatch.c', 'src/isa.c', 'src/terms.c')
 # The pair loops: -O3 for the loop vectoriser's full cost model. Their neighbour sums are
 # fixed-order lane sums (src/lanes.h) that vectorise without reassociation, so reassociation is
 # off here: every compiled variant then equals the generic loop bit for bit. The strength+MUSCL
@@ -70,21 +73,36 @@ flux_multi_d_flags = cc.get_supported_arguments('-fira-algorithm=priority')
 csph_c_args = hot_flags + ['-DCSPH_BUILD_FLAGS="' + ' '.join(hot_flags) + '"',
   '-DCSPH_BUILD_OPT="optimization=' + get_option('optimization') + ' sanitize=' + get_option('b_sanitize') + '"']
 if dispatch
-  csph_c_args += ['-DCSPH_DISPATCH_X86_64_V3']
-  flux_flags += ['-ffp-contract=off']
+  csph_c_args += ['-DCSPH_DISPATCH']
+else
+  only_clone = get_option('native') ? 'native' : 'generic'
+  csph_c_args += ['-DCSPH_ISA_ONLY=' + only_clone]
 endif
 csph_deps = [m_dep, omp_dep]
 
-flux_lib_1d = static_library('csph_flux_1d', flux_sources[0], config_h, variants_h,
-  include_directories : csph_inc, c_args : csph_c_args + flux_flags, dependencies : csph_deps,
-  gnu_symbol_visibility : 'hidden', pic : true, install : false)
-flux_lib = static_library('csph_flux', flux_sources[1], flux_sources[2], flux_sources[3], config_h, variants_h,
-  link_whole : flux_lib_1d,
-  include_directories : csph_inc, c_args : csph_c_args + flux_flags + flux_multi_d_flags, dependencies : csph_deps,
-  gnu_symbol_visibility : 'hidden', pic : true, install : false)
+# One pair of static libraries per clone: 1D, and 2D + 3D + r-z (flux_multi_d_flags). The clone's
+# name is the suffix of the loop tables it exports (flux_common.h, CSPH_ISA).
+if dispatch
+  isa_clones = {'generic' : ['-ffp-contract=off'],
+                'v3' : ['-march=x86-64-v3'],
+                'v4' : ['-march=x86-64-v4', '-mprefer-vector-width=512']}
+else
+  isa_clones = {only_clone : []}
+endif
+flux_libs = []
+foreach isa, isa_flags : isa_clones
+  isa_args = csph_c_args + flux_flags + cc.get_supported_arguments(isa_flags) + ['-DCSPH_ISA=' + isa]
+  flux_lib_1d = static_library('csph_flux_1d_' + isa, flux_sources[0], config_h, variants_h,
+    include_directories : csph_inc, c_args : isa_args, dependencies : csph_deps,
+    gnu_symbol_visibility : 'hidden', pic : true, install : false)
+  flux_libs += static_library('csph_flux_' + isa, flux_sources[1], flux_sources[2], flux_sources[3], config_h,
+    variants_h, link_whole : flux_lib_1d,
+    include_directories : csph_inc, c_args : isa_args + flux_multi_d_flags, dependencies : csph_deps,
+    gnu_symbol_visibility : 'hidden', pic : true, install : false)
+endforeach
 
 # Static library: linked into the Python extension and the C tests.
-csph_static = static_library('csph', csph_sources, config_h, variants_h, link_whole : flux_lib,
+csph_static = static_library('csph', csph_sources, config_h, variants_h, link_whole : flux_libs,
   include_directories : csph_inc, c_args : csph_c_args, dependencies : csph_deps,
   gnu_symbol_visibility : 'hidden', pic : true, install : false)
 csph_dep = declare_dependency(link_with : csph_static, include_directories : csph_inc,
@@ -92,7 +110,7 @@ csph_dep = declare_dependency(link_with : csph_static, include_directories : csp
 
 # Shared library + pkg-config for embedding in other C or Fortran codes (not part of the wheel).
 if not get_option('python')
-  csph_shared = shared_library('csph', csph_sources, config_h, variants_h, link_whole : flux_lib,
+  csph_shared = shared_library('csph', csph_sources, config_h, variants_h, link_whole : flux_libs,
     include_directories : csph_inc, c_args : csph_c_args, dependencies : csph_deps,
     gnu_symbol_visibility : 'hidden', version : meson.project_version(), install : true)
   install_headers('include/csph.h', config_h)

@@ -76,6 +76,14 @@ def pair_variants(int geometry):
     return count
 
 
+def isa_clones():
+    """Names of the instruction-set clones of this build that this CPU runs, narrowest first
+    (e.g. ``["generic", "v3", "v4"]``): the values Context.isa and CSPH_ISA accept here."""
+    cdef char buf[256]
+    c.csph_isa_clones(buf, sizeof(buf))
+    return (<bytes>buf).decode().split()
+
+
 def status_name(int status):
     """Text of a library status code (``0`` is ``"ok"``)."""
     return (<bytes>c.csph_status_name(status)).decode()
@@ -125,6 +133,19 @@ cdef class Context:
     @threads.setter
     def threads(self, int n):
         _check(self, c.csph_ctx_set_threads(self.ptr, n))
+
+    @property
+    def isa(self):
+        """Instruction-set clone the pair loops run ("generic", "v3", "v4", or "native"); set a
+        clone's name, or "auto" for the CSPH_ISA environment variable if set, else the widest
+        clone this CPU runs. NotImplementedError for a clone this build or CPU lacks."""
+        cdef const char *name = NULL
+        _check(self, c.csph_ctx_get_isa(self.ptr, &name))
+        return (<bytes>name).decode()
+
+    @isa.setter
+    def isa(self, name):
+        _check(self, c.csph_ctx_set_isa(self.ptr, str(name).encode()))
 
     @property
     def last_error(self):

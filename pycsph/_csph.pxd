@@ -28,6 +28,9 @@ cdef extern from "csph.h" nogil:
     const char *csph_ctx_last_error(const csph_ctx *ctx)
     int csph_ctx_set_threads(csph_ctx *ctx, int nthreads)
     int csph_ctx_get_threads(const csph_ctx *ctx, int *nthreads)
+    int csph_ctx_set_isa(csph_ctx *ctx, const char *name)
+    int csph_ctx_get_isa(csph_ctx *ctx, const char **name)
+    int csph_isa_clones(char *buf, size_t len)
     const char *csph_build_info()
     const char *csph_status_name(int status)
 

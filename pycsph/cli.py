@@ -181,7 +181,8 @@ def _cmd_info(args):
     print(f"build: OpenMP {'yes' if info['openmp'] == '1' else 'no'}, "
           f"MPI {'found, not used' if info['mpi'] == '1' else 'no'}, "
           f"precision {info['precision']}")
-    print(f"dispatch: {info.get('dispatch', 'none (one instruction set)')}")
+    print(f"dispatch: {info.get('dispatch', 'none (one instruction set)')}; this CPU runs "
+          f"{' '.join(_core.isa_clones())} (the widest by default; CSPH_ISA=<clone> forces one)")
     print("compiled pair-loop variants: " + ", ".join(
         f"{name} {_core.pair_variants(g)}"
         for g, name in ((1, "1D"), (2, "2D"), (3, "3D"), (_core.GEOMETRY_RZ, "r-z"))) +

@@ -49,6 +49,18 @@ CSPH_API const char *csph_ctx_last_error(const csph_ctx *ctx);
 CSPH_API int csph_ctx_set_threads(csph_ctx *ctx, int nthreads);
 /** Threads that loops will actually use. */
 CSPH_API int csph_ctx_get_threads(const csph_ctx *ctx, int *nthreads);
+/** Instruction-set clone of the pair loops of simulations in this context: "auto" (the default:
+ * the CSPH_ISA environment variable if it is set, else the widest clone this CPU runs), or a
+ * clone of this build: "generic" (x86-64 baseline, no FMA: the reference arithmetic), "v3"
+ * (AVX2 + FMA), "v4" (AVX-512 + FMA), or "native" in a -Dnative build. FMA rounds a*b+c once, so
+ * clones with and without it agree to rounding, not bit for bit; a given clone gives the same bits
+ * on any thread count (docs/architecture.md, "Instruction-set clones"). CSPH_ERR_UNSUPPORTED for a
+ * name that is not a clone of this build or a clone this CPU cannot run. */
+CSPH_API int csph_ctx_set_isa(csph_ctx *ctx, const char *name);
+/** Name of the clone the pair loops of ctx run (static string), resolving "auto" as above. */
+CSPH_API int csph_ctx_get_isa(csph_ctx *ctx, const char **name);
+/** Space-separated names of the clones of this build that this CPU runs, e.g. "generic v3 v4". */
+CSPH_API int csph_isa_clones(char *buf, size_t len);
 /** Build description: version, OpenMP, MPI, precision, optimisation level, sanitizers,
  *  dispatch, compiler flags. Static string. */
 CSPH_API const char *csph_build_info(void);

@@ -12,7 +12,9 @@
 int csph_ctx_create(csph_ctx **ctx) {
   if (!ctx) return CSPH_ERR_ARG;
   *ctx = calloc(1, sizeof(**ctx));
-  return *ctx ? CSPH_OK : CSPH_ERR_NOMEM;
+  if (!*ctx) return CSPH_ERR_NOMEM;
+  (*ctx)->isa = -1;
+  return CSPH_OK;
 }
 
 int csph_ctx_destroy(csph_ctx **ctx) {
@@ -100,8 +102,8 @@ int csph_ctx_get_threads(const csph_ctx *ctx, int *nthreads) {
 #define CSPH_INFO_MPI "0"
 #endif
 
-#ifdef CSPH_DISPATCH_X86_64_V3
-#define CSPH_INFO_DISPATCH " dispatch=x86-64-v3"
+#ifdef CSPH_DISPATCH
+#define CSPH_INFO_DISPATCH " dispatch=generic,v3,v4"
 #else
 #define CSPH_INFO_DISPATCH ""
 #endif

@@ -14,17 +14,11 @@
 #define CSPH_CAT_(a, b) a##b
 #define CSPH_CAT(a, b) CSPH_CAT_(a, b)
 
-/* Loops compiled once per instruction set and picked at load time (libcsph/meson.build) */
-#ifdef CSPH_DISPATCH_X86_64_V3
-#define CSPH_CLONES __attribute__((target_clones("default", "arch=x86-64-v3")))
-#else
-#define CSPH_CLONES
-#endif
 /* The parallel loop over the real particles of sim: range(&fv, lo, hi, arg) for each part
  * [lo, hi), fv the flux view of sim. The range functions hold the particle loops with a literal
  * term mask (OpenMP outlines a parallel region before constants propagate, so a mask passed into
- * the region would leave run-time branches) and are compiled once per instruction set
- * (CSPH_CLONES). The split: by default each thread takes one contiguous range of particles with
+ * the region would leave run-time branches); the file holding them is compiled once per
+ * instruction-set clone (CSPH_ISA_CLONES). The split: by default each thread takes one contiguous range of particles with
  * about equal neighbour-list work (csph_pair_split), which keeps a thread on its own part of the
  * domain, as a static schedule does, and balances scenes with dense regions. A build with
  * -DCSPH_PAIR_SCHEDULE=static|guided|dynamic uses an OpenMP loop over blocks of CSPH_BLOCK
@@ -92,19 +86,36 @@ typedef struct csph_flux_view {
 } csph_flux_view;
 void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv);
 
-/* The loops of each geometry (flux_loop.inc, gradient_loop.inc): tables of the compiled variants by
- * term mask (NULL where a mask has none) and the generic loops with the mask as a run-time value. */
-#define CSPH_GEOMETRY_LOOPS(g)                                           \
-  extern const csph_pair_loop csph_flux_table_##g[CSPH_T_ALL + 1];       \
-  extern const csph_pair_loop csph_gradient_table_##g[CSPH_T_ALL + 1];   \
-  void csph_flux_generic_##g(csph_sim *sim, int terms);                  \
-  void csph_gradient_generic_##g(csph_sim *sim, int terms);
-CSPH_GEOMETRY_LOOPS(1)
-CSPH_GEOMETRY_LOOPS(2)
-CSPH_GEOMETRY_LOOPS(3)
+/* The instruction-set clones of this build (libcsph/meson.build), in the order of their index
+ * (isa.c): the loop files are compiled once per clone with -DCSPH_ISA=<name>, and every symbol
+ * they export carries the clone's name as a suffix (CSPH_ISA_SYM). */
+#ifdef CSPH_DISPATCH
+#define CSPH_ISA_CLONES(X) X(generic) X(v3) X(v4)
+#else
+#define CSPH_ISA_CLONES(X) X(CSPH_ISA_ONLY)
+#endif
+#ifdef CSPH_ISA
+#define CSPH_ISA_SYM(name) CSPH_CAT(name, CSPH_CAT(_, CSPH_ISA))
+#endif
+
+/* The loops of each geometry and clone (flux_loop.inc, gradient_loop.inc): tables of the compiled
+ * variants by term mask (NULL where a mask has none) and the generic loops with the mask as a
+ * run-time value; the axisymmetric geometry has its own pair loops and the 2D gradient pre-pass
+ * (flux_rz.c). */
+#define CSPH_GEOMETRY_LOOPS(g, isa)                                              \
+  extern const csph_pair_loop csph_flux_table_##g##_##isa[CSPH_T_ALL + 1];       \
+  void csph_flux_generic_##g##_##isa(csph_sim *sim, int terms);
+#define CSPH_GRADIENT_LOOPS(g, isa)                                              \
+  extern const csph_pair_loop csph_gradient_table_##g##_##isa[CSPH_T_ALL + 1];   \
+  void csph_gradient_generic_##g##_##isa(csph_sim *sim, int terms);
+#define CSPH_CLONE_LOOPS_(isa)                                                                          \
+  CSPH_GEOMETRY_LOOPS(1, isa) CSPH_GEOMETRY_LOOPS(2, isa) CSPH_GEOMETRY_LOOPS(3, isa) CSPH_GEOMETRY_LOOPS(rz, isa) \
+  CSPH_GRADIENT_LOOPS(1, isa) CSPH_GRADIENT_LOOPS(2, isa) CSPH_GRADIENT_LOOPS(3, isa)
+#define CSPH_CLONE_LOOPS(isa) CSPH_CLONE_LOOPS_(isa)
+CSPH_ISA_CLONES(CSPH_CLONE_LOOPS)
+#undef CSPH_CLONE_LOOPS
+#undef CSPH_CLONE_LOOPS_
+#undef CSPH_GRADIENT_LOOPS
 #undef CSPH_GEOMETRY_LOOPS
-/* the axisymmetric geometry: its own pair loops, the 2D gradient pre-pass (flux_rz.c) */
-extern const csph_pair_loop csph_flux_table_rz[CSPH_T_ALL + 1];
-void csph_flux_generic_rz(csph_sim *sim, int terms);
 
 #endif /* CSPH_FLUX_COMMON_H */

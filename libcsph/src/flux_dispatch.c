@@ -28,21 +28,26 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
 }
 
 /* The loops of each geometry, by its csph_geometry value; the axisymmetric one (slot 4) has its
- * own pair loops and the 2D gradient pre-pass. */
+ * own pair loops and the 2D gradient pre-pass. One row per instruction-set clone (isa.c). */
 typedef struct {
   const csph_pair_loop *flux, *gradient;
   csph_pair_loop flux_generic, gradient_generic;
 } geometry_loops;
 
-#define CSPH_LOOPS(g) {csph_flux_table_##g, csph_gradient_table_##g, csph_flux_generic_##g, csph_gradient_generic_##g}
-static const geometry_loops loops[5] = {
-    {0}, CSPH_LOOPS(1), CSPH_LOOPS(2), CSPH_LOOPS(3),
-    {csph_flux_table_rz, csph_gradient_table_2, csph_flux_generic_rz, csph_gradient_generic_2}};
+#define CSPH_LOOPS(g, isa) \
+  {csph_flux_table_##g##_##isa, csph_gradient_table_##g##_##isa, csph_flux_generic_##g##_##isa, csph_gradient_generic_##g##_##isa}
+#define CSPH_CLONE_ROW_(isa)                                                      \
+  {{0}, CSPH_LOOPS(1, isa), CSPH_LOOPS(2, isa), CSPH_LOOPS(3, isa),                \
+   {csph_flux_table_rz_##isa, csph_gradient_table_2_##isa, csph_flux_generic_rz_##isa, csph_gradient_generic_2_##isa}},
+#define CSPH_CLONE_ROW(isa) CSPH_CLONE_ROW_(isa)
+static const geometry_loops loops[][5] = {CSPH_ISA_CLONES(CSPH_CLONE_ROW)};
+#undef CSPH_CLONE_ROW
+#undef CSPH_CLONE_ROW_
 #undef CSPH_LOOPS
 
-static const geometry_loops *loops_of(int geometry) {
-  return geometry >= 0 && geometry < (int)(sizeof(loops) / sizeof(loops[0])) && loops[geometry].flux ? &loops[geometry]
-                                                                                                   : NULL;
+static const geometry_loops *loops_of(int isa, int geometry) {
+  if (isa < 0 || isa >= (int)(sizeof(loops) / sizeof(loops[0]))) return NULL;
+  return geometry >= 0 && geometry < 5 && loops[isa][geometry].flux ? &loops[isa][geometry] : NULL;
 }
 
 static csph_pair_loop pick(const csph_pair_loop *table, csph_pair_loop generic, int terms, int *compiled) {
@@ -51,24 +56,24 @@ static csph_pair_loop pick(const csph_pair_loop *table, csph_pair_loop generic, 
   return fn ? fn : generic;
 }
 
-csph_pair_loop csph_flux_loop(int geometry, int terms, int *compiled) {
-  const geometry_loops *g = loops_of(geometry);
+csph_pair_loop csph_flux_loop(int isa, int geometry, int terms, int *compiled) {
+  const geometry_loops *g = loops_of(isa, geometry);
   return g ? pick(g->flux, g->flux_generic, terms, compiled) : NULL;
 }
 
-csph_pair_loop csph_gradient_loop(int geometry, int terms, int *compiled) {
-  const geometry_loops *g = loops_of(geometry);
+csph_pair_loop csph_gradient_loop(int isa, int geometry, int terms, int *compiled) {
+  const geometry_loops *g = loops_of(isa, geometry);
   return g ? pick(g->gradient, g->gradient_generic, csph_terms_gradient(terms), compiled) : NULL;
 }
 
-void csph_flux_generic(csph_sim *sim, int terms) {
-  const geometry_loops *g = loops_of(sim->cfg.geometry);
+void csph_flux_generic(int isa, csph_sim *sim, int terms) {
+  const geometry_loops *g = loops_of(isa, sim->cfg.geometry);
   if (g) g->flux_generic(sim, terms);
 }
 
 int csph_pair_variants(int geometry, int *count) {
   if (!count) return CSPH_ERR_ARG;
-  const geometry_loops *g = loops_of(geometry);
+  const geometry_loops *g = loops_of(0, geometry); /* every clone has the same variants */
   *count = 0;
   for (int m = 0; g && m <= CSPH_T_ALL; ++m) *count += g->flux[m] != NULL;
   return CSPH_OK;
@@ -78,7 +83,7 @@ int csph_sim_pair_loop(const csph_sim *sim, int *terms, int *compiled) {
   CSPH_CHECK_HANDLE(sim);
   if (!terms || !compiled) return csph_error(sim->ctx, CSPH_ERR_ARG, "csph_sim_pair_loop: NULL argument");
   *terms = sim->terms;
-  if (!csph_flux_loop(sim->cfg.geometry, sim->terms, compiled)) *compiled = 0;
+  if (!csph_flux_loop(0, sim->cfg.geometry, sim->terms, compiled)) *compiled = 0;
   return CSPH_OK;
 }
 

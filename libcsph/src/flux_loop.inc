@@ -457,7 +457,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
 /* One compiled loop per term mask of CSPH_FLUX_VARIANTS (csph_variants.h, generated from the
  * rules of terms.h), run by CSPH_BLOCK_LOOP (flux_common.h). */
 #define CSPH_VARIANT(t)                                                                                    \
-  CSPH_CLONES static void CSPH_CAT(flux_range_##t##_, D)(const csph_flux_view *fv, int64_t lo, int64_t hi,   \
+  static void CSPH_CAT(flux_range_##t##_, D)(const csph_flux_view *fv, int64_t lo, int64_t hi,   \
                                                          int unused) {                                      \
     (void)unused;                                                                                          \
     for (int64_t a = lo; a < hi; ++a) CSPH_CAT(flux_particle_, D)(fv, a, t);                               \
@@ -470,15 +470,15 @@ CSPH_LOOP_VARIANTS(CSPH_VARIANT)
 #undef CSPH_VARIANT
 
 #define CSPH_V(t) [t] = CSPH_CAT(flux_variant_##t##_, D),
-const csph_pair_loop CSPH_CAT(csph_flux_table_, G)[CSPH_T_ALL + 1] = {CSPH_LOOP_VARIANTS(CSPH_V)};
+const csph_pair_loop CSPH_ISA_SYM(CSPH_CAT(csph_flux_table_, G))[CSPH_T_ALL + 1] = {CSPH_LOOP_VARIANTS(CSPH_V)};
 #undef CSPH_V
 
 /* The same body with the mask as a run-time value: the reference every variant must match, and
  * the loop of a mask without a compiled variant. */
-CSPH_CLONES static void CSPH_CAT(flux_range_generic_, D)(const csph_flux_view *fv, int64_t lo, int64_t hi, int terms) {
+static void CSPH_CAT(flux_range_generic_, D)(const csph_flux_view *fv, int64_t lo, int64_t hi, int terms) {
   for (int64_t a = lo; a < hi; ++a) CSPH_CAT(flux_particle_, D)(fv, a, terms);
 }
-void CSPH_CAT(csph_flux_generic_, G)(csph_sim *sim, int terms) CSPH_BLOCK_LOOP(CSPH_CAT(flux_range_generic_, D), terms)
+void CSPH_ISA_SYM(CSPH_CAT(csph_flux_generic_, G))(csph_sim *sim, int terms) CSPH_BLOCK_LOOP(CSPH_CAT(flux_range_generic_, D), terms)
 
 #undef PART
 #undef PAIR

@@ -114,7 +114,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
 /* One compiled pre-pass per mask of CSPH_GRADIENT_VARIANTS (csph_variants.h: the masks that
  * csph_terms_gradient gives for the compiled pair-loop masks), run by CSPH_BLOCK_LOOP. */
 #define CSPH_GRADIENT_VARIANT(t)                                                                             \
-  CSPH_CLONES static void CSPH_CAT(gradient_range_##t##_, D)(const csph_flux_view *fv, int64_t lo, int64_t hi,  \
+  static void CSPH_CAT(gradient_range_##t##_, D)(const csph_flux_view *fv, int64_t lo, int64_t hi,  \
                                                              int unused) {                                   \
     (void)unused;                                                                                           \
     for (int64_t a = lo; a < hi; ++a) CSPH_CAT(gradient_particle_, D)(fv, a, t);                            \
@@ -127,15 +127,15 @@ CSPH_GRADIENT_VARIANTS(CSPH_GRADIENT_VARIANT)
 #undef CSPH_GRADIENT_VARIANT
 
 #define CSPH_V(t) [t] = CSPH_CAT(gradient_variant_##t##_, D),
-const csph_pair_loop CSPH_CAT(csph_gradient_table_, D)[CSPH_T_ALL + 1] = {CSPH_GRADIENT_VARIANTS(CSPH_V)};
+const csph_pair_loop CSPH_ISA_SYM(CSPH_CAT(csph_gradient_table_, D))[CSPH_T_ALL + 1] = {CSPH_GRADIENT_VARIANTS(CSPH_V)};
 #undef CSPH_V
 
 /* The pre-pass with its mask as a run-time value (for masks without a compiled variant). */
-CSPH_CLONES static void CSPH_CAT(gradient_range_generic_, D)(const csph_flux_view *fv, int64_t lo, int64_t hi,
+static void CSPH_CAT(gradient_range_generic_, D)(const csph_flux_view *fv, int64_t lo, int64_t hi,
                                                              int terms) {
   for (int64_t a = lo; a < hi; ++a) CSPH_CAT(gradient_particle_, D)(fv, a, terms);
 }
-void CSPH_CAT(csph_gradient_generic_, D)(csph_sim *sim, int terms)
+void CSPH_ISA_SYM(CSPH_CAT(csph_gradient_generic_, D))(csph_sim *sim, int terms)
     CSPH_BLOCK_LOOP(CSPH_CAT(gradient_range_generic_, D), terms)
 
 #undef D

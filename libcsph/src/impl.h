@@ -53,6 +53,7 @@ enum { CSPH_CHECK_NONE = 0, CSPH_CHECK_STATE = 1, CSPH_CHECK_RATE = 2 };
 struct csph_ctx {
   char msg[1024];
   int nthreads; /* 0: OpenMP runtime default */
+  int isa;      /* instruction-set clone of the pair loops (isa.c); -1: auto, not yet resolved */
 };
 
 struct csph_ghost; /* one ghost: its owner and transform (boundaries.h) */
@@ -256,12 +257,21 @@ int csph_guard_field(csph_sim *sim, int64_t i, int field, int comp, const char *
 int csph_terms_of(csph_ctx *ctx, const csph_config *cfg, const csph_material *mats, int nmat, int *terms);
 /* A pair loop or gradient pre-pass; a compiled variant ignores terms, the generic loop reads it. */
 typedef void (*csph_pair_loop)(csph_sim *sim, int terms);
-/* The loop of a geometry and term mask: the compiled variant (*compiled = 1), else the generic
- * loop (*compiled = 0); NULL for a geometry without loops (flux_dispatch.c). compiled may be NULL. */
-csph_pair_loop csph_flux_loop(int geometry, int terms, int *compiled);
-csph_pair_loop csph_gradient_loop(int geometry, int terms, int *compiled);
-/* The generic pair loop of sim's geometry with the given mask (the reference of the variant test). */
-void csph_flux_generic(csph_sim *sim, int terms);
+/* The loop of an instruction-set clone (isa.c: 0 the first, csph_isa_count), geometry and term
+ * mask: the compiled variant (*compiled = 1), else the generic loop (*compiled = 0); NULL for a
+ * clone or geometry without loops (flux_dispatch.c). compiled may be NULL. */
+csph_pair_loop csph_flux_loop(int isa, int geometry, int terms, int *compiled);
+csph_pair_loop csph_gradient_loop(int isa, int geometry, int terms, int *compiled);
+/* The generic pair loop of a clone and sim's geometry with the given mask (the reference of the
+ * variant test). */
+void csph_flux_generic(int isa, csph_sim *sim, int terms);
+/* Instruction-set clones (isa.c): how many this build has, the name of clone i, whether this CPU
+ * runs it, and the clone of ctx, resolved ("auto": CSPH_ISA, else the widest the CPU runs);
+ * CSPH_ERR_UNSUPPORTED for an unknown clone or one the CPU lacks. */
+int csph_isa_count(void);
+const char *csph_isa_name(int isa);
+int csph_isa_runs(int isa);
+int csph_isa_resolve(csph_ctx *ctx);
 /* strength (pass_strength.c): Jaumann rate of S, and the radial return after a stage */
 void csph_strength_rates(csph_sim *sim);
 void csph_strength_return(csph_sim *sim, int final);

@@ -10,6 +10,7 @@ int csph_sim_create(csph_ctx *ctx, const csph_config *cfg, csph_sim **out) {
   if (!cfg || !out) return csph_error(ctx, CSPH_ERR_ARG, "csph_sim_create: NULL argument");
   *out = NULL;
   CSPH_CALL(csph_config_check(ctx, cfg, NULL));
+  CSPH_CALL(csph_isa_resolve(ctx));
   int terms; /* before any material: strength and what depends on it come at csph_sim_resize */
   CSPH_CALL(csph_terms_of(ctx, cfg, NULL, 0, &terms));
   csph_sim *sim = calloc(1, sizeof(*sim));

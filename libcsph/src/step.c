@@ -30,10 +30,10 @@ int csph_rhs(csph_sim *sim) {
   csph_halo_update(sim, CSPH_HALO_STATE); /* the EOS outputs are derived with the state (integrate.c) */
   if (sim->terms & CSPH_T_ARTSTRESS) csph_artificial_stress(sim);
   if (csph_terms_gradient(sim->terms)) {
-    csph_gradient_loop(sim->cfg.geometry, sim->terms, NULL)(sim, sim->terms);
+    csph_gradient_loop(sim->ctx->isa, sim->cfg.geometry, sim->terms, NULL)(sim, sim->terms);
     csph_halo_update(sim, CSPH_HALO_GRADIENTS);
   }
-  csph_flux_loop(sim->cfg.geometry, sim->terms, NULL)(sim, sim->terms);
+  csph_flux_loop(sim->ctx->isa, sim->cfg.geometry, sim->terms, NULL)(sim, sim->terms);
   if (sim->terms & CSPH_T_STRENGTH) csph_strength_rates(sim);
   const double *g = sim->cfg.gravity;
   if (g[0] != 0.0 || g[1] != 0.0 || g[2] != 0.0) {

@@ -55,7 +55,7 @@ class RunLog:
         self.write("scheme: " + ", ".join(f"{k}={v}" for k, v in scheme.items()))
         loop = sim.core.pair_loop()
         self.write(f"pair loop: {'compiled' if loop['compiled'] else 'GENERIC (no compiled variant: slower)'}"
-                   f" for terms [{loop['terms']}]")
+                   f" for terms [{loop['terms']}], clone {sim.core.context.isa}")
         for k in range(sim.dim):
             lo, hi = config["bc_lo"][k], config["bc_hi"][k]
             box = "" if lo == hi == "free" else f" on [{config['box_lo'][k]:.9g}, {config['box_hi'][k]:.9g}]"

@@ -10,6 +10,7 @@
  * draws put the particles in two materials (first order, open interface), half in one. */
 #include <float.h>
 #include <math.h>
+#include <string.h>
 
 #include "flux_common.h"
 #include "pair/conduction.h"
@@ -58,8 +59,11 @@ int main(void) {
   OK(ctx, csph_ctx_create(&ctx));
   OK(ctx, csph_ctx_set_threads(ctx, 1));
   /* each side is a product of about five rounded factors (w, 1/rho, m, T*, U*): 8 eps bounds the
-   * difference of the two roundings */
-  const double tol = 8.0 * DBL_EPSILON;
+   * difference of the two roundings. A clone with FMA (v3, v4, native) rounds a fused a*b+c once,
+   * and the two sides fuse different products where the roles of a and b swap (a's term is the
+   * addend on one side, b's on the other), so a factor that is a sum with cancellation carries a
+   * rounding of its terms, not of itself: 64 eps there (worst seen 43 eps, a 3D draw). */
+  const double tol_generic = 8.0 * DBL_EPSILON, tol_fused = 64.0 * DBL_EPSILON;
   int checked = 0, exchanged = 0;
   uint64_t seed = 2024;
   for (int dim = 1; dim <= 3; ++dim)
@@ -113,10 +117,13 @@ int main(void) {
       mat = CSPH_I32(sim, MAT);
       for (int mask = 0; mask <= CSPH_T_ALL; ++mask) {
         if (!csph_terms_valid(mask)) continue;
+        for (int isa = 0; isa < csph_isa_count(); ++isa)
         for (int generic = 0; generic < 2; ++generic) {
+          if (!csph_isa_runs(isa)) continue;
+          const double tol = strcmp(csph_isa_name(isa), "generic") == 0 ? tol_generic : tol_fused;
           int compiled;
-          csph_pair_loop fn = csph_flux_loop(dim, mask, &compiled);
-          if (generic) csph_flux_generic(sim, mask);
+          csph_pair_loop fn = csph_flux_loop(isa, dim, mask, &compiled);
+          if (generic) csph_flux_generic(isa, sim, mask);
           else if (compiled) fn(sim, mask);
           else continue;
           /* the energy sums the work T*.U* and the conduction, which may partly cancel: the scale
@@ -133,7 +140,7 @@ int main(void) {
           ok &= fabs(dv[0]) > 0.0 || parted;
           exchanged += !parted;
           if (!ok)
-            fprintf(stderr, "%dD mask %d (%s loop, draw %d): m dv = %.17g / %.17g, m dE = %.17g / %.17g\n", dim, mask,
+            fprintf(stderr, "%s %dD mask %d (%s loop, draw %d): m dv = %.17g / %.17g, m dE = %.17g / %.17g\n", csph_isa_name(isa), dim, mask,
                     generic ? "generic" : "compiled", draw, m[0] * dv[0], m[1] * dv[1], m[0] * dE[0], m[1] * dE[1]);
           CHECK(ok);
           checked++;
@@ -142,7 +149,8 @@ int main(void) {
       csph_sim_destroy(&sim);
     }
   CHECK(exchanged > checked / 2);
-  printf("%d pair evaluations (%d exchanging momentum) antisymmetric to %g relative\n", checked, exchanged, tol);
+  printf("%d pair evaluations (%d exchanging momentum) antisymmetric to %g relative (%g with FMA)\n", checked, exchanged,
+         tol_generic, tol_fused);
   csph_ctx_destroy(&ctx);
   CHECK_DONE();
 }

@@ -1,6 +1,7 @@
 /* Every compiled pair-loop variant (one per geometry and term mask of csph_terms_compiled, terms.h;
- * for r-z csph_terms_compiled_rz)
- * gives bitwise the same rates as the generic loop with the mask as a run-time value.
+ * for r-z csph_terms_compiled_rz), in every instruction-set clone this CPU runs (isa.c), gives the
+ * rates of the reference: the generic loop (the mask as a run-time value) of the first clone, the
+ * x86-64 baseline of a dispatching build.
  *
  * Scene: a random-state periodic box (jittered lattice, random rho, p, v) of two materials, a
  * gas and a solid with a random deviatoric stress, so that every term has work to do: the MUSCL
@@ -10,9 +11,12 @@
  * pre-pass) and the two loops run on it in turn. Outputs: deps, dv, dE, vsig, and the contact
  * velocity gradient with strength.
  *
- * Bitwise holds where the compiler cannot fuse a*b+c. A -Dnative=true build (hardware FMA on
- * x86-64, -ffp-contract=fast) lets the vectorised variant and the scalar generic loop fuse
- * different products, so there the values must agree to 64 ulps of the largest output instead. */
+ * Bitwise holds where the compiler cannot fuse a*b+c: the generic clone (no FMA in the x86-64
+ * baseline, contraction off). The v3 and v4 clones and a -Dnative=true build fuse products into
+ * FMA (one rounding instead of two), so there the values must agree to 64 ulps of the largest
+ * output instead: each output sums some 50-100 pair terms of at most its size, each term a few
+ * roundings apart, which is far below 64 ulps of the largest output (worst seen printed below),
+ * and far above it for any change of the formula. */
 #include <float.h>
 #include <stdlib.h>
 
@@ -128,103 +132,106 @@ static void take_outputs(csph_sim *sim, const output *out, int nout, double *buf
     }
 }
 
+/* Run fn and the reference loop on sim and compare the outputs: bitwise, or to 64 ulps of the
+ * largest output; the worst difference in units of that is kept in *ulps. */
+static int agree(csph_sim *sim, csph_pair_loop fn, csph_pair_loop ref, int mask, const output *out, int nout,
+                 int bitwise, double *ulps, const char *label) {
+  size_t len = 0;
+  for (int f = 0; f < nout; ++f) len += (size_t)sim->n * (size_t)out[f].ncomp;
+  double *a = malloc(len * sizeof(double)), *b = malloc(len * sizeof(double));
+  if (!a || !b) exit(1);
+  fn(sim, mask);
+  take_outputs(sim, out, nout, a);
+  ref(sim, mask);
+  take_outputs(sim, out, nout, b);
+  int finite = 1;
+  double largest = 0.0, worst = 0.0;
+  for (size_t i = 0; i < len; ++i) {
+    finite &= isfinite(a[i]) != 0;
+    largest = fmax(largest, fabs(a[i]));
+    worst = fmax(worst, fabs(a[i] - b[i]));
+  }
+  const int same = bitwise ? memcmp(a, b, len * sizeof(double)) == 0 : worst <= 64.0 * DBL_EPSILON * largest;
+  if (largest > 0.0) *ulps = fmax(*ulps, worst / (DBL_EPSILON * largest));
+  if (!same) {
+    size_t i = 0;
+    while (memcmp(a + i, b + i, sizeof(double)) == 0) ++i;
+    fprintf(stderr, "%s mask %2d: variant and reference differ first at value %zu of %zu: %.17g vs %.17g\n", label,
+            mask, i, len, a[i], b[i]);
+  }
+  CHECK(finite);
+  CHECK(largest > 0.0);
+  free(a);
+  free(b);
+  return same;
+}
+
+/* the reference: the generic loop of the first clone */
+static void reference(csph_sim *sim, int mask) { csph_flux_generic(0, sim, mask); }
+
 int main(void) {
-  const int bitwise = strstr(csph_build_info(), "-march=native") == NULL;
   csph_ctx *ctx;
   OK(ctx, csph_ctx_create(&ctx));
   OK(ctx, csph_ctx_set_threads(ctx, 2));
   const int side[4] = {0, 64, 14, 7};
-  int compared = 0, expected = 0;
-  for (int dim = 1; dim <= 3; ++dim) {
-    csph_sim *sims[2];
-    for (int w = 0; w < 2; ++w) {
-      sims[w] = two_material_box(ctx, dim, w, side[dim], 77u + 10u * (uint64_t)dim + w);
-      CHECK(has_artificial_stress(sims[w]));
+  const int reference_fuses = strcmp(csph_isa_name(0), "generic") != 0; /* a -Dnative build */
+  for (int isa = 0; isa < csph_isa_count(); ++isa) {
+    if (!csph_isa_runs(isa)) continue;
+    const int bitwise = !reference_fuses && strcmp(csph_isa_name(isa), "generic") == 0;
+    int compared = 0, expected = 0;
+    double ulps = 0.0;
+    for (int dim = 1; dim <= 3; ++dim) {
+      csph_sim *sims[2];
+      for (int w = 0; w < 2; ++w) {
+        sims[w] = two_material_box(ctx, dim, w, side[dim], 77u + 10u * (uint64_t)dim + w);
+        CHECK(has_artificial_stress(sims[w]));
+      }
+      for (int mask = 0; mask <= CSPH_T_ALL; ++mask) {
+        /* every mask has a loop: its compiled variant where the rule of terms.h says so, else the
+         * generic loop */
+        int compiled = -1;
+        csph_pair_loop fn = csph_flux_loop(isa, dim, mask, &compiled);
+        CHECK(fn != NULL);
+        CHECK(compiled == csph_terms_compiled(mask));
+        CHECK(!compiled || csph_terms_valid(mask));
+        if (!compiled) continue;
+        expected++;
+        csph_sim *sim = sims[(mask & CSPH_T_WENDLAND) ? 1 : 0];
+        output out[5] = {{CSPH_F_DEPS, 1}, {CSPH_F_DV, dim}, {CSPH_F_DE, 1}, {CSPH_F_VSIG, 1}, {CSPH_F_VGRAD, dim * dim}};
+        char label[32];
+        snprintf(label, sizeof(label), "%s %dD", csph_isa_name(isa), dim);
+        const int same = agree(sim, fn, reference, mask, out, (mask & CSPH_T_STRENGTH) ? 5 : 4, bitwise, &ulps, label);
+        CHECK(same);
+        compared += same;
+      }
+      for (int w = 0; w < 2; ++w) csph_sim_destroy(&sims[w]);
     }
+    /* r-z: its compiled variants (csph_terms_compiled_rz), the others generic */
+    csph_sim *rz = rz_box(ctx, 16, 991u);
     for (int mask = 0; mask <= CSPH_T_ALL; ++mask) {
-      /* every mask has a loop: its compiled variant where the rule of terms.h says so, else the
-       * generic loop */
       int compiled = -1;
-      csph_pair_loop fn = csph_flux_loop(dim, mask, &compiled);
+      csph_pair_loop fn = csph_flux_loop(isa, CSPH_GEOM_RZ, mask, &compiled);
       CHECK(fn != NULL);
-      CHECK(compiled == csph_terms_compiled(mask));
-      CHECK(!compiled || csph_terms_valid(mask));
+      CHECK(compiled == csph_terms_compiled_rz(mask));
       if (!compiled) continue;
       expected++;
-      csph_sim *sim = sims[(mask & CSPH_T_WENDLAND) ? 1 : 0];
-      output out[5] = {{CSPH_F_DEPS, 1}, {CSPH_F_DV, dim}, {CSPH_F_DE, 1}, {CSPH_F_VSIG, 1}, {CSPH_F_VGRAD, dim * dim}};
-      const int nout = (mask & CSPH_T_STRENGTH) ? 5 : 4;
-      const size_t len = (size_t)sim->n * (size_t)(3 + dim + (nout == 5 ? dim * dim : 0));
-      double *a = malloc(len * sizeof(double)), *b = malloc(len * sizeof(double));
-      if (!a || !b) return 1;
-      fn(sim, mask);
-      take_outputs(sim, out, nout, a);
-      csph_flux_generic(sim, mask);
-      take_outputs(sim, out, nout, b);
-      int finite = 1;
-      double largest = 0.0, worst = 0.0;
-      for (size_t i = 0; i < len; ++i) {
-        finite &= isfinite(a[i]) != 0;
-        largest = fmax(largest, fabs(a[i]));
-        worst = fmax(worst, fabs(a[i] - b[i]));
-      }
-      /* portable build: bitwise; native build: 64 ulps of the largest output */
-      const int same = bitwise ? memcmp(a, b, len * sizeof(double)) == 0
-                                         : worst <= 64.0 * DBL_EPSILON * largest;
-      if (!same) {
-        size_t i = 0;
-        while (memcmp(a + i, b + i, sizeof(double)) == 0) ++i;
-        fprintf(stderr, "%dD mask %2d: variant and generic differ first at value %zu of %zu: %.17g vs %.17g\n", dim,
-                mask, i, len, a[i], b[i]);
-      }
+      output out[6] = {{CSPH_F_DEPS, 1}, {CSPH_F_DV, 2}, {CSPH_F_DE, 1}, {CSPH_F_VSIG, 1}, {CSPH_F_VGRAD, 4},
+                       {CSPH_F_HOOP, 1}};
+      char label[32];
+      snprintf(label, sizeof(label), "%s r-z", csph_isa_name(isa));
+      const int same = agree(rz, fn, reference, mask, out, (mask & CSPH_T_STRENGTH) ? 6 : 4, bitwise, &ulps, label);
       CHECK(same);
-      CHECK(finite);
-      CHECK(largest > 0.0);
       compared += same;
-      free(a);
-      free(b);
     }
-    for (int w = 0; w < 2; ++w) csph_sim_destroy(&sims[w]);
+    CHECK(csph_gradient_loop(isa, CSPH_GEOM_RZ, CSPH_T_TKC, NULL) == csph_gradient_loop(isa, 2, CSPH_T_TKC, NULL));
+    csph_sim_destroy(&rz);
+    printf("clone %s: %d of %d compiled variants match the reference %s (worst %.1f ulps of the largest output)\n",
+           csph_isa_name(isa), compared, expected, bitwise ? "bitwise" : "to 64 ulps", ulps);
   }
-  /* r-z: its compiled variants (csph_terms_compiled_rz), the others generic */
-  csph_sim *rz = rz_box(ctx, 16, 991u);
-  for (int mask = 0; mask <= CSPH_T_ALL; ++mask) {
-    int compiled = -1;
-    csph_pair_loop fn = csph_flux_loop(CSPH_GEOM_RZ, mask, &compiled);
-    CHECK(fn != NULL);
-    CHECK(compiled == csph_terms_compiled_rz(mask));
-    if (!compiled) continue;
-    expected++;
-    output out[6] = {{CSPH_F_DEPS, 1}, {CSPH_F_DV, 2}, {CSPH_F_DE, 1}, {CSPH_F_VSIG, 1}, {CSPH_F_VGRAD, 4},
-                     {CSPH_F_HOOP, 1}};
-    const int nout = (mask & CSPH_T_STRENGTH) ? 6 : 4;
-    const size_t len = (size_t)rz->n * (nout == 6 ? 10 : 5);
-    double *a = malloc(len * sizeof(double)), *b = malloc(len * sizeof(double));
-    if (!a || !b) return 1;
-    fn(rz, mask);
-    take_outputs(rz, out, nout, a);
-    csph_flux_generic(rz, mask);
-    take_outputs(rz, out, nout, b);
-    double largest = 0.0, worst = 0.0;
-    for (size_t i = 0; i < len; ++i) {
-      largest = fmax(largest, fabs(a[i]));
-      worst = fmax(worst, fabs(a[i] - b[i]));
-    }
-    const int same = bitwise ? memcmp(a, b, len * sizeof(double)) == 0 : worst <= 64.0 * DBL_EPSILON * largest;
-    if (!same) fprintf(stderr, "r-z mask %2d: variant and generic differ by %g\n", mask, worst);
-    CHECK(same);
-    CHECK(largest > 0.0 && isfinite(largest));
-    compared += same;
-    free(a);
-    free(b);
-  }
-  CHECK(csph_gradient_loop(CSPH_GEOM_RZ, CSPH_T_TKC, NULL) == csph_gradient_loop(2, CSPH_T_TKC, NULL));
-  csph_sim_destroy(&rz);
-  /* no loops for an unknown geometry */
-  CHECK(csph_flux_loop(0, 0, NULL) == NULL);
-  CHECK(csph_flux_loop(5, 0, NULL) == NULL);
-  printf("%d of %d compiled variants match the generic loop %s\n", compared, expected,
-         bitwise ? "bitwise" : "to 64 ulps (native build)");
+  /* no loops for an unknown geometry or clone */
+  CHECK(csph_flux_loop(0, 0, 0, NULL) == NULL);
+  CHECK(csph_flux_loop(0, 5, 0, NULL) == NULL);
+  CHECK(csph_flux_loop(csph_isa_count(), 3, 0, NULL) == NULL);
   csph_ctx_destroy(&ctx);
   CHECK_DONE();
 }

@@ -39,6 +39,7 @@ def main(names):
                 meta["runs"][name][f"{when}/{field}"] = digest(data)
         print(f"recorded {name}", flush=True)
     meta["build"] = _core.build_info()
+    meta["clone"] = runs.CLONE
     meta["pycsph"] = pycsph.__version__
     np.savez_compressed(npz_path, **arrays)
     json_path.write_text(json.dumps(meta, indent=1, sort_keys=True) + "\n")

@@ -17,6 +17,10 @@ import numpy as np
 import pycsph as cs
 from pycsph import cases
 
+#: The instruction-set clone the runs are recorded with and compared in: the x86-64 baseline,
+#: without FMA, which every x86-64 CPU runs (docs/architecture.md, "Instruction-set clones").
+CLONE = "generic"
+
 #: Fields recorded (those a scene has), in global-id order.
 FIELDS = ("x", "v", "rho", "e", "E", "eps", "h", "p", "S", "eps_p", "dv", "deps", "dE")
 
@@ -123,6 +127,7 @@ def run(name):
     """{"first": state after step 1, "last": state after the run's steps} of run name."""
     build, steps = RUNS[name]
     sim = cs.Simulation(build(), threads=1, progress=False, log=None)
+    sim.core.context.isa = CLONE
     sim.run(1e30, max_steps=1)
     first = state(sim)
     sim.run(1e30, max_steps=steps - 1)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import pycsph as cs
-from pycsph import cases
+from pycsph import _core, cases
 
 SIDE = 72  # 5184 particles: above the 4096 items below which a loop runs on one thread
 
@@ -34,10 +34,13 @@ def shear_box(scheme, strength, threads, walls=False):
     return cs.Simulation(scene, threads=threads, progress=False)
 
 
+@pytest.mark.parametrize("clone", _core.isa_clones())  # each instruction-set clone (test_isa.py)
 @pytest.mark.parametrize("scheme,strength,walls", [("csph", False, False), ("tkc-muscl", False, False),
                                                    ("tkc-muscl", True, False), ("tkc-muscl", False, True)])
-def test_one_and_two_threads_agree_bitwise(scheme, strength, walls):
+def test_one_and_two_threads_agree_bitwise(scheme, strength, walls, clone):
     runs = [shear_box(scheme, strength, t, walls) for t in (1, 2)]
+    for sim in runs:
+        sim.core.context.isa = clone
     ends = [sim.run(1e30, max_steps=40) for sim in runs]
     assert ends[0]["rebuilds"] >= 2  # the run re-sorted the particles at least once
     assert ends[0] == ends[1]

@@ -1,0 +1,116 @@
+"""Neighbour work against the list skin: list entries per particle against the pairs inside the
+support, rebuilds per step, the cost of a rebuild and of a step, for the lattice and for an
+evolved disordered state.
+
+The lists hold the pairs closer than (2 + skin) h_ab (METHOD 13) and are rebuilt when a particle
+has moved far enough to bring a new pair inside the support; a wider skin means more entries
+(work in every pair loop: the pair body runs for every entry, out-of-support entries add zero)
+and fewer rebuilds. States: the throughput lattice (benchmarks/throughput/run.py: jittered by 0.1
+of the spacing, nearly at rest), and a disordered state, the same box after --evolve steps of a
+shear flow at 0.3 of the sound speed with a pressure bump, taken as the initial state of every
+skin's run. Each skin's run steps --steps times, one step per call: the CPU time of a step that
+rebuilt minus the median of those that did not is the rebuild's cost (median over rebuilds).
+
+    python benchmarks/neighbours/run.py [--dim 3] [--side 32] [--skins 0.1,0.15,0.2,0.25,0.35]
+"""
+import argparse
+import importlib.util
+import pathlib
+import statistics
+import time
+
+import numpy as np
+
+import pycsph as cs
+
+HERE = pathlib.Path(__file__).resolve().parent
+
+
+def _load(name, path):
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+support_pairs = _load("support", HERE / "support.py").support_pairs
+lattice_scene = _load("throughput", HERE.parent / "throughput" / "run.py").lattice_scene
+
+
+def scheme(skin):
+    return cs.Scheme(skin=skin)  # the default scheme: TKC-MUSCL, RK2
+
+
+def disordered_state(dim, side, steps):
+    """State (x, v, rho, p, m) of the lattice after `steps` steps of a shear flow with a bump."""
+    scene = lattice_scene(dim, side, scheme(0.25), False)
+    sim = cs.Simulation(scene, threads=1, progress=False, log=None)
+    x = np.array(sim.x)
+    v = np.zeros_like(x)
+    v[:, 0] = 0.3 * np.sqrt(1.4) * np.sin(2 * np.pi * x[:, 1])  # 0.3 of the sound speed (p = rho = 1)
+    v[:, 1] = 0.1 * np.sqrt(1.4) * np.cos(2 * np.pi * x[:, 0])
+    r2 = np.sum((x - 0.5) ** 2, axis=1)
+    scene = cs.Scene(dim=dim, scheme=scheme(0.25))
+    scene.add_particles(cs.IdealGas(gamma=1.4), x=x, m=np.array(sim.m), rho=np.ones(len(x)),
+                        p=1.0 + 0.5 * np.exp(-30 * r2), v=v)
+    for k in range(dim):
+        scene.set_boundary(axis=k, lo="periodic", hi="periodic", bounds=(0.0, 1.0))
+    sim = cs.Simulation(scene, threads=1, progress=False, log=None)
+    sim.run(1e30, max_steps=steps)
+    return {f: np.array(getattr(sim, f)) for f in ("x", "v", "rho", "p", "m")}
+
+
+def scene_of(dim, state, skin):
+    scene = cs.Scene(dim=dim, scheme=scheme(skin))
+    scene.add_particles(cs.IdealGas(gamma=1.4), **state)
+    for k in range(dim):
+        scene.set_boundary(axis=k, lo="periodic", hi="periodic", bounds=(0.0, 1.0))
+    return scene
+
+
+def measure(scene, steps):
+    sim = cs.Simulation(scene, threads=1, progress=False, log=None)
+    sim.run(1e30, max_steps=1)
+    entries = sim.stats()["pairs"] / sim.n
+    inside = support_pairs(sim.x, sim.h) / sim.n
+    plain, rebuilt = [], []
+    for _ in range(steps):
+        before = sim.stats()["rebuilds"]
+        t0 = time.process_time()
+        sim.run(1e30, max_steps=1)
+        (rebuilt if sim.stats()["rebuilds"] > before else plain).append(time.process_time() - t0)
+    us = 1e6 / sim.n
+    step = statistics.median(plain) * us if plain else float("nan")
+    rebuild = statistics.median(rebuilt) * us - step if rebuilt and plain else float("nan")
+    mean = (sum(plain) + sum(rebuilt)) / steps * us
+    return dict(entries=entries, inside=inside, rebuilds_per_step=len(rebuilt) / steps, step_us=step,
+                rebuild_us=rebuild, mean_step_us=mean)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--dim", type=int, default=3)
+    ap.add_argument("--side", type=int, default=32)
+    ap.add_argument("--skins", default="0.1,0.15,0.2,0.25,0.35")
+    ap.add_argument("--steps", type=int, default=40)
+    ap.add_argument("--evolve", type=int, default=60)
+    args = ap.parse_args()
+    skins = [float(s) for s in args.skins.split(",")]
+    states = {"lattice": None, "disordered": disordered_state(args.dim, args.side, args.evolve)}
+    print(f"# {args.dim}D gas, {args.side ** args.dim} particles, default scheme (TKC-MUSCL, RK2), one thread, "
+          f"{args.steps} steps per skin; us of CPU per particle")
+    print("| state | skin | list entries | inside support | share inside | rebuilds/step | step | rebuild | "
+          "mean step |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for name, state in states.items():
+        for skin in skins:
+            scene = (lattice_scene(args.dim, args.side, scheme(skin), False) if state is None
+                     else scene_of(args.dim, state, skin))
+            r = measure(scene, args.steps)
+            print(f"| {name} | {skin:g} | {r['entries']:.1f} | {r['inside']:.1f} | {r['inside'] / r['entries']:.0%} | "
+                  f"{r['rebuilds_per_step']:.3f} | {r['step_us']:.3f} | {r['rebuild_us']:.3f} | "
+                  f"{r['mean_step_us']:.3f} |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
