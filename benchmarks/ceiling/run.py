@@ -1,7 +1,7 @@
 """csph's full step as a fraction of this machine's pair-loop ceiling, measured in the same run.
 
 The ceiling program (a plain C99 CSPH pair loop, spatially sorted, -march=native, FMA: the
-directory given by --limit, by default ../shared/limit beside the checkout) is copied into a
+directory given by --limit, by default $CSPH_LIMIT or ../shared/limit from the repository root) is copied into a
 temporary directory, built with its Makefile, and run beside csph's throughput scenes
 (benchmarks/throughput/run.py: a periodic jittered lattice, 0.1 of the spacing, at rest with a
 small random velocity), interleaved: each repeat runs the ceiling and then every csph scheme of
@@ -18,7 +18,7 @@ brute-force count, benchmarks/neighbours/support.py, not its list entries): the 
 equal neighbours. The fraction is ceiling / csph (1 would
 be csph as fast as the ceiling).
 
-    python benchmarks/ceiling/run.py [--limit DIR] [--size 1e5] [--repeat 3] [--steps 4] [--isa v4]
+    python benchmarks/ceiling/run.py [--limit ../shared/limit] [--size 1e5] [--repeat 3] [--steps 4] [--isa v4]
 """
 import argparse
 import importlib.util
@@ -29,6 +29,8 @@ import statistics
 import subprocess
 import tempfile
 import time
+
+import numpy as np
 
 import pycsph as cs
 from pycsph import _core
@@ -94,8 +96,8 @@ def csph_time(sim, steps, rhs):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--limit", default=str(HERE.parents[1].parent / "shared" / "limit"),
-                    help="directory of the ceiling program (default: ../shared/limit beside the checkout)")
+    ap.add_argument("--limit", default=os.environ.get("CSPH_LIMIT", "../shared/limit"),
+                    help="directory of the ceiling program (default: $CSPH_LIMIT, else ../shared/limit)")
     ap.add_argument("--size", type=float, default=1e5, help="particles per scene (rounded to a lattice)")
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--steps", type=int, default=4)
@@ -128,7 +130,7 @@ def main():
         lnbr = limit_nbr[(dim, solid)]
         for name, _, _ in SCHEMES:
             sim = sims[(dim, solid, name)]
-            nbr = support_pairs(sim.x, sim.h) / sim.n
+            nbr = support_pairs(np.asarray(sim.x).T, sim.h) / sim.n
             t = statistics.median(times[(dim, solid, name)])
             per_nb, lim_nb = t / nbr * 1e3, lim / lnbr * 1e3
             print(f"| {dim}D {'elastic' if solid else 'gas'} | {sim.n} | {name} | {nbr:.1f} / {lnbr:.1f} | "

@@ -45,7 +45,7 @@ def disordered_state(dim, side, steps):
     """State (x, v, rho, p, m) of the lattice after `steps` steps of a shear flow with a bump."""
     scene = lattice_scene(dim, side, scheme(0.25), False)
     sim = cs.Simulation(scene, threads=1, progress=False, log=None)
-    x = np.array(sim.x)
+    x = np.array(sim.x).T
     v = np.zeros_like(x)
     v[:, 0] = 0.3 * np.sqrt(1.4) * np.sin(2 * np.pi * x[:, 1])  # 0.3 of the sound speed (p = rho = 1)
     v[:, 1] = 0.1 * np.sqrt(1.4) * np.cos(2 * np.pi * x[:, 0])
@@ -57,7 +57,9 @@ def disordered_state(dim, side, steps):
         scene.set_boundary(axis=k, lo="periodic", hi="periodic", bounds=(0.0, 1.0))
     sim = cs.Simulation(scene, threads=1, progress=False, log=None)
     sim.run(1e30, max_steps=steps)
-    return {f: np.array(getattr(sim, f)) for f in ("x", "v", "rho", "p", "m")}
+    state = {f: np.array(getattr(sim, f)) for f in ("x", "v", "rho", "p", "m")}
+    state["x"], state["v"] = state["x"].T % 1.0, state["v"].T
+    return state
 
 
 def scene_of(dim, state, skin):
@@ -72,7 +74,7 @@ def measure(scene, steps):
     sim = cs.Simulation(scene, threads=1, progress=False, log=None)
     sim.run(1e30, max_steps=1)
     entries = sim.stats()["pairs"] / sim.n
-    inside = support_pairs(sim.x, sim.h) / sim.n
+    inside = support_pairs(np.asarray(sim.x).T, sim.h) / sim.n
     plain, rebuilt = [], []
     for _ in range(steps):
         before = sim.stats()["rebuilds"]

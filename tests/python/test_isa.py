@@ -76,8 +76,8 @@ def test_every_clone_agrees_with_the_generic_one_to_rounding(dim, strength):
     """Five RK2 steps: the FMA clones' fields agree with the generic clone's to 1e-13 of each
     field's largest value. One evaluation of the rates agrees to 64 ulps (tests/c/test_variants);
     five steps of two stages each carry that rounding (a state's own ulps plus dt times the rates'
-    differences, with little growth in five steps), some 1e-14 of the scale, so 1e-13 has a margin
-    of ten and is a thousand times below any change of the scheme (one step's own change)."""
+    differences, with little growth in five steps): worst seen 5e-15 of the scale (3D elastic), so
+    1e-13 has a margin of twenty and is far below any change of the scheme."""
     runs = {}
     for name in CLONES:
         sim = cs.Simulation(box(dim, strength, {2: 24, 3: 10}[dim]), threads=1, progress=False, log=None)

@@ -9,6 +9,7 @@ before they reach the library. docs/robustness.md holds the output.
 
 import collections
 import math
+import os
 import pathlib
 import tempfile
 import warnings
@@ -204,7 +205,16 @@ def parameter_cases():
                                                                       viscosity=1.0), "cartesian")),
         ("r-z scene with a viscous fluid", lambda: _viscous(cs.IdealGas(viscosity=1.0), "rz")),
         ("Prescribed(Prescribed(IdealGas()))", lambda: cs.Prescribed(cs.Prescribed(cs.IdealGas()))),
+        ("CSPH_ISA=avx9 in the environment", _unknown_clone),
     ]
+
+
+def _unknown_clone():
+    os.environ["CSPH_ISA"] = "avx9"
+    try:
+        cs.Simulation(_tube(), progress=False, log=None)
+    finally:
+        del os.environ["CSPH_ISA"]
 
 
 def _rz_conduction():
