@@ -36,8 +36,8 @@ def build_info():
     """Build description of the compiled library: dict of version, openmp, mpi,
     precision, optimization (meson's level: "3" in a release build), sanitize ("none" or the
     sanitizers), flags (the compiler flags of the particle loops) and, in a build with
-    run-time dispatch, dispatch (the extra instruction set of the pair loops,
-    "x86-64-v3")."""
+    run-time dispatch, dispatch (the instruction-set clones of the pair loops,
+    "generic,v3,v4"; the one a simulation runs is its Context.isa)."""
     text = _core.build_info()
     head, _, flags = text.partition(" flags=")
     info = dict(item.split("=", 1) for item in head.split())

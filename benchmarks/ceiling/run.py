@@ -69,14 +69,16 @@ def build_ceiling(limit):
 
 
 def ceiling(binary, dim, side, solid):
-    """(us per particle-step, neighbours per particle) of one run of the ceiling program."""
+    """(us per particle-step, neighbours per particle, share of a core it got) of one run of the
+    ceiling program."""
     cmd = [str(binary), "-d", str(dim), "-n", str(side), "-v", "b" if solid else "a", "-T", "0.5", "-b", "1",
            "-s", "10", "-p", "0.1", "-hf", str(K_H[dim]), "-V", "0"]
     out = subprocess.run(cmd, check=True, capture_output=True, text=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
     line = next(l for l in out.stdout.splitlines() if l.startswith("RESULT"))
     kv = dict(item.split("=", 1) for item in line.split()[1:])
     n = int(kv["N"])
-    return float(kv["t_rhs_cpu_med"]) / n * 1e6 + float(kv["upd_us_per_part_core"]), float(kv["nbr"])
+    return (float(kv["t_rhs_cpu_med"]) / n * 1e6 + float(kv["upd_us_per_part_core"]), float(kv["nbr"]),
+            float(kv["avail_med"]))
 
 
 def csph_sim(dim, side, solid, options, isa):
@@ -111,17 +113,19 @@ def main():
             for dim, solid, side in scenes for name, options, _ in SCHEMES}
     clone = next(iter(sims.values())).core.context.isa
     times = {key: [] for key in sims}
-    limit_times, limit_nbr = {}, {}
+    limit_times, limit_nbr, avail = {}, {}, []
     for _ in range(args.repeat):
         for dim, solid, side in scenes:
-            t, nbr = ceiling(binary, dim, side, solid)
+            t, nbr, got = ceiling(binary, dim, side, solid)
+            avail.append(got)
             limit_times.setdefault((dim, solid), []).append(t)
             limit_nbr[(dim, solid)] = nbr
             for name, _, rhs in SCHEMES:
                 times[(dim, solid, name)].append(csph_time(sims[(dim, solid, name)], args.steps, rhs))
     print(f"# {_core.build_info()}")
     print(f"# csph clone {clone}; {args.repeat} interleaved repeats, median CPU time, one thread; "
-          f"csph {args.steps} steps per repeat\n")
+          f"csph {args.steps} steps per repeat; the ceiling got {statistics.median(avail):.2f} of a core "
+          "(median; below ~0.9 other jobs were running)\n")
     print("| scene | N | csph row | nbr csph / ceiling | us/particle-rhs csph | ceiling | fraction | "
           "ns/neighbour csph | ceiling | fraction |")
     print("|---|---|---|---|---|---|---|---|---|---|")

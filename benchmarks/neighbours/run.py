@@ -8,8 +8,10 @@ has moved far enough to bring a new pair inside the support; a wider skin means 
 and fewer rebuilds. States: the throughput lattice (benchmarks/throughput/run.py: jittered by 0.1
 of the spacing, nearly at rest), and a disordered state, the same box after --evolve steps of a
 shear flow at 0.3 of the sound speed with a pressure bump, taken as the initial state of every
-skin's run. Each skin's run steps --steps times, one step per call: the CPU time of a step that
-rebuilt minus the median of those that did not is the rebuild's cost (median over rebuilds).
+skin's run. The runs of all skins step in turn, one step each per round, --steps rounds (so the
+load of other jobs hits all alike): the CPU time of a step that rebuilt minus the median of those
+that did not is the rebuild's cost (median over rebuilds); entries and the count inside the
+support are taken at the end of the run.
 
     python benchmarks/neighbours/run.py [--dim 3] [--side 32] [--skins 0.1,0.15,0.2,0.25,0.35]
 """
@@ -70,23 +72,28 @@ def scene_of(dim, state, skin):
     return scene
 
 
-def measure(scene, steps):
-    sim = cs.Simulation(scene, threads=1, progress=False, log=None)
-    sim.run(1e30, max_steps=1)
-    entries = sim.stats()["pairs"] / sim.n
-    inside = support_pairs(np.asarray(sim.x).T, sim.h) / sim.n
-    plain, rebuilt = [], []
-    for _ in range(steps):
-        before = sim.stats()["rebuilds"]
-        t0 = time.process_time()
+def measure(scenes, steps):
+    """Entries, pairs inside the support, rebuilds and CPU times of each scene's run, the runs
+    stepped in turn (one step each per round), so that the load of other jobs hits all alike."""
+    sims = [cs.Simulation(scene, threads=1, progress=False, log=None) for scene in scenes]
+    for sim in sims:
         sim.run(1e30, max_steps=1)
-        (rebuilt if sim.stats()["rebuilds"] > before else plain).append(time.process_time() - t0)
-    us = 1e6 / sim.n
-    step = statistics.median(plain) * us if plain else float("nan")
-    rebuild = statistics.median(rebuilt) * us - step if rebuilt and plain else float("nan")
-    mean = (sum(plain) + sum(rebuilt)) / steps * us
-    return dict(entries=entries, inside=inside, rebuilds_per_step=len(rebuilt) / steps, step_us=step,
-                rebuild_us=rebuild, mean_step_us=mean)
+    plain, rebuilt = [[] for _ in sims], [[] for _ in sims]
+    for _ in range(steps):
+        for k, sim in enumerate(sims):
+            before = sim.stats()["rebuilds"]
+            t0 = time.process_time()
+            sim.run(1e30, max_steps=1)
+            (rebuilt if sim.stats()["rebuilds"] > before else plain)[k].append(time.process_time() - t0)
+    rows = []
+    for sim, p, r in zip(sims, plain, rebuilt):
+        us = 1e6 / sim.n
+        step = statistics.median(p) * us if p else float("nan")
+        rebuild = statistics.median(r) * us - step if r and p else float("nan")
+        rows.append(dict(entries=sim.stats()["pairs"] / sim.n, inside=support_pairs(np.asarray(sim.x).T, sim.h) / sim.n,
+                         rebuilds_per_step=len(r) / steps, step_us=step, rebuild_us=rebuild,
+                         mean_step_us=(sum(p) + sum(r)) / steps * us))
+    return rows
 
 
 def main():
@@ -105,14 +112,12 @@ def main():
           "mean step |")
     print("|---|---|---|---|---|---|---|---|---|")
     for name, state in states.items():
-        for skin in skins:
-            scene = (lattice_scene(args.dim, args.side, scheme(skin), False) if state is None
-                     else scene_of(args.dim, state, skin))
-            r = measure(scene, args.steps)
+        scenes = [lattice_scene(args.dim, args.side, scheme(skin), False) if state is None
+                  else scene_of(args.dim, state, skin) for skin in skins]
+        for skin, r in zip(skins, measure(scenes, args.steps)):
             print(f"| {name} | {skin:g} | {r['entries']:.1f} | {r['inside']:.1f} | {r['inside'] / r['entries']:.0%} | "
                   f"{r['rebuilds_per_step']:.3f} | {r['step_us']:.3f} | {r['rebuild_us']:.3f} | "
                   f"{r['mean_step_us']:.3f} |", flush=True)
-
 
 if __name__ == "__main__":
     main()
