@@ -1,11 +1,12 @@
 """csph's full step as a fraction of this machine's pair-loop ceiling, measured in the same run.
 
 The ceiling program (a plain C99 CSPH pair loop, spatially sorted, -march=native, FMA: the
-directory given by --limit, by default $CSPH_LIMIT or ../shared/limit from the repository root) is copied into a
-temporary directory, built with its Makefile, and run beside csph's throughput scenes
+directory given by --limit, by default $CSPH_LIMIT or ../shared/limit from the repository
+root) is copied into a temporary directory, built with its Makefile, and run beside csph's throughput scenes
 (benchmarks/throughput/run.py: a periodic jittered lattice, 0.1 of the spacing, at rest with a
-small random velocity), interleaved: each repeat runs the ceiling and then every csph scheme of
-each scene once, so a burst of load from other jobs on the machine hits both alike. Times are
+small random velocity), interleaved: scene by scene (one scene's simulations alive at a time),
+each repeat runs the ceiling and then every csph row of the scene once, so a burst of load from
+other jobs on the machine hits both alike. Times are
 CPU time of one thread, the median of --repeat repeats:
 
   ceiling   t_rhs_cpu_med / N + upd_us_per_part_core: one pair loop and the update, us per
@@ -109,36 +110,30 @@ def main():
     binary = build_ceiling(args.limit)
     scenes = [(dim, solid, round(args.size ** (1.0 / dim))) for dim in map(int, args.dims.split(","))
               for solid in (False, True)]
-    sims = {(dim, solid, name): csph_sim(dim, side, solid, options, args.isa)
-            for dim, solid, side in scenes for name, options, _ in SCHEMES}
-    clone = next(iter(sims.values())).core.context.isa
-    times = {key: [] for key in sims}
-    limit_times, limit_nbr, avail = {}, {}, []
-    for _ in range(args.repeat):
-        for dim, solid, side in scenes:
-            t, nbr, got = ceiling(binary, dim, side, solid)
-            avail.append(got)
-            limit_times.setdefault((dim, solid), []).append(t)
-            limit_nbr[(dim, solid)] = nbr
-            for name, _, rhs in SCHEMES:
-                times[(dim, solid, name)].append(csph_time(sims[(dim, solid, name)], args.steps, rhs))
-    print(f"# {_core.build_info()}")
-    print(f"# csph clone {clone}; {args.repeat} interleaved repeats, median CPU time, one thread; "
-          f"csph {args.steps} steps per repeat; the ceiling got {statistics.median(avail):.2f} of a core "
-          "(median; below ~0.9 other jobs were running)\n")
     print("| scene | N | csph row | nbr csph / ceiling | us/particle-rhs csph | ceiling | fraction | "
-          "ns/neighbour csph | ceiling | fraction |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
-    for dim, solid, side in scenes:
-        lim = statistics.median(limit_times[(dim, solid)])
-        lnbr = limit_nbr[(dim, solid)]
-        for name, _, _ in SCHEMES:
-            sim = sims[(dim, solid, name)]
+          "ns/neighbour csph | ceiling | fraction | ceiling's share of a core |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for dim, solid, side in scenes:  # one scene's simulations at a time (memory at 1e6)
+        sims = {name: csph_sim(dim, side, solid, options, args.isa) for name, options, _ in SCHEMES}
+        times, limit_times, avail = {name: [] for name in sims}, [], []
+        for _ in range(args.repeat):
+            t, lnbr, got = ceiling(binary, dim, side, solid)
+            limit_times.append(t)
+            avail.append(got)
+            for name, _, rhs in SCHEMES:
+                times[name].append(csph_time(sims[name], args.steps, rhs))
+        lim = statistics.median(limit_times)
+        for name, sim in sims.items():
             nbr = support_pairs(np.asarray(sim.x).T, sim.h) / sim.n
-            t = statistics.median(times[(dim, solid, name)])
+            t = statistics.median(times[name])
             per_nb, lim_nb = t / nbr * 1e3, lim / lnbr * 1e3
             print(f"| {dim}D {'elastic' if solid else 'gas'} | {sim.n} | {name} | {nbr:.1f} / {lnbr:.1f} | "
-                  f"{t:.3f} | {lim:.3f} | {lim / t:.0%} | {per_nb:.2f} | {lim_nb:.2f} | {lim_nb / per_nb:.0%} |")
+                  f"{t:.3f} | {lim:.3f} | {lim / t:.0%} | {per_nb:.2f} | {lim_nb:.2f} | {lim_nb / per_nb:.0%} | "
+                  f"{statistics.median(avail):.2f} |", flush=True)
+        clone = next(iter(sims.values())).core.context.isa
+        del sims
+    print(f"\n{_core.build_info()}; csph clone {clone}; {args.repeat} interleaved repeats per scene, median CPU "
+          f"time, one thread; csph {args.steps} steps per repeat (a share of a core below ~0.9: other jobs ran)")
     shutil.rmtree(binary.parents[1], ignore_errors=True)
 
 
