@@ -66,7 +66,8 @@
  * fields.def), in the order of the struct. */
 #define CSPH_FLUX_INPUTS(F)                                                                        \
   F(x, X) F(v, V) F(m, M) F(rho, RHO) F(p, P) F(e, E_INT) F(cs, CS) F(cl, CL) F(vol, VOL) F(Z, Z) \
-  F(Zt, ZT) F(h, H) F(kgc, KGC) F(gv, GRAD_V) F(gp, GRAD_P) F(gS, GRAD_S) F(S, S) F(Rart, R_ART)
+  F(Zt, ZT) F(h, H) F(kgc, KGC) F(gv, GRAD_V) F(gp, GRAD_P) F(gS, GRAD_S) F(S, S) F(Rart, R_ART) \
+  F(eps_p, EPS_P)
 #define CSPH_FLUX_OUTPUTS(F)                                                                          \
   F(deps, DEPS) F(dv, DV) F(dE, DE) F(vsig, VSIG) F(vgrad, VGRAD) F(kgc_out, KGC) F(gv_out, GRAD_V) \
   F(gp_out, GRAD_P) F(gS_out, GRAD_S) F(hoop, HOOP)

@@ -39,6 +39,7 @@
 #include "pair/contact.h"
 #include "pair/correction.h"
 #include "pair/reconstruct.h"
+#include "pair/traction_jump.h"
 #include "pair/viscosity.h"
 
 #define D CSPH_DIM
@@ -49,6 +50,7 @@
 typedef struct {
   double x[D], v[D], C[D * D], gv[D * D], gp[D], S[D * D], gS[6 * D], R[D * D];
   double rho, inv_rho, p, e, c, Z, Zt, h;
+  double eps_p; /* strength: the equivalent plastic strain (elastic_contact) */
   double alpha, beta; /* Hugoniot coefficients of a's material (two-shock solver) */
   double inv_r; /* r-z: 1/r_a with the floor of csph_rz_area (METHOD 7.5), else 0 */
   int64_t id;
@@ -95,6 +97,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(load_particle_, D)(const csph_flu
   A->c = CSPH_CAT(wave_speed_, D)(fv, T)[a];
   A->Z = fv->Z[a];
   A->Zt = (T & CSPH_T_STRENGTH) ? fv->Zt[a] : 0.0;
+  A->eps_p = (T & CSPH_T_STRENGTH) ? fv->eps_p[a] : 0.0;
   A->h = fv->h[a];
   /* r-z: 1/r_a = 2 pi rho_a A_a / m_a, the radius the area was computed with (csph_rz_area), so
    * that m_a omega_ab / rho_a = 2 pi A_a A_b r_c is symmetric (METHOD 7.3) */
@@ -255,8 +258,9 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(c2_pressure_contact_, D)(const cs
 /* Strength: elastic tractions t = (-p I + S) n~ of both sides, n~ = n or the C2 normal (METHOD 3.2,
  * 5.2); with MUSCL the whole traction and the tangential velocity are reconstructed (METHOD 4.1,
  * 4.3), per component of the normal/tangential split. The solver's normal part with Z^l, its
- * tangential part with Z^t (or, between two fluids, the fluid rule). U*, T* in a's frame; nt and
- * *tsn (the normal contact traction) are returned for the optional terms. */
+ * tangential part with Z^t (or, between two fluids, the fluid rule). With TKC each side's traction
+ * is taken with its own corrected normal, and between two solids U* takes a filtered normal
+ * traction jump and no tangential one (below). U*, T* in a's frame; nt and *tsn (the normal contact traction) are returned for the optional terms. */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_flux_view *fv, const PART *A, int32_t b,
                                                                   const PAIR *P, const int T, double *Ustar,
                                                                   double *Tstar, double *nt, double *tsn) {
@@ -268,7 +272,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
   if (T & CSPH_T_TKC) csph_c2_normal(D, A->C, Cb, n, nt);
   else
     for (int i = 0; i < D; ++i) nt[i] = n[i];
-  double ta[D], tb[D], tan_ = 0.0, tbn = 0.0, vat[D], vbt[D];
+  double ta[D], tb[D], tan_ = 0.0, tbn = 0.0, vat[D], vbt[D], jun = 0.0, gsum = 0.0;
   const double pta = (T & CSPH_T_MUSCL) ? A->p : P->par, ptb = (T & CSPH_T_MUSCL) ? fv->p[b] : P->pbr;
   for (int i = 0; i < D; ++i) {
     ta[i] = -pta * nt[i];
@@ -301,6 +305,8 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
       dtan += dta[i] * n[i];
       dtbn += dtb[i] * n[i];
     }
+    jun = (tbn - P->half * dtbn) - (tan_ + P->half * dtan); /* unlimited reconstructed jump along n */
+    gsum = P->half * (dtan + dtbn);
     double ran, rbn;
     csph_reconstruct(vanleer, P->half, tan_, tbn, dtan, dtbn, &ran, &rbn);
     for (int i = 0; i < D; ++i) {
@@ -317,25 +323,58 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
     tan_ = ran;
     tbn = rbn;
   }
+  if (T & CSPH_T_TKC) {
+    /* each side's traction with its own corrected normal: sigma_a C_a n = sigma_a n~ + sigma_a (C_a -
+     * C_b) n / 2, and b's likewise, so that the pair force is the adjoint of the strain rate G
+     * (METHOD 3.6, C_a n): the stress power and the work T*.U* then differ by the solver's
+     * dissipation alone (docs/theory/bending.md, "The default") */
+    double dn[D];
+    for (int i = 0; i < D; ++i) {
+      dn[i] = 0.0;
+      for (int k = 0; k < D; ++k) dn[i] += 0.5 * (A->C[i * D + k] - Cb[i * D + k]) * n[k];
+    }
+    for (int i = 0; i < D; ++i) {
+      double da = -pta * dn[i], db = -ptb * dn[i];
+      for (int k = 0; k < D; ++k) {
+        da += A->S[i * D + k] * dn[k];
+        db += fv->S[csph_sym_index(i, k) * st + b] * dn[k];
+      }
+      ta[i] += da;
+      tb[i] -= db;
+      tan_ += da * n[i];
+      tbn -= db * n[i];
+    }
+  }
+  /* with TKC, between two solids neither of which has yielded, the contact velocity (METHOD 3.3)
+   * takes as its normal traction jump csph_solid_traction_jump (pair/traction_jump.h): the unlimited
+   * reconstructed jump jun weighted by its share of the particles' jump (jun + gsum, gsum the part
+   * the two gradients explain), so that the stress's odd-even mode is damped and a smooth (bending)
+   * stress is not relaxed; the tangential traction jump is dropped. Pairs with a fluid or with a
+   * particle that has yielded (eps_p > 0) keep the whole jumps of METHOD 3.3, which keep a plastic
+   * shock's stress path monotone. The contact traction keeps its dissipative terms
+   * (docs/theory/bending.md, "The default"). */
+  const double Zt_b = fv->Zt[b];
+  const double ZtL = csph_left(s, A->Zt, Zt_b), ZtR = csph_right(s, A->Zt, Zt_b);
+  const int yielded = A->eps_p > 0.0 || fv->eps_p[b] > 0.0;
+  const double coupled = (T & CSPH_T_TKC) && ZtL > 0.0 && ZtR > 0.0 && !yielded ? 0.0 : 1.0; /* the traction jump in U* */
   /* normal part, canonical frame */
   const double ZL = csph_left(s, A->Z, P->Z_b), ZR = csph_right(s, A->Z, P->Z_b), inv_z = 1.0 / (ZL + ZR);
   const double uL = csph_left(s, P->uar, -P->ubr), uR = csph_right(s, -P->uar, P->ubr);
   const double jump = P->ubr - P->uar;
   const double tLn = csph_left(s, tan_, tbn), tRn = csph_right(s, tan_, tbn);
-  const double us = (s ? -1.0 : 1.0) * csph_contact_velocity(ZL, ZR, uL, uR, tRn - tLn, inv_z);
+  const double jn = coupled > 0.0 ? tRn - tLn : csph_solid_traction_jump(tRn - tLn, s ? -jun : jun, gsum);
+  const double us = (s ? -1.0 : 1.0) * csph_contact_velocity(ZL, ZR, uL, uR, jn, inv_z);
   *tsn = csph_contact_traction(ZL, ZR, tLn, tRn, ZL * ZR * jump, inv_z);
   /* tangential part: shear impedances, or the fluid rule when both sides are fluids */
-  const double Zt_b = fv->Zt[b];
-  const double ZtL = csph_left(s, A->Zt, Zt_b), ZtR = csph_right(s, A->Zt, Zt_b);
   const int solid = ZtL + ZtR > 0.0;
-  const double wL = solid ? ZtL : ZL, wR = solid ? ZtR : ZR, jf = solid ? 1.0 : 0.0;
+  const double wL = solid ? ZtL : ZL, wR = solid ? ZtR : ZR, jf = solid ? coupled : 0.0, jd = solid ? 1.0 : 0.0;
   const double inv_w = 1.0 / (wL + wR), sgn = s ? -1.0 : 1.0;
   for (int i = 0; i < D; ++i) {
     const double tat = sgn * (ta[i] - tan_ * n[i]), tbt = sgn * (tb[i] - tbn * n[i]); /* canonical frame */
     const double vLt = csph_left(s, vat[i], vbt[i]), vRt = csph_right(s, vat[i], vbt[i]);
     const double tLt = csph_left(s, tat, tbt), tRt = csph_right(s, tat, tbt);
     const double ust = csph_contact_velocity(wL, wR, vLt, vRt, jf * (tRt - tLt), inv_w);
-    const double tst = csph_contact_traction(wL, wR, tLt, tRt, jf * wL * wR * (vRt - vLt), inv_w);
+    const double tst = csph_contact_traction(wL, wR, tLt, tRt, jd * wL * wR * (vRt - vLt), inv_w);
     Ustar[i] = us * n[i] + ust;
     Tstar[i] = *tsn * n[i] + sgn * tst;
   }
