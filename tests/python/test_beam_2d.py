@@ -34,13 +34,14 @@ def test_the_start_is_the_reference_mode(coarse):
 
 
 def test_the_measured_numbers_of_the_default_scheme(coarse):
-    # measured (docs/theory/bending.md): period +6.1 %, energy lost per period 84 %, first peak
-    # of the tip 1.22 A with a midspan moment 0.83 of the reference's at A: too soft, overdamped
+    # measured (docs/theory/bending.md, "The default"): period +13.2 %, energy lost per period
+    # 12.1 %, first peak of the tip 1.12 A with a midspan moment 1.00 of the reference's at A
+    # (before the filtered traction jump: +6.1 %, 84 %, 1.22 A, 0.83)
     m = coarse.metrics
-    assert m["period error"] == pytest.approx(0.061, abs=0.01)
-    assert m["loss per period"] == pytest.approx(0.84, abs=0.03)
-    assert m["amplitude peak"] == pytest.approx(1.22, abs=0.03)
-    assert m["moment peak"] == pytest.approx(0.83, abs=0.03)
+    assert m["period error"] == pytest.approx(0.132, abs=0.01)
+    assert m["loss per period"] == pytest.approx(0.121, abs=0.02)
+    assert m["amplitude peak"] == pytest.approx(1.12, abs=0.03)
+    assert m["moment peak"] == pytest.approx(1.00, abs=0.03)
 
 
 def test_the_period_is_read_from_zero_crossings():
@@ -54,9 +55,9 @@ def test_the_period_is_read_from_zero_crossings():
     assert found["loss per period"] == pytest.approx(-math.expm1(-0.1), rel=1e-9)
 
 
-@pytest.mark.xfail(strict=True, reason="issue 16: the contact solver's dissipation overdamps "
-                   "bending (84 % of the energy per period at 6 particles through the thickness, "
-                   "47 % at 10, 26 % at 16) and the beam is too soft (period +3 to +9 %)")
+@pytest.mark.xfail(strict=True, reason="issue 16: at 6 particles through the thickness the beam "
+                   "loses 12 % of its energy per period (4.0 % at 10) and is too soft (period +13 %, "
+                   "the lattice's error, about 6 / n^2)")
 def test_issue_16_targets(coarse):
     m = coarse.metrics
     assert abs(m["period error"]) < 0.03 and m["loss per period"] < 0.02

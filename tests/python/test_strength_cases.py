@@ -107,11 +107,11 @@ def test_rings_stay_whole_and_conserve_energy(rings):
     assert abs(rings.errors["momentum drift"]) < DRIFT
 
 
-@pytest.mark.xfail(strict=True, reason="without the artificial stress the rings do not bounce: the "
-                   "tensile instability of the bent rings turns their elastic energy into heat "
-                   "(cases/rings_2d/README.md)")
 def test_rings_bounce(rings):
+    # measured (docs/theory/bending.md, "The default"): end velocities -0.459 / +0.459, 77 %
+    # dissipated; before the filtered traction jump the rings stopped
     assert rings.metrics["reversed"]
+    assert rings.metrics["u left"] < -0.4
 
 
 def test_rings_bounce_with_artificial_stress():
