@@ -360,7 +360,9 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
     tan_ = ran;
     tbn = rbn;
   }
-  if (T & CSPH_T_TKC) {
+  /* a pair with a particle that has yielded (eps_p > 0) keeps METHOD 3.3's contact whole (below) */
+  const int yielded = A->eps_p > 0.0 || fv->eps_p[b] > 0.0;
+  if ((T & CSPH_T_TKC) && !yielded) {
     /* each side's traction with its own corrected normal: sigma_a C_a n = sigma_a n~ + sigma_a (C_a -
      * C_b) n / 2, and b's likewise, so that the pair force is the adjoint of the strain rate G
      * (METHOD 3.6, C_a n): the stress power and the work T*.U* then differ by the solver's
@@ -392,7 +394,6 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
    * (docs/theory/bending.md, "The default"). */
   const double Zt_b = fv->Zt[b];
   const double ZtL = csph_left(s, A->Zt, Zt_b), ZtR = csph_right(s, A->Zt, Zt_b);
-  const int yielded = A->eps_p > 0.0 || fv->eps_p[b] > 0.0;
   const double coupled = (T & CSPH_T_TKC) && ZtL > 0.0 && ZtR > 0.0 && !yielded ? 0.0 : 1.0; /* the traction jump in U* */
   /* normal part, canonical frame */
   const double ZL = csph_left(s, A->Z, P->Z_b), ZR = csph_right(s, A->Z, P->Z_b), inv_z = 1.0 / (ZL + ZR);

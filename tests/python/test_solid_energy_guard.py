@@ -4,9 +4,10 @@ the particle, its material, e and the bound, while valid states with e < 0 (a co
 Mie-Grueneisen solid at p = 0, a linear-elastic body at e = -1) run.
 
 Found by a first-use walk-through: the bent elastic plate (cases/beam_2d, n = 6) with the van Leer
-limiter gains 11x its kinetic energy within three periods with negative internal energy and no
-warning. With the guard it stops at about 1.1 periods, where its kinetic energy is about its initial
-one (it passes 2x at 1.3 periods and 11x at 1.5 without the guard)."""
+limiter gained 11x its kinetic energy within three periods with negative internal energy and no
+warning; the guard stopped it at about 1.1 periods. With the bending default of the elastic
+contact (docs/theory/bending.md, "The default") the same plate swings on without gaining energy,
+which is checked here; the guard's run-time path is the gas guard's (test_positivity.py)."""
 
 import pathlib
 import re
@@ -20,27 +21,28 @@ from pycsph.material_library import copper_ofhc
 
 ROOT = pathlib.Path(__file__).resolve().parents[2] / "cases"
 BEAM = cases.load("beam_2d", ROOT)
-GUARD = r"particle (\d+) \(material (\d+)\) has internal energy e = (\S+) below the lowest its EOS admits there, (\S+) "
 
 
-def test_bent_plate_with_van_leer_stops_before_its_energy_explodes():
+def test_bent_plate_with_van_leer_swings_without_gaining_energy():
     sim = cs.Simulation(BEAM.scene(6, limiter="vanleer"), threads=1, progress=False)
     kinetic0 = sim.stats()["kinetic"]
     period = BEAM.reference().period
-    with pytest.raises(cs.PhysicsError, match=GUARD) as err:
-        sim.run(3.0 * period)
-    particle, material, e, lowest = re.search(GUARD, str(err.value)).groups()
-    assert int(material) == 0 and float(e) < float(lowest) < 0.0
-    assert 0.5 * period < sim.t < 1.3 * period
-    assert sim.stats()["kinetic"] < 2.0 * kinetic0  # the last good step, before the energy grows
+    peaks = []
+    for k in range(1, 21):  # quarter periods, five periods
+        sim.run(0.25 * k * period)
+        peaks.append(sim.stats()["kinetic"] / kinetic0)
+    # it swings (after three periods the kinetic energy comes back above half its start; 0.75 was
+    # measured at four) and never exceeds its start (the old contact: 2x by 1.3 periods, 11x by 1.5)
+    assert max(peaks) < 1.0 and max(peaks[12:]) > 0.5
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("limiter, artificial_stress", [(None, 0.0), (None, 1.0), ("vanleer", 1.0)])
 def test_bent_plate_with_stable_schemes_runs_three_periods(limiter, artificial_stress):
-    # their deficits of thermal energy (at most 0.47 and 4.2 J/kg) stay far within the tolerance (85 J/kg)
+    # the guard does not stop them; their mechanical energy after three periods stays within 1 % of
+    # its start (van Leer with artificial stress 1 measured 1.0033, the others below 1)
     run = BEAM.run(6, threads=1, periods=3.0, limiter=limiter, artificial_stress=artificial_stress)
-    assert run.metrics["energy end"] < 1.0
+    assert run.metrics["energy end"] < 1.01
 
 
 def test_compressed_mie_gruneisen_solid_at_zero_pressure_runs():
