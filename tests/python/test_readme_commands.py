@@ -110,7 +110,7 @@ VERDICTS = {
         ((), lambda out: abs(number(out, r"relative difference (\S+)\)")) <= 0.01),
     ("pycsph run lame_rz",):
         ((), lambda out: number(out, r"sigma_rr interior, exact P (\S+),") <= 0.02
-         and number(out, r"sigma_tt interior, exact P (\S+),") <= 0.075),
+         and number(out, r"sigma_tt interior, exact P (\S+),") <= 0.035),  # 0.028 measured at n = 20
     ("pycsph run copper_impact_1d",):
         ((), copper_targets),
     ("pycsph run copper_impact_1d --scheme csph --n 400", "pycsph run copper_impact_1d --n 400",
@@ -123,9 +123,9 @@ VERDICTS = {
     # the row says "not met": when a fix meets the targets, the row and this verdict change
     ("pycsph run beam_2d",):
         ((), lambda out: number(out, r"error (\S+)$") > 0.03 or number(out, r"lost per period (\S+);") > 0.02),
-    ("pycsph run rings_2d --scheme tkc-muscl --limiter vanleer --artificial-stress 1",):
-        ((), lambda out: "bounced (both apart faster than 0.1): True" in out
-         and "pieces per ring 1 and 1" in out),
+    ("pycsph run rings_2d --scheme tkc-muscl --limiter vanleer --artificial-stress 1", "pycsph run rings_2d"):
+        ((), lambda *runs: all("bounced (both apart faster than 0.1): True" in out
+                               and "pieces per ring 1 and 1" in out for out in runs)),
     ("pycsph run bar_rebound_1d --scheme csph", "pycsph run bar_rebound_1d",
      "pycsph run bar_rebound_1d --interfaces bonded"):
         ((), lambda csph, tkc, bonded: bars_part(csph) and bars_part(tkc)
