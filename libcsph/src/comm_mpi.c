@@ -64,13 +64,6 @@ int csph_ctx_create_mpi(csph_ctx **ctx, int comm) {
   return CSPH_OK;
 }
 
-int csph_ctx_ranks(const csph_ctx *ctx, int *rank, int *size) {
-  CSPH_CHECK_HANDLE(ctx);
-  if (!rank || !size) return CSPH_ERR_ARG;
-  csph_comm_ranks(ctx, rank, size);
-  return CSPH_OK;
-}
-
 void csph_comm_ranks(const csph_ctx *ctx, int *rank, int *size) {
   *rank = ctx->comm ? ctx->comm->rank : 0;
   *size = ctx->comm ? ctx->comm->size : 1;

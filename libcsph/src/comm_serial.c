@@ -10,13 +10,6 @@ int csph_ctx_create_mpi(csph_ctx **ctx, int comm) {
   return CSPH_ERR_UNSUPPORTED;
 }
 
-int csph_ctx_ranks(const csph_ctx *ctx, int *rank, int *size) {
-  CSPH_CHECK_HANDLE(ctx);
-  if (!rank || !size) return CSPH_ERR_ARG;
-  csph_comm_ranks(ctx, rank, size);
-  return CSPH_OK;
-}
-
 void csph_comm_ranks(const csph_ctx *ctx, int *rank, int *size) {
   (void)ctx;
   *rank = 0;

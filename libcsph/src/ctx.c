@@ -80,6 +80,13 @@ int csph_thread_count(void) {
 #endif
 }
 
+int csph_ctx_ranks(const csph_ctx *ctx, int *rank, int *size) {
+  CSPH_CHECK_HANDLE(ctx);
+  if (!rank || !size) return csph_error((csph_ctx *)ctx, CSPH_ERR_ARG, "csph_ctx_ranks: NULL rank or size");
+  csph_comm_ranks(ctx, rank, size);
+  return CSPH_OK;
+}
+
 int csph_ctx_get_threads(const csph_ctx *ctx, int *nthreads) {
   CSPH_CHECK_HANDLE(ctx);
   if (!nthreads) return csph_error((csph_ctx *)ctx, CSPH_ERR_ARG, "csph_ctx_get_threads: NULL nthreads");
