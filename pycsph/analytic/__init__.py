@@ -9,8 +9,9 @@ elastic:       small-amplitude elastic waves.
 beam:          first bending mode of a free-free beam in plane strain (FE, Timoshenko, Euler-Bernoulli).
 channel:       start-up Couette and plane Poiseuille flow of a viscous fluid (Morris, Fox & Zhu 1997).
 sedov:         the Sedov-Taylor point blast (planar, cylindrical, spherical), strong-shock limit.
+lattice:       linear stability of first-order CSPH on a 2D lattice of gas at rest (Bloch waves).
 """
 
-from . import beam, channel, elastic, elastoplastic, noh, radial, riemann, sedov
+from . import beam, channel, elastic, elastoplastic, lattice, noh, radial, riemann, sedov
 
-__all__ = ["beam", "channel", "elastic", "elastoplastic", "noh", "radial", "riemann", "sedov"]
+__all__ = ["beam", "channel", "elastic", "elastoplastic", "lattice", "noh", "radial", "riemann", "sedov"]
