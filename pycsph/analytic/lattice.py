@@ -21,7 +21,7 @@ displaced particle: the gradient of the pair potential (2 p V / rho) sum W_ab, w
 stable only if K is negative definite for every k. Its transverse part (F / r)(I - n n) is always
 destabilising, and for a shear wave (xi perpendicular to k along a lattice diagonal, eps = 0: no
 pressure restores it) nothing else acts but the dissipation, so a gas at rest is unstable where K
-has a positive eigenvalue (docs/theory/axisymmetric.md, 'Round-off growth').
+has a positive eigenvalue (docs/theory/smoothing-length.md, 'A gas lattice at rest').
 
 `growth_rate` returns the largest real part of the eigenvalues of this system (continuous time,
 the integrator left out; spacing 1, so a rate times c / dx for a lattice of spacing dx when p, rho

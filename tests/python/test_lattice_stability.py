@@ -35,15 +35,16 @@ def test_the_default_k_h_has_an_unstable_shear_wave_and_1_2_has_none():
     assert values[-1] > 0.05  # 0.0745 at 0.34 pi (1, 1); here 0.0736
     assert abs(vectors[:, -1] @ SHEAR) > 1 - 1e-12  # the unstable direction is the shear one
     rate, k = lattice.largest_growth(1.55, m=32)
-    assert rate > 0.2 and abs(k[0] - k[1]) < 1e-12  # 0.218 c/dx at 0.34 pi (1, 1)
+    assert rate > 0.2 and abs(k[0] - k[1]) < 1e-12  # 0.218 (c = 1.18, dx = 1) at 0.34 pi (1, 1)
     assert lattice.largest_growth(1.2, m=32)[0] < 1e-12
 
 
 def test_a_strained_lattice_is_unstable_at_k_h_1_2():
     """The stable band of the square lattice (1.20 <= k_h <= 1.22) moves with the lattice: stretched
-    by 2 % in x and compressed by 2 % in y it is unstable at k_h = 1.2 (by 1 %: 0.018 c/dx)."""
+    by 2 % in x and compressed by 2 % in y it is unstable at k_h = 1.2 (rate 0.043 for c = 1.18,
+    dx = 1; by 1 %: 0.018)."""
     rate = lattice.largest_growth(1.2, m=24, stretch=1.02)[0]
-    assert rate > 0.02  # 0.043 c/dx
+    assert rate > 0.02
 
 
 def gas_box(k_h, amplitude, scheme="csph-rk2", cfl=0.1, material=None, **block):
