@@ -23,6 +23,10 @@ destabilising, and for a shear wave (xi perpendicular to k along a lattice diago
 pressure restores it) nothing else acts but the dissipation, so a gas at rest is unstable where K
 has a positive eigenvalue (docs/theory/smoothing-length.md, 'A gas lattice at rest').
 
+`hoop_factor` is the other lattice sum of this page, for the r-z geometry: k_a r_a of the lattice
+columns next to the axis (the hoop 1/r of docs/theory/axisymmetric.md), split into the real
+neighbours' part and the axis images'.
+
 `growth_rate` returns the largest real part of the eigenvalues of this system (continuous time,
 the integrator left out; spacing 1, so a rate times c / dx for a lattice of spacing dx when p, rho
 give c = 1), also with TKC (the C and C2 normals, L and its changes); not modelled: a shear
@@ -31,7 +35,7 @@ modulus, MUSCL (its limiters are not linear about a state at rest), walls and r-
 
 import numpy as np
 
-__all__ = ["growth_rate", "largest_growth", "pressure_stiffness"]
+__all__ = ["growth_rate", "hoop_factor", "largest_growth", "pressure_stiffness"]
 
 _SIGMA = {"cubic": 10.0 / (7.0 * np.pi), "wendland": 7.0 / (4.0 * np.pi)}
 
@@ -137,3 +141,25 @@ def largest_growth(k_h, lattice="square", kernel="cubic", m=32, **state):
             if rate > best[0]:
                 best = (rate, np.array([kx, ky]))
     return best
+
+
+def hoop_factor(column, k_h=1.55, kernel="cubic", images="abs"):
+    """k_a r_a = sum_b F_ab A_b (r_b - r_a) n^r_ab (first order, docs/theory/axisymmetric.md) of
+    a particle in lattice column `column` (1: r_a = dx / 2) of the r-z square lattice (spacing 1,
+    h = k_h) with its mirror images across the axis; returns (real part, images' part). images
+    "abs": an image's r_b is its owner's |r| (the code, METHOD 7.5 item 1); "signed": the image's
+    own, negative r (the geometric radius of its position: the sum is then the planar L^rr)."""
+    if images not in ("abs", "signed"):
+        raise ValueError(f"images must be 'abs' or 'signed', got {images!r}")
+    h, r_a = float(k_h), column - 0.5
+    reach = int(np.ceil(2 * h)) + 1
+    i, j = (a.ravel() for a in np.meshgrid(np.arange(0, column + reach), np.arange(-reach, reach + 1),
+                                          indexing="ij"))
+    r_b, z_b = i + 0.5, j.astype(float)
+    parts = []
+    for position, radius in ((r_b, r_b), (-r_b, r_b if images == "abs" else -r_b)):
+        d = np.hypot(position - r_a, z_b)
+        near = (d > 0) & (d < 2 * h)
+        F = -_SIGMA[kernel] / h**3 * _dw(kernel, d[near] / h)[0]
+        parts.append(float(np.sum(F * (radius[near] - r_a) * (position[near] - r_a) / d[near])))
+    return tuple(parts)

@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 
 import pycsph as cs
+from pycsph.analytic import lattice
 from test_rz import N, rz_box
 
 PLASTIC = cs.MieGruneisen(rho0=1.0, c0=1.0, s=1.5, gamma0=2.0, shear_modulus=0.5, yield_stress=0.05)
@@ -79,3 +80,19 @@ def test_hoop_rate_of_a_uniform_radial_expansion():
     np.testing.assert_allclose(rates[2][inner], 2 * G * a / 3, rtol=1e-3)
     np.testing.assert_allclose(rates[1][inner], -4 * G * a / 3, rtol=1e-3)
     np.testing.assert_allclose(rates[0][inner], 2 * G * a / 3, rtol=1e-3)
+
+
+def test_hoop_factor_of_the_columns_next_to_the_axis():
+    """k_a r_a on the first three lattice columns (first-order CSPH, planar normals) is the lattice
+    sum of pycsph.analytic.lattice.hoop_factor with the axis images at their owners' |r|: 0.398,
+    0.898, 0.999 (docs/theory/axisymmetric.md, 'Mirror images at |r|')."""
+    sim = rz_box("csph", ELASTIC, state="uniform", rho=1.0, e=0.0)
+    a = 1e-3
+    sim.v[0] = a * sim.x[0]
+    sim.v[1] = 0.0
+    sim.run(1e9, max_steps=1)
+    factor = sim.field("hoop_rate") / a  # U^r k_a / a = k_a r_a
+    for column in (1, 2, 3):
+        here = np.abs(sim.x[0] - (column - 0.5) / N) < 0.1 / N
+        assert here.sum() == N
+        np.testing.assert_allclose(factor[here], sum(lattice.hoop_factor(column)), rtol=1e-12)
