@@ -9,7 +9,7 @@ elastic:       small-amplitude elastic waves.
 beam:          first bending mode of a free-free beam in plane strain (FE, Timoshenko, Euler-Bernoulli).
 channel:       start-up Couette and plane Poiseuille flow of a viscous fluid (Morris, Fox & Zhu 1997).
 sedov:         the Sedov-Taylor point blast (planar, cylindrical, spherical), strong-shock limit.
-lattice:       linear stability of first-order CSPH on a 2D lattice of gas at rest (Bloch waves).
+lattice:       lattice sums: the linear stability of a 2D gas lattice at rest, the r-z hoop factor.
 """
 
 from . import beam, channel, elastic, elastoplastic, lattice, noh, radial, riemann, sedov

@@ -1,4 +1,5 @@
-"""Linear stability of first-order CSPH on a uniform 2D lattice of gas at rest (a Bloch analysis).
+"""Lattice sums of CSPH on uniform 2D lattices: the linear stability of a gas at rest (Bloch waves)
+and the r-z hoop factor of the columns next to the axis.
 
 A gas at rest on a lattice (spacing 1, one particle of volume V = 1 per cell) is an equilibrium of
 CSPH (METHOD 3.5). Linearised about it, with displacements xi, velocities u and the volumetric
@@ -18,7 +19,7 @@ the kernel gradient F_ab = -dW/dr and its derivatives in r and h, METHOD 2.2):
 
 K is the stiffness of the force -(2 p / rho) sum_b V F n_ab that a uniform pressure p exerts on a
 displaced particle: the gradient of the pair potential (2 p V / rho) sum W_ab, whose lattice is
-stable only if K is negative definite for every k. Its transverse part (F / r)(I - n n) is always
+stable only if K is negative semi-definite for every k. Its transverse part (F / r)(I - n n) is always
 destabilising, and for a shear wave (xi perpendicular to k along a lattice diagonal, eps = 0: no
 pressure restores it) nothing else acts but the dissipation, so a gas at rest is unstable where K
 has a positive eigenvalue (docs/theory/smoothing-length.md, 'A gas lattice at rest').
@@ -28,9 +29,9 @@ columns next to the axis (the hoop 1/r of docs/theory/axisymmetric.md), split in
 neighbours' part and the axis images'.
 
 `growth_rate` returns the largest real part of the eigenvalues of this system (continuous time,
-the integrator left out; spacing 1, so a rate times c / dx for a lattice of spacing dx when p, rho
-give c = 1), also with TKC (the C and C2 normals, L and its changes); not modelled: a shear
-modulus, MUSCL (its limiters are not linear about a state at rest), walls and r-z.
+the integrator left out), per unit time for spacing 1 and the given p, rho (a lattice of spacing
+dx has the rate divided by dx), also with TKC (the C and C2 normals, L and its changes); not
+modelled: a shear modulus, MUSCL (its limiters are not linear about a state at rest), walls, r-z.
 """
 
 import numpy as np
