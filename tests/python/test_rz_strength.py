@@ -53,7 +53,7 @@ def test_uniformly_stressed_solid_at_rest_next_to_the_axis_stays_at_rest(scheme)
     S[0] = S[2] = s_rr  # rr, tt
     S[1] = -2.0 * s_rr  # zz
     stress0 = S.copy()
-    c = np.sqrt(sim.field("cl").max())
+    c = sim.field("cl").max()  # longitudinal sound speed
     sim.run(1e9, max_steps=steps)
     vmax = np.abs(sim.v).max() / c
     dS = np.abs(sim.field("S") - stress0).max() / s_rr
