@@ -39,6 +39,34 @@ def scene(n, scheme):
     return sc
 
 
+def energy_balance(sim):
+    """(kinetic + elastic + cold + plastic work) / initial kinetic energy - 1 of the rod: the
+    plastic work of the linear hardening, m (Y0 eps_p + H eps_p^2 / 2) / rho per particle, is the heat
+    the return makes; the rest of the scheme's heat is its numerical dissipation, which this counts
+    as a loss. ``sim.field("m")`` is the ring mass in r-z, so the sums are the body's."""
+    m, rho, e_p = sim.field("m"), sim.field("rho"), sim.field("eps_p")
+    S = sim.field("S")
+    shear, x = E / (2.0 * (1.0 + NU)), rho / RHO - 1.0
+    c0_2 = E / (3.0 * (1.0 - 2.0 * NU)) / RHO
+    ss = S[0] ** 2 + S[1] ** 2 + S[2] ** 2 + 2.0 * (S[3] ** 2 + S[4] ** 2 + S[5] ** 2)
+    stored = c0_2 * (np.log1p(x) - x / (1.0 + x)) + ss / (4.0 * shear * rho)
+    plastic = (Y0 * e_p + 0.5 * HARDENING * e_p ** 2) / rho
+    kinetic = 0.5 * (sim.field("v") ** 2).sum(axis=0)
+    return float((m * (kinetic + stored + plastic)).sum() / (0.5 * m.sum() * SPEED ** 2)) - 1.0
+
+
+def loose(x, dx, reach=2.0):
+    """How many particles (columns of x, shape (dim, n)) have no other within reach spacings: those
+    that have left the body."""
+    pts = np.asarray(x).T
+    count = 0
+    for lo in range(0, len(pts), 512):
+        d2 = ((pts[lo:lo + 512, None, :] - pts[None, :, :]) ** 2).sum(axis=2)
+        d2[np.arange(len(d2)), lo + np.arange(len(d2))] = np.inf
+        count += int((d2.min(axis=1) > (reach * dx) ** 2).sum())
+    return count
+
+
 def shape(sim, n):
     """The rod's length (its highest particle plus half a spacing) and its foot radius (the
     outermost particle within 1.5 spacings of the wall plus half a spacing), in m."""
@@ -66,7 +94,7 @@ class RodRun(cases.CaseRun):
         m = self.metrics
         return [f"final length {m['length'] * 1e3:.3f} mm ({m['length'] / LENGTH:.4f} L0), foot radius "
                 f"{m['foot radius'] * 1e3:.3f} mm ({m['foot radius'] / RADIUS:.4f} R0), max plastic strain "
-                f"{m['max eps_p']:.2f}",
+                f"{m['max eps_p']:.2f}, energy balance (kinetic + elastic + plastic work) {m['energy balance']:+.2%}, {m['loose']} particles off the body",
                 f"total energy drift {self.sim.drift()['energy']:.1e} (the wall takes the axial momentum)"]
 
     def plot(self, path):
@@ -91,20 +119,21 @@ def run(n=10, scheme="tkc-muscl", t_end=None, threads=None, progress=False):
     history = []
     timing = cases.sampled_run(sim, t_end, SAMPLES, lambda: history.append((sim.t, *shape(sim, n))))
     length, foot = shape(sim, n)
-    metrics = {"length": length, "foot radius": foot, "max eps_p": float(sim.field("eps_p").max())}
+    metrics = {"length": length, "foot radius": foot, "max eps_p": float(sim.field("eps_p").max()),
+               "energy balance": energy_balance(sim), "loose": loose(sim.x, RADIUS / n)}
     return RodRun(n, scheme, sim, timing, {}, metrics, history)
 
 
 def table(resolutions=(6, 10, 16), scheme="tkc-muscl"):
     """Print the table of README.md."""
-    print("| n per radius | rings | steps | final length (mm) | foot radius (mm) | max eps_p | energy drift | "
-          "run time (s) |")
-    print("|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print("| n per radius | rings | steps | final length (mm) | foot radius (mm) | max eps_p | energy balance | "
+          "loose | energy drift | run time (s) |")
+    print("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for n in resolutions:
         r = run(n, scheme, threads=1)
         m = r.metrics
         print(f"| {n} | {r.sim.n} | {r.sim.step} | {m['length'] * 1e3:.3f} | {m['foot radius'] * 1e3:.3f} | "
-              f"{m['max eps_p']:.2f} | {r.sim.drift()['energy']:.1e} | {r.timing.wall:.1f} |", flush=True)
+              f"{m['max eps_p']:.2f} | {m['energy balance']:+.2%} | {m['loose']} | {r.sim.drift()['energy']:.1e} | {r.timing.wall:.1f} |", flush=True)
 
 
 if __name__ == "__main__":

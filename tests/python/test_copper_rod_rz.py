@@ -33,3 +33,12 @@ def test_final_shape_at_the_measured_values(result):
     assert m["max eps_p"] > 0.5
     lengths = [length for _, length, _ in result.history]
     assert lengths[0] < ROD.LENGTH and min(lengths) < 0.75 * ROD.LENGTH
+
+
+def test_no_particle_leaves_and_the_energy_balance_is_the_measured_one(result):
+    """Every particle keeps a neighbour within two spacings; kinetic + elastic + plastic work is
+    the README's 60.1 % short of the impact's kinetic energy at 6 per radius (the scheme's own
+    dissipation, issue 16's target is 2 %), to one point."""
+    m = result.metrics
+    assert m["loose"] == 0
+    assert m["energy balance"] == pytest.approx(-0.601, abs=0.01)
