@@ -56,6 +56,11 @@ class Rod3dRun(ROD.RodRun):
     def setup(self):
         return f", {self.n} particles per radius, {self.sim.n} particles, t = {self.t * 1e6:.4g} us"
 
+    def findings(self):
+        m = self.metrics
+        return [*super().findings(), f"body mass {m['mass error']:+.1e} off rho times the quarter cylinder's "
+                f"volume, changed by {m['mass change']:.1e} in the run"]
+
     def plot(self, path):
         """The rod's section y < dx, coloured by the plastic strain (PNG)."""
         from pycsph import plot
