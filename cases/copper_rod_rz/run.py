@@ -29,10 +29,11 @@ def copper():
                             hardening=HARDENING, name="copper")
 
 
-def scene(n, scheme):
-    """The rod r < R, 0 < z < L on a lattice of spacing R / n, touching the wall z = 0."""
+def scene(n, scheme, h_mode="evolve"):
+    """The rod r < R, 0 < z < L on a lattice of spacing R / n, touching the wall z = 0; h_mode the
+    scheme's smoothing length rule ("constant": each particle keeps its initial h)."""
     dx = RADIUS / n
-    sc = cs.Scene(geometry="rz", scheme=cases.scheme(scheme))
+    sc = cs.Scene(geometry="rz", scheme=cases.scheme(scheme, h_mode=h_mode))
     sc.add_block(copper(), lo=(0.0, 0.0), hi=(RADIUS, LENGTH), dx=dx, rho=RHO, e=0.0, v=(0.0, -SPEED))
     sc.set_boundary(0, hi="free", bounds=(0.0, 4.0 * RADIUS))
     sc.set_boundary(1, "rigid", "free", bounds=(0.0, 2.0 * LENGTH))
@@ -112,10 +113,10 @@ class RodRun(cases.CaseRun):
         return plot.save(fig, path)
 
 
-def run(n=10, scheme="tkc-muscl", t_end=None, threads=None, progress=False):
+def run(n=10, scheme="tkc-muscl", t_end=None, threads=None, progress=False, h_mode="evolve"):
     """The impact with n particles per radius; returns a :class:`RodRun`."""
     t_end = T_END if t_end is None else float(t_end)
-    sim = cs.Simulation(scene(n, scheme), threads=threads, progress=progress)
+    sim = cs.Simulation(scene(n, scheme, h_mode), threads=threads, progress=progress)
     history = []
     timing = cases.sampled_run(sim, t_end, SAMPLES, lambda: history.append((sim.t, *shape(sim, n))))
     length, foot = shape(sim, n)
@@ -124,18 +125,27 @@ def run(n=10, scheme="tkc-muscl", t_end=None, threads=None, progress=False):
     return RodRun(n, scheme, sim, timing, {}, metrics, history)
 
 
-def table(resolutions=(6, 10, 16), scheme="tkc-muscl"):
-    """Print the table of README.md."""
+def table(resolutions=(6, 10, 16), scheme="tkc-muscl", h_mode="evolve"):
+    """Print the table of README.md (a run the solid energy guard stops gives its row at that time)."""
     print("| n per radius | rings | steps | final length (mm) | foot radius (mm) | max eps_p | energy balance | "
           "loose | energy drift | run time (s) |")
     print("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for n in resolutions:
-        r = run(n, scheme, threads=1)
+        try:
+            r = run(n, scheme, threads=1, h_mode=h_mode)
+        except cs.PhysicsError as err:
+            print(f"| {n} | stopped: {err} |", flush=True)
+            continue
         m = r.metrics
         print(f"| {n} | {r.sim.n} | {r.sim.step} | {m['length'] * 1e3:.3f} | {m['foot radius'] * 1e3:.3f} | "
               f"{m['max eps_p']:.2f} | {m['energy balance']:+.2%} | {m['loose']} | {r.sim.drift()['energy']:.1e} | {r.timing.wall:.1f} |", flush=True)
 
 
+def table_constant_h(scheme="tkc-muscl"):
+    """Print the table of README.md with h_mode "constant" (docs/theory/bending.md, "The rod at 16 per radius")."""
+    table(scheme=scheme, h_mode="constant")
+
+
 if __name__ == "__main__":
     from pycsph.cli import script_main
-    sys.exit(script_main(sys.modules[__name__], commands={"table": table}))
+    sys.exit(script_main(sys.modules[__name__], commands={"table": table, "table_constant_h": table_constant_h}))
