@@ -444,6 +444,15 @@ cdef class Simulation:
                     mass=s.mass, momentum=tuple(s.momentum[k] for k in range(self.dim)),
                     energy=s.energy, kinetic=s.kinetic, potential=s.potential, work=s.work)
 
+    def comm_stats(self):
+        """This rank's communication in a split run (csph_sim_comm_stats; not collective): dict
+        seconds (wall time in the exchanges and reductions of the context so far), bytes_sent
+        (to the other ranks so far) and imports (other ranks' particles in the halo of the last
+        neighbour build); zeros without a communicator."""
+        cdef c.csph_comm_stats s
+        _check(self.context, c.csph_sim_comm_stats(self.ptr, &s))
+        return dict(seconds=s.seconds, bytes_sent=s.bytes_sent, imports=s.imports)
+
     def clock(self):
         """The integrator's private state for a checkpoint: dict t, step, dt_prev, rebuilds,
         and the last step as :meth:`stats` reports it, dt_last, dt_limit (a csph_dt_limit

@@ -246,6 +246,11 @@ cdef extern from "csph.h" nogil:
 
     int csph_sim_advance(csph_sim *sim, double t_end, int64_t max_steps, double dt_max)
     int csph_sim_stats(csph_sim *sim, csph_stats *stats)
+    ctypedef struct csph_comm_stats:
+        double seconds
+        int64_t bytes_sent
+        int64_t imports
+    int csph_sim_comm_stats(const csph_sim *sim, csph_comm_stats *stats)
     int csph_sim_set_velocity(csph_sim *sim, int material, const double *v)
 
     # ------------------------------------------------------------ restart

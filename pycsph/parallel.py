@@ -1,5 +1,6 @@
-"""Runs split over MPI ranks (docs/parallel.md): the scatter of a scene from rank 0, the gather of
-fields to rank 0 for output, and the abort of every rank when one fails.
+"""Runs split over MPI ranks (docs/parallel.md): the scatter of a scene or of a checkpoint from
+rank 0, the gather of fields to rank 0 for output, and the abort of every rank when one fails
+outside the library.
 
 Only :class:`pycsph.Simulation` with ``comm=`` uses this module; it never imports mpi4py itself
 (the communicator passed in is an mpi4py one).
@@ -10,19 +11,15 @@ import traceback
 
 import numpy as np
 
-__all__ = ["scatter_particles", "gather_field", "check_comm", "abort"]
+__all__ = ["scatter_particles", "scatter_checkpoint", "gather_by_id", "gather_field", "check_comm",
+           "abort"]
 
 _ABORT_INSTALLED = False
 
 
-def check_comm(comm, outputs):
-    """Refuse what a split run cannot do yet, and make an uncaught exception on one rank stop
-    every rank (with its message) instead of leaving the others waiting."""
-    from .io.checkpoint import Checkpoints
-    for series in outputs:
-        if isinstance(series, Checkpoints):
-            raise NotImplementedError("checkpoints of a run on several ranks are not available yet "
-                                      "(docs/parallel.md)")
+def check_comm(comm):
+    """Make an uncaught exception on one rank stop every rank (with its message) instead of
+    leaving the others waiting in the next collective call."""
     if comm.size > 1:
         _install_abort(comm)
 
@@ -47,35 +44,91 @@ def _install_abort(comm):
     _ABORT_INSTALLED = True
 
 
-def scatter_particles(comm, scene):
-    """This rank's part of the scene's particles: rank 0 builds them and sends rank r the
-    contiguous range [n r / size, n (r + 1) / size) in input order (the library then splits them
-    by region at its first build). ValueError on every rank when there are fewer particles than
-    ranks."""
-    parts, failure = None, None
+def _on_root(comm, work, errors):
+    """work() on rank 0 and its result there (None elsewhere); an exception of the types errors
+    that it raises is raised on every rank, with its message."""
+    result, failure = None, None
     if comm.rank == 0:
-        data = scene.particles()
-        n = data["x"].shape[0]
-        if n < comm.size:
-            failure = (f"the scene has {n} particles, fewer than the {comm.size} ranks: "
-                       "every rank needs at least one (use fewer ranks)")
-        else:
-            cuts = [n * r // comm.size for r in range(comm.size + 1)]
-            parts = [{key: (value[cuts[r]:cuts[r + 1]] if isinstance(value, np.ndarray) else value)
-                      for key, value in data.items()} for r in range(comm.size)]
+        try:
+            result = work()
+        except errors as err:
+            failure = err
     failure = comm.bcast(failure, root=0)
     if failure is not None:
-        raise ValueError(failure)
-    return comm.scatter(parts, root=0)
+        raise failure
+    return result
 
 
-def gather_field(comm, view, ids):
-    """A field of a split run in id order on rank 0, (n,) or (n, ncomp); None on the others."""
+def _cuts(n, size, what):
+    """The contiguous ranges [cuts[r], cuts[r + 1]) of n particles for the ranks; ValueError
+    when there are fewer particles than ranks."""
+    if n < size:
+        raise ValueError(f"{what} has {n} particles, fewer than the {size} ranks: "
+                         "every rank needs at least one (use fewer ranks)")
+    return [n * r // size for r in range(size + 1)]
+
+
+def scatter_particles(comm, scene):
+    """This rank's part of the scene's particles, and the digests of the whole scene's initial
+    state (:func:`pycsph.io.restart.initial_state_digests`): rank 0 builds the particles and sends
+    rank r the contiguous range [n r / size, n (r + 1) / size) in input order (the library then
+    splits them by region at its first build). ValueError on every rank when there are fewer
+    particles than ranks."""
+    from .io.restart import initial_state_digests
+
+    def split():
+        data = scene.particles()
+        cuts = _cuts(data["x"].shape[0], comm.size, "the scene")
+        digests = initial_state_digests(data)
+        return [({key: (value[cuts[r]:cuts[r + 1]] if isinstance(value, np.ndarray) else value)
+                  for key, value in data.items()}, digests) for r in range(comm.size)]
+
+    return comm.scatter(_on_root(comm, split, (ValueError,)), root=0)
+
+
+def scatter_checkpoint(comm, path, scene=None):
+    """The state of a checkpoint (:func:`pycsph.io.checkpoint.read_checkpoint`) for this rank:
+    rank 0 reads and validates the file (and checks scene against it,
+    :func:`pycsph.io.restart.check_scene`), every rank gets its metadata and a contiguous range of
+    its particles in the stored order, whatever the number of ranks that wrote it.
+
+    Raises on every rank: ValueError if the ranks name different files or the checkpoint holds
+    fewer particles than there are ranks; CheckpointError for a file that cannot be used;
+    ValueError if scene is not the one the run started from.
+    """
+    from .io import checkpoint, restart
+    paths = sorted(set(comm.allgather(str(path))))
+    if len(paths) > 1:
+        raise ValueError(f"restart: the ranks were given different checkpoints ({', '.join(paths)}); "
+                         "every rank must continue the same run from the same file")
+
+    def split():
+        state = checkpoint.read_checkpoint(path)
+        meta = state["meta"]
+        if scene is not None:
+            restart.check_scene(scene, meta, path)
+        cuts = _cuts(int(meta["n"]), comm.size, f"checkpoint {path}")
+        return [{"meta": meta, "units": state["units"], "count": cuts[r + 1] - cuts[r],
+                 "fields": {name: data[..., cuts[r]:cuts[r + 1]] for name, data in state["fields"].items()}}
+                for r in range(comm.size)]
+
+    return comm.scatter(_on_root(comm, split, (ValueError,)), root=0)
+
+
+def gather_by_id(comm, view, ids):
+    """A field of a split run on rank 0 in the layout of its view, (n,) or (ncomp, n), with the
+    particles of every rank in id order; None on the other ranks."""
     parts = comm.gather((np.array(ids), np.array(view)), root=0)
     if comm.rank != 0:
         return None
     all_ids = np.concatenate([p[0] for p in parts])
     values = np.concatenate([p[1] for p in parts], axis=-1)
-    out = np.empty(values.shape[::-1], dtype=values.dtype)
-    out[all_ids] = values.T
+    out = np.empty_like(values)
+    out[..., all_ids] = values
     return out
+
+
+def gather_field(comm, view, ids):
+    """A field of a split run in id order on rank 0, (n,) or (n, ncomp); None on the others."""
+    out = gather_by_id(comm, view, ids)
+    return None if out is None else np.ascontiguousarray(out.T)

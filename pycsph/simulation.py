@@ -66,7 +66,9 @@ class Simulation:
         calls, rank 0's scene supplies the particles (scattered), each rank
         then owns the particles of its region. :attr:`n` and the
         diagnostics are global, field views hold the rank's own particles,
-        snapshots are gathered to rank 0. mpi4py is imported only then.
+        snapshots and checkpoints are gathered to rank 0; a checkpoint of any
+        number of ranks continues on any number (:meth:`restart`). mpi4py is
+        imported only then.
 
     Notes
     -----
@@ -105,13 +107,8 @@ class Simulation:
         self.scene = scene
         self.scheme = dataclasses.replace(scene.scheme)
         self.materials = scene.materials
-        if restart is not None and comm is not None:
-            raise NotImplementedError("restart on several ranks is not available yet (docs/parallel.md)")
         if restart is not None:
-            from .io import checkpoint, restart as resume
-            state = checkpoint.read_checkpoint(restart)
-            resume.check_scene(scene, state["meta"], restart)
-            self._resume(state, restart)
+            self._resume(self._read_restart(restart, scene, comm), restart)
             return
         try:
             self._init_core(scene)
@@ -147,8 +144,7 @@ class Simulation:
             self._initial_state = initial_state_digests(data)  # checked by a restart given a scene
         else:
             from .parallel import scatter_particles
-            data = scatter_particles(self.comm, scene)
-            self._initial_state = None
+            data, self._initial_state = scatter_particles(self.comm, scene)
         self.core.resize(data["x"].shape[0])
         names = ["x", "v", "m", "rho", "mat", "p" if data["from_pressure"] else "e"]
         if data["h"] is not None:
@@ -179,7 +175,7 @@ class Simulation:
         self.comm = comm
         if comm is not None:
             from .parallel import check_comm
-            check_comm(comm, self.outputs)
+            check_comm(comm)
             if comm.rank != 0:  # rank 0 reports and logs for all
                 self.progress, self.log = False, None
         self._context = _core.Context(None if comm is None else comm.py2f())
@@ -200,7 +196,8 @@ class Simulation:
 
     # ------------------------------------------------------------ restart
     @classmethod
-    def restart(cls, path, threads=None, progress="auto", output=None, log="auto", scene=None):
+    def restart(cls, path, threads=None, progress="auto", output=None, log="auto", scene=None,
+                comm=None):
         """Continue a run from a checkpoint written by :meth:`checkpoint`.
 
         Parameters
@@ -213,6 +210,11 @@ class Simulation:
             The scene the run started from: checked against the checkpoint
             (particle count, settings, materials) and used to name the scene
             group of a particle in error messages.
+        comm : mpi4py communicator, optional
+            Continue split over its ranks (as :class:`Simulation`), on any
+            number of ranks whatever the number that wrote the checkpoint:
+            rank 0 reads the file and sends every rank a part of the
+            particles. Every rank passes the same path.
 
         Returns
         -------
@@ -220,31 +222,52 @@ class Simulation:
             At the checkpoint's time and step, with its scheme, materials
             and metadata; :meth:`run` continues bit for bit as the
             interrupted run would have (with the same outputs in simulated
-            time, see :class:`pycsph.io.Checkpoints`).
+            time, see :class:`pycsph.io.Checkpoints`). A checkpoint of a run
+            with a communicator continues bit for bit with a communicator of
+            any size; without one (or the other way round) the neighbour
+            order differs and the run continues to round-off only (a
+            CheckpointWarning says so; docs/parallel.md).
 
         Raises
         ------
         pycsph.io.CheckpointError
             The file is missing, truncated, corrupt or of another format;
-            the message names it and the problem.
+            the message names it and the problem (on every rank).
+        ValueError
+            The scene is not the one the run started from; with ``comm``:
+            the ranks name different files, or the checkpoint holds fewer
+            particles than there are ranks (on every rank).
         """
-        from .io import checkpoint, metadata as meta_io, restart as resume
-        state = checkpoint.read_checkpoint(path)
+        from .io import metadata as meta_io
+        state = cls._read_restart(path, scene, comm)
         meta = state["meta"]
-        if scene is not None:
-            resume.check_scene(scene, meta, path)
         self = cls.__new__(cls)
-        self._configure(threads, progress, output, log, meta.get("metadata"))
+        self._configure(threads, progress, output, log, meta.get("metadata"), comm)
         self.scene = scene
         self.scheme = meta_io.scheme_from_record(meta["scheme"])
         self.materials = meta_io.materials_from_records(meta["materials"])
         self._resume(state, path)
         return self
 
+    @staticmethod
+    def _read_restart(path, scene, comm):
+        """The checkpoint's state (this rank's part of it with comm), checked against scene."""
+        from .io import checkpoint, restart as resume
+        if comm is not None:
+            from .parallel import scatter_checkpoint
+            return scatter_checkpoint(comm, path, scene)
+        state = checkpoint.read_checkpoint(path)
+        if scene is not None:
+            resume.check_scene(scene, state["meta"], path)
+        return state
+
     def _resume(self, state, path):
         from .io import restart as resume
         self.core = resume.resume_core(self._context, state, path)
         py = state["meta"]["python"]
+        resume.check_order(py, self.comm is not None, path)
+        if self.comm is not None:
+            self._n_all = int(state["meta"]["n"])
         self._initial = dict(py["initial"], momentum=tuple(py["initial"]["momentum"]))
         self._momentum_scale = float(py["momentum_scale"])
         self._initial_state = py.get("initial_state")
@@ -256,13 +279,16 @@ class Simulation:
 
         The file is written under a temporary name and renamed, so it is
         complete or absent. Returns its Path. StateError if another thread
-        is running the simulation (the state would be torn).
+        is running the simulation (the state would be torn). In a split run
+        every rank calls it (collective): rank 0 writes every particle, in id
+        order.
         """
         from .io.checkpoint import write_checkpoint
         path = pathlib.Path(path)
         with self._busy("checkpoint()"):
             state = {"initial": self._initial, "momentum_scale": self._momentum_scale,
-                     "initial_state": self._initial_state,
+                     "initial_state": self._initial_state, "canonical": self.comm is not None,
+                     "ranks": 1 if self.comm is None else self.comm.size,
                      "outputs": [s.describe(relative_to=path.parent) for s in self._active or self.outputs]}
             return pathlib.Path(write_checkpoint(self, path, python_state=state))
 
@@ -521,11 +547,8 @@ class Simulation:
             step0, wall0 = self.step, time.perf_counter()
             try:
                 self.core.advance(t_stop, k, dt_cap)
-            except (PhysicsError, InputError) as err:  # a guard, or a bad value written to a field
-                if self.comm is not None and self.comm.size > 1:  # the others wait in the step
-                    from .parallel import abort
-                    abort(self.comm, f"{type(err).__name__}: {self._locate(str(err))}")
-                raise type(err)(self._locate(str(err))) from None
+            except (PhysicsError, InputError) as err:  # a guard, or a bad value written to a field:
+                raise type(err)(self._locate(str(err))) from None  # in a split run on every rank
             taken, wall = self.step - step0, time.perf_counter() - wall0
             if taken == 0:
                 break

@@ -58,6 +58,14 @@ CSPH_API int csph_ctx_get_threads(const csph_ctx *ctx, int *nthreads);
 CSPH_API int csph_ctx_create_mpi(csph_ctx **ctx, int comm);
 /** This rank and the number of ranks of the context (0 and 1 for a context without a communicator). */
 CSPH_API int csph_ctx_ranks(const csph_ctx *ctx, int *rank, int *size);
+/** What this rank of a split run spent on communication (docs/parallel.md); zeros without a
+ *  communicator or on one rank. Not collective. */
+typedef struct csph_comm_stats {
+  double seconds;     /**< wall time in the exchanges and reductions of the context since its creation
+                           (packing and waiting for the slowest rank included) */
+  int64_t bytes_sent; /**< bytes this rank sent to the others (halo and migration) since then */
+  int64_t imports;    /**< other ranks' particles in this simulation's halo, from its last neighbour build */
+} csph_comm_stats;
 /** Instruction-set clone of the pair loops of simulations in this context: "auto" (the default:
  * the CSPH_ISA environment variable if it is set, else the widest clone this CPU runs), or a
  * clone of this build: "generic" (x86-64 baseline, no FMA: the reference arithmetic), "v3"
@@ -463,6 +471,8 @@ CSPH_API int csph_sim_advance(csph_sim *sim, double t_end, int64_t max_steps, do
 CSPH_API int csph_sim_set_velocity(csph_sim *sim, int material, const double *v);
 /** Current diagnostics (sums over the real particles that are not prescribed, csph_motion). */
 CSPH_API int csph_sim_stats(csph_sim *sim, csph_stats *stats);
+/** This rank's communication counters (csph_comm_stats). */
+CSPH_API int csph_sim_comm_stats(const csph_sim *sim, csph_comm_stats *stats);
 
 /* ---------------------------------------------------------------- pair loops */
 /*

@@ -21,6 +21,8 @@
 struct csph_comm {
   MPI_Comm comm;
   int rank, size;
+  double seconds;     /* wall time in the exchanges and reductions (csph_sim_comm_stats) */
+  int64_t bytes_sent; /* bytes this rank sent to the others in halo and migration messages */
 };
 
 /* The particles a simulation sends to each rank at a halo update (indices of its own, grouped by
@@ -38,8 +40,11 @@ struct csph_exchange {
 
 #define MOVE_ALL (-1) /* what a migration moves: every field that a reordering moves (not stage copies) */
 
-static const struct csph_comm *comm_of(const csph_sim *sim) { return sim->ctx->comm; }
+static struct csph_comm *comm_of(const csph_sim *sim) { return sim->ctx->comm; }
 static int several(const csph_sim *sim) { return sim->ctx->comm && sim->ctx->comm->size > 1; }
+/* The communication time of a context: every exchange and reduction is timed whole (its packing
+ * and waiting for the slowest rank included), from its start t0. */
+static void spent(const csph_sim *sim, double t0) { comm_of(sim)->seconds += MPI_Wtime() - t0; }
 
 /* ---- the communicator */
 int csph_ctx_create_mpi(csph_ctx **ctx, int comm) {
@@ -110,8 +115,10 @@ int csph_comm_canonical(const csph_sim *sim) { return sim->ctx->comm != NULL; }
 int csph_comm_agree(csph_sim *sim, int status) {
   if (!several(sim)) return status;
   const struct csph_comm *cm = comm_of(sim);
+  const double t0 = MPI_Wtime();
   int mine = status != CSPH_OK ? cm->rank : cm->size, first = cm->size;
   MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, cm->comm);
+  spent(sim, t0);
   if (first == cm->size) return CSPH_OK;
   int code = status;
   char msg[sizeof(sim->ctx->msg)];
@@ -123,8 +130,7 @@ int csph_comm_agree(csph_sim *sim, int status) {
 }
 
 /* ---- reductions */
-void csph_comm_reduce(const csph_sim *sim, double *values, int count, int op) {
-  if (!several(sim) || count < 1) return;
+static void reduce(const csph_sim *sim, double *values, int count, int op) {
   const struct csph_comm *cm = comm_of(sim);
   if (op != CSPH_COMM_SUM) {
     MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_DOUBLE, op == CSPH_COMM_MIN ? MPI_MIN : MPI_MAX, cm->comm);
@@ -145,14 +151,22 @@ void csph_comm_reduce(const csph_sim *sim, double *values, int count, int op) {
   free(all);
 }
 
-void csph_comm_reduce_i64(const csph_sim *sim, int64_t *values, int count, int op) {
+void csph_comm_reduce(const csph_sim *sim, double *values, int count, int op) {
   if (!several(sim) || count < 1) return;
-  const MPI_Op mop = op == CSPH_COMM_MIN ? MPI_MIN : (op == CSPH_COMM_MAX ? MPI_MAX : MPI_SUM);
-  MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_INT64_T, mop, comm_of(sim)->comm);
+  const double t0 = MPI_Wtime();
+  reduce(sim, values, count, op);
+  spent(sim, t0);
 }
 
-void csph_comm_min_loc(const csph_sim *sim, csph_minloc *m, int count) {
+void csph_comm_reduce_i64(const csph_sim *sim, int64_t *values, int count, int op) {
   if (!several(sim) || count < 1) return;
+  const double t0 = MPI_Wtime();
+  const MPI_Op mop = op == CSPH_COMM_MIN ? MPI_MIN : (op == CSPH_COMM_MAX ? MPI_MAX : MPI_SUM);
+  MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_INT64_T, mop, comm_of(sim)->comm);
+  spent(sim, t0);
+}
+
+static void min_loc(const csph_sim *sim, csph_minloc *m, int count) {
   const struct csph_comm *cm = comm_of(sim);
   csph_minloc *all = malloc((size_t)cm->size * (size_t)count * sizeof(csph_minloc));
   if (!all) { /* the value alone, nowhere (dt is still global) */
@@ -170,6 +184,13 @@ void csph_comm_min_loc(const csph_sim *sim, csph_minloc *m, int count) {
     m[c] = best;
   }
   free(all);
+}
+
+void csph_comm_min_loc(const csph_sim *sim, csph_minloc *m, int count) {
+  if (!several(sim) || count < 1) return;
+  const double t0 = MPI_Wtime();
+  min_loc(sim, m, count);
+  spent(sim, t0);
 }
 
 /* ---- messages of particle fields */
@@ -260,8 +281,10 @@ static void send_receive(csph_sim *sim, int what) {
   const int P = cm->size;
   const int64_t pb = particle_bytes(sim, what);
   for (int q = 0; q < 4 * P; ++q) ex->bytes[q] = (int)(ex->count[q] * pb);
-  for (int r = 0; r < P; ++r)
+  for (int r = 0; r < P; ++r) {
     pack(sim, what, ex->send + ex->count[P + r], ex->count[r], ex->sbuf + ex->bytes[P + r]);
+    comm_of(sim)->bytes_sent += ex->bytes[r];
+  }
   MPI_Alltoallv(ex->sbuf, ex->bytes, ex->bytes + P, MPI_BYTE, ex->rbuf, ex->bytes + 2 * P, ex->bytes + 3 * P, MPI_BYTE,
                 cm->comm);
 }
@@ -364,7 +387,12 @@ static int import_build(csph_sim *sim) {
 
 int csph_halo_build(csph_sim *sim) {
   sim->nimport = sim->ng = 0;
-  if (several(sim)) CSPH_CALL(import_build(sim));
+  if (several(sim)) {
+    const double t0 = MPI_Wtime();
+    const int rc = import_build(sim);
+    spent(sim, t0);
+    CSPH_CALL(rc);
+  }
   CSPH_CALL(csph_boundary_ghosts(sim));
   const int64_t all = sim->n + sim->ng;
   if (all > sim->cap) CSPH_CALL(csph_fields_reserve(sim, all + all / 8, sim->n + sim->nimport));
@@ -374,8 +402,10 @@ int csph_halo_build(csph_sim *sim) {
 
 void csph_halo_update(csph_sim *sim, int what) {
   if (several(sim)) { /* the buffers were sized for every group at the build */
+    const double t0 = MPI_Wtime();
     send_receive(sim, what);
     receive_into(sim, what, sim->n);
+    spent(sim, t0);
   }
   csph_boundary_fill(sim, what);
 }
@@ -528,5 +558,17 @@ static int migrate(csph_sim *sim) {
 
 int csph_halo_wrap(csph_sim *sim) {
   csph_boundary_wrap(sim);
-  return several(sim) ? migrate(sim) : CSPH_OK;
+  if (!several(sim)) return CSPH_OK;
+  const double t0 = MPI_Wtime();
+  const int rc = migrate(sim);
+  spent(sim, t0);
+  return rc;
+}
+
+int csph_sim_comm_stats(const csph_sim *sim, csph_comm_stats *out) {
+  CSPH_CHECK_HANDLE(sim);
+  if (!out) return csph_error(sim->ctx, CSPH_ERR_ARG, "csph_sim_comm_stats: NULL stats");
+  const struct csph_comm *cm = comm_of(sim);
+  *out = (csph_comm_stats){cm ? cm->seconds : 0.0, cm ? cm->bytes_sent : 0, sim->nimport};
+  return CSPH_OK;
 }

@@ -53,3 +53,10 @@ int csph_halo_wrap(csph_sim *sim) {
   csph_boundary_wrap(sim);
   return CSPH_OK;
 }
+
+int csph_sim_comm_stats(const csph_sim *sim, csph_comm_stats *out) {
+  CSPH_CHECK_HANDLE(sim);
+  if (!out) return csph_error(sim->ctx, CSPH_ERR_ARG, "csph_sim_comm_stats: NULL stats");
+  *out = (csph_comm_stats){0.0, 0, 0};
+  return CSPH_OK;
+}

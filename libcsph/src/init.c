@@ -165,12 +165,28 @@ int csph_sim_init(csph_sim *sim, int energy_from) {
   return CSPH_OK;
 }
 
+/* Checks of the stored fields a resume takes besides the inputs: the references of the neighbour
+ * lists and the energy floors. */
+static int validate_stored(csph_sim *sim) {
+  const double *xr = CSPH_R(sim, X_REF), *hr = CSPH_R(sim, H_REF);
+  for (int64_t i = 0; i < sim->n; ++i) {
+    for (int k = 0; k < sim->dim; ++k)
+      if (!isfinite(xr[k * sim->stride + i])) return csph_bad_real(sim, i, "x_ref", k, xr[k * sim->stride + i], "is not finite");
+    if (!(hr[i] > 0.0) || !isfinite(hr[i])) return csph_bad_real(sim, i, "h_ref", -1, hr[i], "must be positive and finite");
+    if (sim->field[CSPH_F_E_FLOOR] && isnan(CSPH_R(sim, E_FLOOR)[i]))
+      return csph_bad_real(sim, i, "e_floor", -1, CSPH_R(sim, E_FLOOR)[i], "is not a number");
+  }
+  return CSPH_OK;
+}
+
 int csph_sim_resume(csph_sim *sim, const csph_clock *clock) {
   CSPH_CHECK_HANDLE(sim);
   csph_clear_error(sim->ctx);
   if (!clock) return csph_error(sim->ctx, CSPH_ERR_ARG, "csph_sim_resume: NULL clock");
   if (sim->initialized) return csph_error(sim->ctx, CSPH_ERR_STATE, "the simulation is already initialised");
-  if (sim->n < 1 || sim->nmat < 1) return csph_error(sim->ctx, CSPH_ERR_STATE, "resume needs particles and materials");
+  if (sim->nmat < 1) return csph_error(sim->ctx, CSPH_ERR_STATE, "resume needs materials");
+  CSPH_CALL(csph_comm_agree(sim, sim->n >= 1 ? CSPH_OK : csph_error(sim->ctx, CSPH_ERR_STATE,
+      "resume needs particles (with several ranks: on every rank)")));
   if (!(clock->t >= 0.0) || !isfinite(clock->t) || clock->step < 0 || !(clock->dt_prev >= 0.0) || clock->rebuilds < 0 ||
       !(clock->dt_last >= 0.0) || !isfinite(clock->dt_last) || clock->dt_limit < CSPH_DT_CFL ||
       clock->dt_limit > CSPH_DT_USER || clock->dt_particle < -1 || !isfinite(clock->work))
@@ -181,16 +197,9 @@ int csph_sim_resume(csph_sim *sim, const csph_clock *clock) {
                       (long long)clock->dt_particle, clock->work);
   sim->initialized = 1; /* validation reports stored global ids */
   int rc = validate_inputs(sim, CSPH_INIT_FROM_ENERGY, 1);
+  if (rc == CSPH_OK) rc = validate_stored(sim);
   sim->initialized = 0;
-  CSPH_CALL(rc);
-  const double *xr = CSPH_R(sim, X_REF), *hr = CSPH_R(sim, H_REF);
-  for (int64_t i = 0; i < sim->n; ++i) {
-    for (int k = 0; k < sim->dim; ++k)
-      if (!isfinite(xr[k * sim->stride + i])) return csph_bad_real(sim, i, "x_ref", k, xr[k * sim->stride + i], "is not finite");
-    if (!(hr[i] > 0.0) || !isfinite(hr[i])) return csph_bad_real(sim, i, "h_ref", -1, hr[i], "must be positive and finite");
-    if (sim->field[CSPH_F_E_FLOOR] && isnan(CSPH_R(sim, E_FLOOR)[i]))
-      return csph_bad_real(sim, i, "e_floor", -1, CSPH_R(sim, E_FLOOR)[i], "is not a number");
-  }
+  CSPH_CALL(csph_comm_agree(sim, rc));
   CSPH_CALL(finish_setup(sim, 0));
   sim->clock = *clock;
   sim->written = 1; /* a checkpoint of fields written after the last step: taken where the run would */

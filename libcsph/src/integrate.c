@@ -294,9 +294,12 @@ static double choose_dt(csph_sim *sim, double t_end, double dt_max) {
   return dt;
 }
 
+/* One step. The guards look at a rank's own particles; their status is agreed over the ranks
+ * (csph_comm_agree) before the next exchange, so that a guard tripped on one rank stops every rank
+ * at the same point with its message, and the state left is the same as on one rank. */
 static int one_step(csph_sim *sim, double t_end, double dt_max) {
   CSPH_CALL(csph_neighbors_refresh(sim, 1, sim->clock.dt_prev * sim->cfg.dt_growth));
-  CSPH_CALL(csph_rhs(sim));
+  CSPH_CALL(csph_comm_agree(sim, csph_rhs(sim)));
   /* prescribed particles: their rates discarded, the power of their pairs kept (prescribed.c) */
   const int prescribed = csph_prescribed_any(sim);
   const double power0 = prescribed ? csph_prescribed_rates(sim) : 0.0;
@@ -320,9 +323,9 @@ static int one_step(csph_sim *sim, double t_end, double dt_max) {
     euler_stage(sim, dt, 0);
     if (strength) csph_strength_return(sim, 0);
     csph_boundary_reflect(sim);
-    int rc = update_state(sim, "RK2 predictor");
+    int rc = csph_comm_agree(sim, update_state(sim, "RK2 predictor"));
     if (rc == CSPH_OK) rc = csph_neighbors_refresh(sim, 0, 0.0);
-    if (rc == CSPH_OK) rc = csph_rhs(sim);
+    if (rc == CSPH_OK) rc = csph_comm_agree(sim, csph_rhs(sim));
     if (rc == CSPH_OK && prescribed) work = 0.5 * dt * (power0 + csph_prescribed_rates(sim)); /* as rk2_average */
     if (rc != CSPH_OK) {
       copy_state(sim, 0); /* back to the last good step */
@@ -338,7 +341,7 @@ static int one_step(csph_sim *sim, double t_end, double dt_max) {
   }
   if (strength) csph_strength_return(sim, 1);
   csph_boundary_reflect(sim);
-  CSPH_CALL(update_state(sim, "state update"));
+  CSPH_CALL(csph_comm_agree(sim, update_state(sim, "state update")));
   sim->clock.t = sim->clock.dt_limit == CSPH_DT_END && dt == t_end - sim->clock.t ? t_end : sim->clock.t + dt;
   sim->clock.dt_last = dt;
   sim->clock.work += work;
@@ -352,8 +355,12 @@ int csph_sim_advance(csph_sim *sim, double t_end, int64_t max_steps, double dt_m
   if (!sim->initialized) return csph_error(sim->ctx, CSPH_ERR_STATE, "call csph_sim_init (or resume) before advancing");
   if (!isfinite(t_end)) return csph_error(sim->ctx, CSPH_ERR_ARG, "t_end = %g is not finite", t_end);
   if (!(dt_max >= 0.0)) return csph_error(sim->ctx, CSPH_ERR_ARG, "dt_max = %g must be >= 0", dt_max);
-  if (sim->written && sim->clock.t < t_end) { /* fields were handed out for writing: check them first */
-    CSPH_CALL(csph_apply_writes(sim));
+  int64_t written = sim->written && sim->clock.t < t_end; /* fields were handed out for writing: check them first */
+  csph_comm_reduce_i64(sim, &written, 1, CSPH_COMM_MAX);   /* on any rank: every rank checks its own */
+  if (written) {
+    CSPH_CALL(csph_comm_agree(sim, sim->written ? csph_apply_writes(sim) : CSPH_OK));
+    /* a written h (h_mode constant) must still fit the periodic box: over all ranks */
+    if (sim->cfg.h_mode == CSPH_H_CONSTANT) CSPH_CALL(csph_check_periodic_extent(sim));
     sim->written = 0;
   }
   for (int64_t taken = 0; sim->clock.t < t_end && (max_steps <= 0 || taken < max_steps); ++taken)

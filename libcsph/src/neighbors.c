@@ -57,7 +57,7 @@ int csph_neighbors_check_resolution(csph_sim *sim, int status) {
 
 int csph_neighbors_refresh(csph_sim *sim, int allow_sort, double lookahead) {
   if (sim->lists_stale) {
-    CSPH_CALL(csph_neighbors_check_resolution(sim, CSPH_ERR_PHYSICS));
+    CSPH_CALL(csph_comm_agree(sim, csph_neighbors_check_resolution(sim, CSPH_ERR_PHYSICS)));
     return csph_neighbors_build(sim, allow_sort);
   }
   const int64_t n = sim->n, st = sim->stride;
@@ -85,7 +85,7 @@ int csph_neighbors_refresh(csph_sim *sim, int allow_sort, double lookahead) {
   }
   csph_comm_reduce(sim, &worst, 1, CSPH_COMM_MAX); /* every rank rebuilds, the halo with the lists */
   if (worst < 0.5 * sim->cfg.skin) return CSPH_OK;
-  CSPH_CALL(csph_neighbors_check_resolution(sim, CSPH_ERR_PHYSICS));
+  CSPH_CALL(csph_comm_agree(sim, csph_neighbors_check_resolution(sim, CSPH_ERR_PHYSICS)));
   return csph_neighbors_build(sim, allow_sort);
 }
 

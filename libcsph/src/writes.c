@@ -74,7 +74,6 @@ int csph_apply_writes(csph_sim *sim) {
     if (rule) return csph_bad_real(sim, i, field, -1, e[i], rule);
     E[i] = e[i] + kinetic; /* the written e is kept, and with a written v the kinetic energy */
   }
-  if (sim->cfg.h_mode == CSPH_H_CONSTANT) CSPH_CALL(csph_check_periodic_extent(sim));
   /* the magnitudes init allows (scales.c: a written v = 1e200 would overflow the pair loops' products)
    * and positions that doubles resolve at the particle's h (a written x = 1e30 in a free scene) */
   CSPH_CALL(csph_check_input_scales(sim, CSPH_INIT_FROM_ENERGY));

@@ -11,9 +11,10 @@ Layout of a checkpoint file (HDF5)
     ``/fields/<name>``
         every input and state field the scheme uses, including the
         neighbour-list references ``x_ref`` and ``h_ref``, in the library's
-        current memory order and layout (``(n,)`` or ``(ncomp, n)``); each
-        dataset has HDF5 Fletcher-32 checksums and an attribute ``sha256``
-        of its bytes.
+        layout (``(n,)`` or ``(ncomp, n)``): in its current memory order for a
+        run without a communicator, in id order (gathered on rank 0) for a run
+        with one; each dataset has HDF5 Fletcher-32 checksums and an
+        attribute ``sha256`` of its bytes.
 
 ``digest`` is the SHA-256 of every other root attribute (name and value)
 and the field digests, so a changed attribute is caught as well as changed
@@ -96,6 +97,15 @@ def write_checkpoint(sim, path, python_state=None):
     """
     meta = run_metadata(sim)
     names = checkpoint_fields(sim)
+    comm = getattr(sim, "comm", None)
+    if comm is None:
+        fields = {name: np.ascontiguousarray(sim.core.field(name)) for name in names}
+    else:  # a split run (collective): every rank's particles in id order, written by rank 0
+        from ..parallel import gather_by_id
+        ids = sim.core.field("id")
+        fields = {name: gather_by_id(comm, sim.core.field(name), ids) for name in names}
+        if comm.rank != 0:
+            return path
     with hdf5_file(path, fsync=True) as f:
         write_attributes(f.attrs, meta, FORMAT, FORMAT_VERSION)
         put_json(f.attrs, "python", python_state or {})
@@ -103,7 +113,7 @@ def write_checkpoint(sim, path, python_state=None):
         group = f.create_group("fields")
         digests, units = {}, {}
         for name in names:
-            data = np.ascontiguousarray(sim.core.field(name))
+            data = fields[name]
             ds = group.create_dataset(name, data=data, chunks=True, fletcher32=True)
             digests[name] = _sha256(data)
             units[name] = sim.core.field_info(name)["units"]
@@ -244,6 +254,8 @@ class Checkpoints(OutputSeries):
 
     def write_file(self, sim, path):
         sim.checkpoint(path)
+        if getattr(sim, "comm", None) is not None and sim.comm.rank != 0:
+            return path  # rank 0 of a split run owns the files
         for _, old in self.files()[:-self.keep]:
             old.unlink()
             self._event(f"removed old checkpoint {old}")

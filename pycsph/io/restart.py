@@ -18,7 +18,7 @@ from .. import _core
 from ..errors import InputError
 from .checkpoint import CheckpointError, CheckpointWarning
 
-__all__ = ["resume_core", "check_scene", "initial_state_digests"]
+__all__ = ["resume_core", "check_scene", "check_order", "initial_state_digests"]
 
 _INITIAL_FIELDS = ("x", "v", "m", "rho", "mat", "h", "p", "e")
 
@@ -34,7 +34,8 @@ def resume_core(context, state, path):
     ----------
     context : pycsph._core.Context
     state : dict
-        :func:`pycsph.io.checkpoint.read_checkpoint` of the file.
+        :func:`pycsph.io.checkpoint.read_checkpoint` of the file, or this rank's part of it
+        (:func:`pycsph.parallel.scatter_checkpoint`: ``count`` particles).
     path : str or Path
         The file, for messages.
 
@@ -61,7 +62,7 @@ def resume_core(context, state, path):
     core = _core.Simulation(context, int(meta["settings"].get("dim", meta["dim"])), _settings(meta))  # the geometry
     for record in meta["materials"]:
         core.add_material(record["library"])
-    core.resize(int(meta["n"]))
+    core.resize(int(state.get("count", meta["n"])))  # a split restart: this rank's (pycsph.parallel)
     needed = [name for name in core.field_names()
               if core.field_info(name)["access"] in ("input", "state")]
     missing = [name for name in needed if name not in fields]
@@ -81,6 +82,20 @@ def resume_core(context, state, path):
     except InputError as err:
         raise InputError(f"checkpoint {path}: the library refuses the stored state: {err}") from None
     return core
+
+
+def check_order(python_state, canonical, path):
+    """CheckpointWarning when the continuation sums over neighbours in another order than the
+    run that wrote the checkpoint: the canonical order of a run with a communicator (of any size)
+    against the cell order of one without (docs/parallel.md). The continuation then differs from
+    the unbroken run by round-off."""
+    stored = bool(python_state.get("canonical", False))
+    if stored != canonical:
+        mode = {True: "with a communicator", False: "without a communicator"}
+        warnings.warn(f"checkpoint {path} was written by a run {mode[stored]} and continues "
+                      f"{mode[canonical]}: the neighbour lists are summed in another order, so the "
+                      "run continues to round-off, not bit for bit (pass comm= as the run did; "
+                      "docs/parallel.md)", CheckpointWarning, stacklevel=4)
 
 
 def initial_state_digests(data):

@@ -20,11 +20,15 @@ typedef struct test_case {
 static const char *const compared[] = {"x", "v", "rho", "e", "p", "E", "eps", "h", "S", "eps_p"};
 #define NCOMPARED ((int)(sizeof(compared) / sizeof(compared[0])))
 
-static int has_field(csph_sim *sim, const char *name) {
+/* The components of a field of sim, 0 if its scheme does not have it. */
+static int ncomp_of(csph_sim *sim, const char *name) {
   int f;
   void *p;
   int64_t st;
-  return csph_field_lookup(sim, name, &f) == CSPH_OK && csph_sim_field(sim, f, &p, &st) == CSPH_OK;
+  csph_field_info info;
+  if (csph_field_lookup(sim, name, &f) != CSPH_OK || csph_sim_field(sim, f, &p, &st) != CSPH_OK) return 0;
+  csph_sim_field_info(sim, f, &info);
+  return info.ncomp;
 }
 
 /* Periodic along x, rigid walls along y, in 3D a symmetry plane below z and a rigid wall above;
@@ -92,13 +96,10 @@ static double *gather_by_id(csph_ctx *ctx, csph_sim *sim, int64_t total, int wid
     memcpy(row, &id[i], sizeof(double));
     int w = 1;
     for (int f = 0; f < NCOMPARED; ++f) {
-      if (!has_field(sim, compared[f])) continue;
-      int fid;
-      csph_field_info info;
-      csph_field_lookup(sim, compared[f], &fid);
-      csph_sim_field_info(sim, fid, &info);
+      const int ncomp = ncomp_of(sim, compared[f]);
+      if (!ncomp) continue;
       const double *q = test_field(ctx, sim, compared[f], &st);
-      for (int c = 0; c < info.ncomp; ++c) row[w++] = q[c * st + i];
+      for (int c = 0; c < ncomp; ++c) row[w++] = q[c * st + i];
     }
   }
   int rank, size;
@@ -129,14 +130,7 @@ static double *gather_by_id(csph_ctx *ctx, csph_sim *sim, int64_t total, int wid
 
 static int row_width(csph_sim *sim) {
   int w = 1;
-  for (int f = 0; f < NCOMPARED; ++f) {
-    if (!has_field(sim, compared[f])) continue;
-    int fid;
-    csph_field_info info;
-    csph_field_lookup(sim, compared[f], &fid);
-    csph_sim_field_info(sim, fid, &info);
-    w += info.ncomp;
-  }
+  for (int f = 0; f < NCOMPARED; ++f) w += ncomp_of(sim, compared[f]);
   return w;
 }
 

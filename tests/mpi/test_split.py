@@ -7,8 +7,8 @@ A 2D gas (TKC-MUSCL) with a periodic axis and rigid walls, split over the ranks,
 the whole scene on one rank bit for bit, particle by particle matched by global id, and the
 diagnostics within 1e-12 relative, with rebuilds and particles moving between ranks on the way;
 its snapshots are one HDF5 file per output gathered on rank 0, with the usual XDMF index. A scene
-with fewer particles than ranks is refused on every rank; a rank that fails stops all of them
-(a separate mpirun, with a time limit: nothing hangs).
+with fewer particles than ranks is refused on every rank; a rank that fails alone in the script
+stops all of them (a separate mpirun, with a time limit: nothing hangs).
 """
 
 import os
@@ -113,8 +113,9 @@ def test_fewer_particles_than_ranks_is_refused_on_every_rank():
 
 
 def test_a_failing_rank_stops_every_rank(tmp_path):
-    """Rank 1 writes a NaN into its own particles: it fails alone, and the others, already in
-    the step's exchange, are stopped with its message within the time limit."""
+    """Rank 1 fails alone outside the library (an exception of the script, uncaught): the
+    others, already waiting in the run's first exchange, are stopped with its message within
+    the time limit. (An error of the library is met by every rank: tests/mpi/test_restart.py.)"""
     if COMM.size > 1 or shutil.which("mpirun") is None:
         pytest.skip("run once, from a single process, with mpirun on the path")
     script = tmp_path / "fail.py"
@@ -126,7 +127,7 @@ def test_a_failing_rank_stops_every_rank(tmp_path):
         from test_split import shear_box
         sim = cs.Simulation(shear_box(16, 8), threads=1, progress=False, comm=MPI.COMM_WORLD)
         if MPI.COMM_WORLD.rank == 1:
-            sim.e[0] = float("nan")
+            raise RuntimeError("rank 1 gives up")
         sim.run(1.0, max_steps=5)
         print("not reached", flush=True)
     """))
@@ -136,5 +137,5 @@ def test_a_failing_rank_stops_every_rank(tmp_path):
     proc = subprocess.run(["mpirun", "-n", "2", "--oversubscribe", sys.executable, str(script)], env=env,
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode != 0
-    assert "rank 1 of 2 failed" in proc.stderr and "'e'" in proc.stderr, proc.stderr[-2000:]
+    assert "rank 1 of 2 failed" in proc.stderr and "rank 1 gives up" in proc.stderr, proc.stderr[-2000:]
     assert "not reached" not in proc.stdout
