@@ -170,7 +170,7 @@ def test_bad_restarts_are_refused_on_every_rank(tmp_path):
     if COMM.rank == 0:
         cs.Simulation(tiny, threads=1, progress=False, comm=MPI.COMM_SELF).checkpoint(lone)
     COMM.Barrier()
-    with pytest.raises(ValueError, match=f"holds 1 particles, fewer than the {COMM.size} ranks"):
+    with pytest.raises(ValueError, match=f"lone.h5 has 1 particles, fewer than the {COMM.size} ranks"):
         cs.Simulation.restart(lone, progress=False, comm=COMM)
 
 
