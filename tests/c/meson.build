@@ -8,13 +8,13 @@ foreach t : c_tests
   test(t, exe, suite : 'c', timeout : 300)
 endforeach
 
-# The MPI decomposition (suite 'mpi'): the same test on 2 and on 3 ranks (an odd count; more ranks
+# The MPI decomposition (suite 'mpi'): the same test on 2, 3 (an odd count) and 4 ranks (more ranks
 # than cores need --oversubscribe). As root, Open MPI also wants OMPI_ALLOW_RUN_AS_ROOT=1 and
 # OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 in the environment (docs/parallel.md).
 mpiexec = find_program('mpiexec', 'mpirun', required : false)
 if mpi_dep.found() and mpiexec.found()
   test_mpi = executable('test_mpi', 'test_mpi.c', dependencies : [csph_dep, mpi_dep], c_args : ['-Wno-unknown-pragmas'])
-  foreach ranks : [2, 3]
+  foreach ranks : [2, 3, 4]
     test('test_mpi_@0@'.format(ranks), mpiexec, args : ['-n', ranks.to_string(), '--oversubscribe', test_mpi],
       suite : 'mpi', timeout : 300, is_parallel : false)
   endforeach

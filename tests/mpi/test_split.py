@@ -3,8 +3,9 @@ and ``mpirun -n 3 --oversubscribe ...`` (on one rank the tests still run, on a c
 size 1). Every rank runs the same tests in the same order; skipped without mpi4py or without an
 MPI build of libcsph.
 
-A 2D gas (TKC-MUSCL) with a periodic axis and rigid walls, split over the ranks, gives the run of
-the whole scene on one rank bit for bit, particle by particle matched by global id, and the
+A 2D gas (TKC-MUSCL) with a periodic axis and rigid walls, and a 2D elastoplastic impact on a
+rigid wall (TKC-MUSCL, periodic across), split over the ranks, give the run of the whole scene on
+one rank with a communicator bit for bit, particle by particle matched by global id, and the
 diagnostics within 1e-12 relative, with rebuilds and particles moving between ranks on the way;
 its snapshots are one HDF5 file per output gathered on rank 0, with the usual XDMF index. A scene
 with fewer particles than ranks is refused on every rank; a rank that fails alone in the script
@@ -24,9 +25,11 @@ import pytest
 MPI = pytest.importorskip("mpi4py.MPI")
 import pycsph as cs  # noqa: E402
 from pycsph import _core  # noqa: E402
+from pycsph.cases import scheme  # noqa: E402
 
 COMM = MPI.COMM_WORLD
 FIELDS = ("x", "v", "rho", "e", "p", "E", "eps", "h")
+SOLID_FIELDS = FIELDS + ("S", "eps_p")
 
 try:
     _core.Context(COMM.py2f())
@@ -52,26 +55,47 @@ def shear_box(nx=32, ny=16, seed=5):
     return scene
 
 
-def by_id(sim):
+def impact(nx=24, ny=12):
+    """A copper slab (elastoplastic, Mie-Grueneisen, 0.5 mm spacing, jittered) striking a rigid
+    wall at y = 0 at 200 m/s, periodic along x, TKC-MUSCL: it yields at the wall within the run;
+    a shear along x (+-100 m/s over the height) carries particles across the cuts."""
+    rng = np.random.default_rng(11)
+    dx = 0.5e-3
+    i, j = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
+    x = np.stack([(i.ravel() + 0.5 + 0.2 * (rng.random(i.size) - 0.5)) * dx,
+                  (j.ravel() + 0.5 + 0.2 * (rng.random(i.size) - 0.5)) * dx], axis=1)
+    copper = cs.MieGruneisen(rho0=8930.0, c0=3940.0, s=1.49, gamma0=2.0, shear_modulus=45.0e9,
+                             yield_stress=90.0e6)
+    scene = cs.Scene(dim=2, scheme=scheme("tkc-muscl"))
+    scene.add_particles(copper, x, m=8930.0 * dx * dx, rho=8930.0, p=0.0, v=np.stack([100.0 * np.sin(2 * np.pi * x[:, 1] / (ny * dx)), np.full(i.size, -200.0)], axis=1))
+    scene.set_boundary(0, "periodic", "periodic", bounds=(0.0, nx * dx))
+    scene.set_boundary(1, "rigid", "free", bounds=(0.0, 1.0))
+    return scene
+
+
+def by_id(sim, fields=FIELDS):
     """The compared fields of every particle in id order, gathered to rank 0 (None elsewhere)."""
     from pycsph.parallel import gather_field
-    return {name: gather_field(sim.comm, sim.field(name), sim.id) for name in FIELDS}
+    return {name: gather_field(sim.comm, sim.field(name), sim.id) for name in fields}
 
 
-def test_a_split_run_is_the_one_rank_run_bit_for_bit(tmp_path_factory):
-    steps = 80
-    split = cs.Simulation(shear_box(), threads=1, progress=False, comm=COMM)
+@pytest.mark.parametrize("make, fields, steps", [(shear_box, FIELDS, 80), (impact, SOLID_FIELDS, 60)],
+                         ids=["2D gas", "2D elastoplastic impact"])
+def test_a_split_run_is_the_one_rank_run_bit_for_bit(make, fields, steps):
+    split = cs.Simulation(make(), threads=1, progress=False, comm=COMM)
     owned0 = set(COMM.allgather(set(split.id.tolist()))[COMM.rank])
     split.run(10.0, max_steps=steps)
     moved = COMM.allreduce(sum(1 for k in split.id.tolist() if k not in owned0))
-    got, stats = by_id(split), split.stats()
+    got, stats = by_id(split, fields), split.stats()
     if COMM.rank != 0:
         return
-    whole = cs.Simulation(shear_box(), threads=1, progress=False, comm=MPI.COMM_SELF)
+    whole = cs.Simulation(make(), threads=1, progress=False, comm=MPI.COMM_SELF)
     whole.run(10.0, max_steps=steps)
-    want, ref = by_id(whole), whole.stats()
-    for name in FIELDS:
+    want, ref = by_id(whole, fields), whole.stats()
+    for name in fields:
         assert np.array_equal(got[name], want[name]), name  # bit for bit (no NaN in a good run)
+    if "eps_p" in fields:
+        assert np.count_nonzero(want["eps_p"]) > 0  # it yielded
     assert stats["step"] == ref["step"] == steps and stats["t"] == ref["t"] and stats["dt"] == ref["dt"]
     assert stats["rebuilds"] == ref["rebuilds"] > 3
     assert COMM.size == 1 or moved > 0
