@@ -184,9 +184,9 @@ int csph_sim_resume(csph_sim *sim, const csph_clock *clock) {
   csph_clear_error(sim->ctx);
   if (!clock) return csph_error(sim->ctx, CSPH_ERR_ARG, "csph_sim_resume: NULL clock");
   if (sim->initialized) return csph_error(sim->ctx, CSPH_ERR_STATE, "the simulation is already initialised");
-  if (sim->nmat < 1) return csph_error(sim->ctx, CSPH_ERR_STATE, "resume needs materials");
+  if (sim->nmat < 1) return csph_error(sim->ctx, CSPH_ERR_STATE, "resume needs particles and materials");
   CSPH_CALL(csph_comm_agree(sim, sim->n >= 1 ? CSPH_OK : csph_error(sim->ctx, CSPH_ERR_STATE,
-      "resume needs particles (with several ranks: on every rank)")));
+      "resume needs particles and materials (with several ranks: particles on every rank)")));
   if (!(clock->t >= 0.0) || !isfinite(clock->t) || clock->step < 0 || !(clock->dt_prev >= 0.0) || clock->rebuilds < 0 ||
       !(clock->dt_last >= 0.0) || !isfinite(clock->dt_last) || clock->dt_limit < CSPH_DT_CFL ||
       clock->dt_limit > CSPH_DT_USER || clock->dt_particle < -1 || !isfinite(clock->work))
