@@ -337,6 +337,26 @@ static int reaches_box(const csph_sim *sim, int64_t i, const double box[7]) {
   return d2 < reach * reach;
 }
 
+/* Whether any particle inside box a may reach one inside box b (reaches_box for the nearest
+ * points of the two boxes, with a's largest h): ranks whose boxes are far apart skip the test of
+ * every particle, so that the imports cost the particles near a rank's box, not all ranks times
+ * all particles. */
+static int boxes_meet(const csph_sim *sim, const double a[7], const double b[7]) {
+  const csph_config *cfg = &sim->cfg;
+  const double reach = 0.5 * (CSPH_KAPPA + cfg->skin) * (a[6] + b[6]) * (1.0 + 1e-9);
+  double d2 = 0.0;
+  for (int k = 0; k < sim->dim; ++k) {
+    double d = fmax(0.0, fmax(b[k] - a[3 + k], a[k] - b[3 + k]));
+    if (cfg->bc_lo[k] == CSPH_BC_PERIODIC) {
+      const double len = cfg->box_hi[k] - cfg->box_lo[k];
+      d = fmin(d, fmax(0.0, fmax(b[k] - (a[3 + k] + len), (a[k] + len) - b[3 + k])));
+      d = fmin(d, fmax(0.0, fmax(b[k] - (a[3 + k] - len), (a[k] - len) - b[3 + k])));
+    }
+    d2 += d * d;
+  }
+  return d2 < reach * reach;
+}
+
 /* The imports: every other rank's particles that may reach this rank's, their reference and
  * state fields received into the first ghosts; sets sim->nimport, sim->ng and the send plan. */
 static int import_build(csph_sim *sim) {
@@ -355,7 +375,7 @@ static int import_build(csph_sim *sim) {
     total = 0;
     for (int r = 0; r < P; ++r) {
       int64_t c = 0;
-      if (r != cm->rank)
+      if (r != cm->rank && boxes_meet(sim, mine, boxes + 7 * r))
         for (int64_t i = 0; i < n; ++i)
           if (reaches_box(sim, i, boxes + 7 * r)) {
             if (pass) ex->send[total + c] = (int32_t)i;
