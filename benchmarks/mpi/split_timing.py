@@ -1,7 +1,7 @@
 """Wall time per step of the 2D shear box of tests/mpi (TKC-MUSCL gas, periodic x, rigid walls
 in y) without a communicator, with one (canonical list order) and split over the ranks of
 mpirun: wall and CPU time of rank 0 (on a loaded machine the CPU time is the steadier one). The
-share of the step spent in the exchanges is not separated yet (docs/parallel.md).
+share of the step spent in the exchanges and the halo per rank: benchmarks/mpi/scaling.py.
 
     python benchmarks/mpi/split_timing.py 200 40            # 1 rank: no comm vs COMM_SELF
     mpirun -n 2 python benchmarks/mpi/split_timing.py 200 40
