@@ -7,8 +7,9 @@ under ``mpirun -n 2`` continues under ``mpirun -n 4`` bit for bit too. Without a
 continuation sums the neighbours in the cell order: a CheckpointWarning, and the fields agree to
 round-off. Bad restarts are refused on every rank with the same message (nothing hangs): a
 missing or corrupt file, different files on different ranks, fewer particles than ranks, another
-scene. A guard that trips on one rank stops every rank with its message, and the snapshots written
-up to then (the last good state included) stay readable.
+scene. A checkpoint series of a split run keeps its last files and continues. A guard that trips
+on one rank stops every rank with its message, and the snapshots written up to then (the last
+good state included) stay readable; a bad value written on one rank is refused on every rank.
 """
 
 import os
@@ -25,7 +26,7 @@ MPI = pytest.importorskip("mpi4py.MPI")
 import pycsph as cs  # noqa: E402
 from pycsph import _core  # noqa: E402
 from pycsph.cases import scheme  # noqa: E402
-from pycsph.io import CheckpointError, CheckpointWarning  # noqa: E402
+from pycsph.io import CheckpointError, CheckpointWarning, session  # noqa: E402
 
 COMM = MPI.COMM_WORLD
 FIELDS = ("x", "v", "rho", "e", "p", "E", "eps", "h")
@@ -74,7 +75,8 @@ def test_a_checkpoint_continues_on_any_rank_count_bit_for_bit(tmp_path):
     first.checkpoint(path)
     rebuilds = first.stats()["rebuilds"]
     COMM.Barrier()
-    again = cs.Simulation.restart(path, threads=1, progress=False, comm=COMM)  # the same ranks
+    with session.defaults(restart=path):  # the same ranks, the scene checked against the run's
+        again = cs.Simulation(shear_box(), threads=1, progress=False, comm=COMM)
     assert again.n == first.n and again.step == STEPS
     again.run(10.0, max_steps=STEPS)
     got, stats = by_id(again), again.stats()
@@ -218,3 +220,21 @@ def test_a_field_written_badly_on_one_rank_is_refused_on_every_rank():
         sim.e[0] = sim.e[1]
     sim.run(1.0, max_steps=2)
     assert sim.step == 2
+
+
+def test_a_checkpoint_series_of_a_split_run(tmp_path):
+    """Checkpoints every 4 steps, the last 2 kept (rank 0 writes and prunes), and the run continued
+    from the latest with the series the checkpoint stored (io.checkpoint.stored_outputs)."""
+    directory = shared_dir(tmp_path) / "ck"
+    series = cs.io.Checkpoints(directory, every_steps=4, keep=2)
+    sim = cs.Simulation(shear_box(16, 8), threads=1, progress=False, comm=COMM, output=series)
+    sim.run(10.0, max_steps=10)
+    COMM.Barrier()
+    steps = COMM.bcast([step for step, _ in series.files()], root=0)
+    assert steps == [8, 10]  # step 10: at the end of the run
+    latest = COMM.bcast(series.latest(), root=0)
+    again = cs.Simulation.restart(latest, threads=1, progress=False, comm=COMM,
+                                  output=cs.io.checkpoint.stored_outputs(latest))
+    assert again.step == 10 and again.n == 128
+    again.run(10.0, max_steps=2)
+    assert again.step == 12
