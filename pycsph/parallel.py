@@ -6,6 +6,7 @@ Only :class:`pycsph.Simulation` with ``comm=`` uses this module; it never import
 (the communicator passed in is an mpi4py one).
 """
 
+import pickle
 import sys
 import traceback
 
@@ -44,18 +45,23 @@ def _install_abort(comm):
     _ABORT_INSTALLED = True
 
 
-def _on_root(comm, work, errors):
-    """work() on rank 0 and its result there (None elsewhere); an exception of the types errors
-    that it raises is raised on every rank, with its message."""
+def _on_root(comm, work):
+    """work() on rank 0 and its result there (None elsewhere); an exception that it raises is
+    raised on every rank with its message (of its class, or a RuntimeError naming the class if
+    it cannot be sent)."""
     result, failure = None, None
     if comm.rank == 0:
         try:
             result = work()
-        except errors as err:
+        except Exception as err:  # noqa: BLE001 - re-raised below, on every rank
             failure = err
-    failure = comm.bcast(failure, root=0)
-    if failure is not None:
-        raise failure
+            try:
+                pickle.dumps(err)
+            except Exception:  # noqa: BLE001 - e.g. an h5py error holding a handle
+                failure = RuntimeError(f"rank 0: {type(err).__name__}: {err}")
+    sent = comm.bcast(failure, root=0)
+    if sent is not None:
+        raise (failure if comm.rank == 0 else sent)
     return result
 
 
@@ -83,7 +89,7 @@ def scatter_particles(comm, scene):
         return [({key: (value[cuts[r]:cuts[r + 1]] if isinstance(value, np.ndarray) else value)
                   for key, value in data.items()}, digests) for r in range(comm.size)]
 
-    return comm.scatter(_on_root(comm, split, (ValueError,)), root=0)
+    return comm.scatter(_on_root(comm, split), root=0)
 
 
 def scatter_checkpoint(comm, path, scene=None):
@@ -112,7 +118,7 @@ def scatter_checkpoint(comm, path, scene=None):
                  "fields": {name: data[..., cuts[r]:cuts[r + 1]] for name, data in state["fields"].items()}}
                 for r in range(comm.size)]
 
-    return comm.scatter(_on_root(comm, split, (ValueError,)), root=0)
+    return comm.scatter(_on_root(comm, split), root=0)
 
 
 def gather_by_id(comm, view, ids):

@@ -254,7 +254,8 @@ class Simulation:
         """The checkpoint's state (this rank's part of it with comm), checked against scene."""
         from .io import checkpoint, restart as resume
         if comm is not None:
-            from .parallel import scatter_checkpoint
+            from .parallel import check_comm, scatter_checkpoint
+            check_comm(comm)
             return scatter_checkpoint(comm, path, scene)
         state = checkpoint.read_checkpoint(path)
         if scene is not None:
