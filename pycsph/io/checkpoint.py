@@ -6,7 +6,9 @@ Layout of a checkpoint file (HDF5)
         ``step``, ``dim``, ``n``, JSON ``clock``, ``settings``, ``scheme``,
         ``materials`` with the library's resolved parameters,
         ``boundaries``, ``metadata``), plus ``python`` (JSON: the initial
-        stats and scales of ``Simulation.drift``), ``fields`` (JSON list of
+        stats and scales of ``Simulation.drift``, ``canonical``: whether the
+        run had a communicator and so the canonical neighbour order,
+        ``ranks``: how many ranks wrote it), ``fields`` (JSON list of
         the stored fields) and ``digest``.
     ``/fields/<name>``
         every input and state field the scheme uses, including the
