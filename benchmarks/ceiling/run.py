@@ -22,12 +22,12 @@ be csph as fast as the ceiling).
     python benchmarks/ceiling/run.py [--limit ../shared/limit] [--size 1e5] [--repeat 3] [--steps 4] [--isa v4]
 """
 import argparse
-import importlib.util
 import os
 import pathlib
 import shutil
 import statistics
 import subprocess
+import sys
 import tempfile
 import time
 
@@ -39,15 +39,8 @@ from pycsph import _core
 HERE = pathlib.Path(__file__).resolve().parent
 
 
-def _load(name, path):
-    spec = importlib.util.spec_from_file_location(name, path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-lattice_scene = _load("throughput", HERE.parent / "throughput" / "run.py").lattice_scene  # the throughput scenes
-support_pairs = _load("support", HERE.parent / "neighbours" / "support.py").support_pairs
+sys.path.insert(0, str(HERE.parent))
+from common import lattice_scene, support_pairs  # noqa: E402
 
 #: csph's default k_h per dimension (h = k_h dx), given to the ceiling as its h/dx
 K_H = {2: 1.55, 3: 1.3}

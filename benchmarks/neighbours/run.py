@@ -16,9 +16,9 @@ support are taken at the end of the run.
     python benchmarks/neighbours/run.py [--dim 3] [--side 32] [--skins 0.1,0.15,0.2,0.25,0.35]
 """
 import argparse
-import importlib.util
 import pathlib
 import statistics
+import sys
 import time
 
 import numpy as np
@@ -28,15 +28,8 @@ import pycsph as cs
 HERE = pathlib.Path(__file__).resolve().parent
 
 
-def _load(name, path):
-    spec = importlib.util.spec_from_file_location(name, path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-support_pairs = _load("support", HERE / "support.py").support_pairs
-lattice_scene = _load("throughput", HERE.parent / "throughput" / "run.py").lattice_scene
+sys.path.insert(0, str(HERE.parent))
+from common import lattice_scene, support_pairs  # noqa: E402
 
 
 def scheme(skin):
