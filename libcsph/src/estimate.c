@@ -26,9 +26,9 @@ int csph_sim_memory_estimate(const csph_sim *sim, int64_t n, int64_t *bytes) {
   /* lists: int32 entries, grown by 1.5x (csph_grow: 1.25x on average), and their int64 starts */
   total += count * list_entries(&sim->cfg, sim->dim) * 1.25 * sizeof(int32_t) + (count + 1.0) * sizeof(int64_t);
   /* cells (at most 2 n + 8, csph_grid_make): their starts and largest h; per particle its cell, the
-   * binned order and the reordering scratch */
+   * binned order, the reordering scratch and the search's copies of x_ref and h_ref (neighbor_lists.c) */
   total += (2.0 * count + 9.0) * (sizeof(int64_t) + sizeof(double)) +
-           count * (sizeof(int64_t) + sizeof(int32_t) + sizeof(double));
+           count * (sizeof(int64_t) + sizeof(int32_t) + sizeof(double) + 4.0 * sizeof(double));
   *bytes = (int64_t)ceil(total);
   return CSPH_OK;
 }

@@ -108,7 +108,7 @@ struct csph_sim {
   int64_t item_cap, cell_of_cap;
   double *cell_hmax; /* largest reference h per cell of the neighbour search */
   int64_t cell_hmax_cap;
-  double *cand;      /* per-thread candidate buffers of the neighbour search */
+  double *cand;      /* x_ref and h_ref in the cell order of the neighbour search */
   int64_t cand_cap;
   void *scratch;
   int64_t scratch_cap;
