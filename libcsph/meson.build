@@ -48,7 +48,7 @@ csph_sources = files(
   'src/ctx.c', 'src/memory.c', 'src/fields.c', 'src/params.c', 'src/options.c', 'src/eos.c', 'src/sim.c', 'src/init.c',
   'src/parts.c', 'src/boundaries.c', 'src/grid.c', 'src/neighbors.c', 'src/neighbor_lists.c',
   'src/step.c', 'src/integrate.c', 'src/prescribed.c', 'src/writes.c', 'src/admissible.c', 'src/scales.c', 'src/estimate.c',
-  'src/pass_strength.c', 'src/flux_dispatch.c', 'src/isa.c', 'src/terms.c', 'src/viscosity_control.c')
+  'src/pass_strength.c', 'src/flux_dispatch.c', 'src/isa.c', 'src/terms.c')
 # The parallel boundary (src/comm.h): on an MPI communicator when MPI is found, else one rank.
 csph_sources += files(mpi_dep.found() ? 'src/comm_mpi.c' : 'src/comm_serial.c')
 # The pair loops: -O3 for the loop vectoriser's full cost model. Their neighbour sums are

@@ -94,16 +94,17 @@ class Scheme:
         cubic spline), in the pair loop and the gradients alike
         (docs/theory/strong-shocks.md).
     viscosity_control : {"off", "on"}
-        The numerical viscosity control (METHOD 6.3): the viscous stress of a pair
-        of one fluid takes eta - eta_num with eta_num = c Zbar h the scheme's own
-        shear viscosity (METHOD 6.2; ``pycsph.viscosity``), so that the effective
-        viscosity is the physical one. Off in pairs of two materials (walls of
-        prescribed particles included), in pairs approaching faster than a third
-        of the sound speed (shocks) and on the two outer rows at a free surface.
-        Only with a viscous material. Default "off" (docs/theory/viscosity.md).
-    viscosity_control_muscl : float or None
-        The share in (0, 1] of the first-order estimate that the control removes
-        in pairs reconstructed by MUSCL. None: 0.014, measured (van Leer).
+        The numerical viscosity control (METHOD 6.3): each viscous pair of one
+        fluid loses the shear part of its own solver dissipation, estimated from
+        the smooth particle gradients (with MUSCL scaled by the share of the
+        first-order jump the solver is fed), so that the effective viscosity is
+        the physical one. Off in pairs of two materials, in pairs approaching
+        faster than a third of the sound speed (shocks) and on the two outer rows
+        at a free surface. Only with a viscous material. Default "off"
+        (docs/theory/viscosity.md).
+    viscosity_control_kappa : float
+        kappa_c of METHOD 6.3 in [0, 2]: the share of that dissipation the
+        control removes. Default 1 (all of it).
     """
 
     integrator: str = "rk2"
@@ -123,7 +124,7 @@ class Scheme:
     solver: str = "acoustic"
     kernel_core: str = "none"
     viscosity_control: str = "off"
-    viscosity_control_muscl: Optional[float] = None
+    viscosity_control_kappa: float = 1.0
 
     def __post_init__(self):
         self.validate()

@@ -2,8 +2,10 @@
 # Cost of terms a gas scene does not use: instructions (valgrind callgrind, repeatable on a
 # shared machine) of the same gas workload built against this tree and against a revision from
 # before strength existed (BASE, default 62e7e7e). Reports total instructions and those of the
-# pair-loop function, and their ratio. The current tree is built with -Ddispatch=disabled (the
-# base has no run-time dispatch: both run the baseline x86-64 code).
+# pair-loop functions, and their ratio. Both trees are built the same way: a tree that has the
+# run-time dispatch option is built with -Ddispatch=disabled, so that both run the baseline
+# x86-64 code (the base, from before the dispatch, has only that; a later base with dispatch
+# would otherwise run its AVX2 clones against the current tree's baseline ones).
 #   bash benchmarks/unused_terms/run.sh [BASE]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -22,11 +24,17 @@ count() { # $1 = source tree, $2 = label, then extra meson options
   valgrind --tool=callgrind --callgrind-out-file="$work/cg-$label" "$work/bench-$label" 2>/dev/null
   local total pair
   total=$(callgrind_annotate "$work/cg-$label" 2>/dev/null | awk '/PROGRAM TOTALS/{gsub(",","",$1); print $1}')
-  pair=$(callgrind_annotate "$work/cg-$label" 2>/dev/null | awk '/flux_(range_0_3|variant_0_3|loop_3)/{gsub(",","",$1); print $1; exit}')
+  pair=$(callgrind_annotate --threshold=100 "$work/cg-$label" 2>/dev/null |
+         awk '/flux_(range|variant|loop)_/{gsub(",","",$1); s+=$1} END{print s+0}')
   echo "$label total_Ir=$total pair_loop_Ir=$pair"
 }
-a=$(count "$work/base" base | tail -1)
-b=$(count "$repo" current -Ddispatch=disabled | tail -1)
+no_dispatch() { # the option that turns the run-time dispatch off, for a tree that has it
+  if grep -q "option('dispatch'" "$1/meson.options" 2>/dev/null; then echo -Ddispatch=disabled; fi
+}
+# shellcheck disable=SC2046
+a=$(count "$work/base" base $(no_dispatch "$work/base") | tail -1)
+# shellcheck disable=SC2046
+b=$(count "$repo" current $(no_dispatch "$repo") | tail -1)
 echo "$a"; echo "$b"
 python3 - "$a" "$b" <<'PY'
 import sys

@@ -14,6 +14,7 @@ t_end. Usage: python run.py [--n 40] [--flow couette] [--ratio 0.1] [--scheme cs
 """
 
 import dataclasses
+import math
 import sys
 
 import numpy as np
@@ -64,6 +65,29 @@ def scene(n, flow="couette", ratio=0.1, scheme="csph-rk2", control="off"):
     return sc
 
 
+def fitted_viscosity(flow, y, u, t):
+    """nu_eff / nu: the viscosity whose exact profile at t is closest to u(y) (least squares; a
+    golden-section search on log nu_eff over [0.3, 300] nu): the viscosity a run's profile implies,
+    meaningful while the flow still develops (not for steady Couette, which is nu's)."""
+    def misfit(log_ratio):
+        nu = NU * math.exp(log_ratio)
+        ue = channel.couette(y, t, L, U0, nu) if flow == "couette" else channel.poiseuille(y, t, L, FORCE, nu)
+        return float(np.sum((u - ue) ** 2))
+    lo, hi, g = math.log(0.3), math.log(300.0), (math.sqrt(5.0) - 1.0) / 2.0
+    a, b = hi - g * (hi - lo), lo + g * (hi - lo)
+    fa, fb = misfit(a), misfit(b)
+    for _ in range(60):
+        if fa < fb:
+            hi, b, fb = b, a, fa
+            a = hi - g * (hi - lo)
+            fa = misfit(a)
+        else:
+            lo, a, fa = a, b, fb
+            b = lo + g * (hi - lo)
+            fb = misfit(b)
+    return math.exp(0.5 * (lo + hi))
+
+
 def profile_error(sim, flow):
     """max |u - u_exact| / u_peak over the fluid particles, and the sampled profile (y, u)."""
     fluid = sim.mat == 0
@@ -93,6 +117,8 @@ class ChannelRun(cases.CaseRun):
         lines = [", ".join(f"t = {t:.4g}: {e:.2%}" for t, e in self.samples) + " (max |u - u_exact| / u_peak)",
                  f"at t = {self.t:.4g}: largest u {m['u max']:.4g} of the exact {m['u max exact']:.4g}, "
                  f"slip at the plates {m['slip']:.2%} of u_peak"]
+        lines.append(f"the exact profile closest at t = {m['nu fit t']:.4g} has {m['nu fit']:.4f} nu "
+                     f"(eta + eta_num: {1.0 + self.ratio:.4f}; with the control: 1)")
         if self.flow == "poiseuille":
             lines.append(f"effective viscosity from the profile's curvature {m['eta eff']:.4f} eta "
                          f"(eta + eta_num: {1.0 + self.ratio:.4f} eta; steady state only)")
@@ -122,17 +148,21 @@ def run(n=40, scheme="csph-rk2", t_end=None, threads=None, progress=False, flow=
     t_end = T_END if t_end is None else float(t_end)
     sim = cs.Simulation(scene(n, flow, ratio, scheme, control), threads=threads, progress=progress)
     samples, wall, steps = [], 0.0, 0
+    nu_fit = None
     for t in [t for t in TIMES if t < t_end] + [t_end]:
         part = cases.timed_run(sim, t)
         wall, steps = wall + part.wall, steps + part.steps
-        samples.append((t, profile_error(sim, flow)[0]))
+        error, y, u = profile_error(sim, flow)
+        samples.append((t, error))
+        if nu_fit is None:  # the first sample time: the flow still develops
+            nu_fit = fitted_viscosity(flow, y, u, sim.t)
     errors = {f"t={t:g}": e for t, e in samples}
     fluid = sim.mat == 0
     y, u = sim.x[1][fluid], sim.v[0][fluid]
     ue, peak = exact(flow, y, sim.t)
     near = np.abs(y - y.min()) < 1e-9 * L  # the row next to the lower plate (at rest)
     metrics = {"c": sound_speed(n, ratio), "u max": float(u.max()), "u max exact": float(ue.max()),
-               "slip": float(np.mean(u[near] - ue[near]) / peak)}
+               "slip": float(np.mean(u[near] - ue[near]) / peak), "nu fit": nu_fit, "nu fit t": samples[0][0]}
     if flow == "poiseuille":  # u = a y (L - y) + b in the steady state: eta_eff = rho F / (2 a)
         a, _ = np.linalg.lstsq(np.c_[y * (L - y), np.ones_like(y)], u, rcond=None)[0]
         metrics["eta eff"] = float(RHO * FORCE / (2.0 * a) / ETA)
@@ -142,23 +172,24 @@ def run(n=40, scheme="csph-rk2", t_end=None, threads=None, progress=False, flow=
 def table(ratios=(0.1, 1.0, 10.0), schemes=("csph-rk2", "tkc-muscl"), controls=("off",), n=40, t_end=None,
           threads=1):
     """Print the README table: the error at the sample times and at t_end (default T_END, the
-    steady state) per flow, scheme, control and ratio; for Poiseuille the effective viscosity of
-    the profile's curvature at t_end and the excess it implies as a share of the estimate
-    eta_num (meaningful in the steady state only)."""
+    steady state) per flow, scheme, control and ratio; the viscosity of the exact profile closest
+    at the first sample time and the excess it implies as a share of the estimate eta_num; for
+    Poiseuille the effective viscosity of the profile's curvature at t_end (the steady state)."""
     t_end = T_END if t_end is None else float(t_end)
     times = [t for t in TIMES if t < t_end] + [t_end]
     print("| flow | scheme | control | eta_num / eta | c (m/s) | " + " | ".join(f"t = {t:g}" for t in times)
-          + " | eta_eff / eta | excess / eta_num | run time (s) |")
-    print("|---|---|---|---:|---:|" + "---:|" * len(times) + "---:|---:|---:|")
+          + f" | nu fit at t = {times[0]:g} | excess / eta_num | steady eta_eff / eta | run time (s) |")
+    print("|---|---|---|---:|---:|" + "---:|" * len(times) + "---:|---:|---:|---:|")
     for flow in ("couette", "poiseuille"):
         for name in schemes:
             for control in controls:
                 for ratio in ratios:
                     r = run(n, name, t_end=t_end, threads=threads, flow=flow, ratio=ratio, control=control)
                     e = " | ".join(f"{err:.2%}" for _, err in r.samples)
+                    fit = r.metrics["nu fit"]
                     eff = r.metrics.get("eta eff")
-                    viscous = (f"{eff:.4f} | {(eff - 1.0) / ratio:+.4f}" if eff is not None else "- | -")
-                    print(f"| {flow} | {name} | {control} | {ratio:g} | {r.metrics['c']:.4g} | {e} | {viscous} | "
+                    print(f"| {flow} | {name} | {control} | {ratio:g} | {r.metrics['c']:.4g} | {e} | {fit:.4f} | "
+                          f"{(fit - 1.0) / ratio:+.4f} | {'-' if eff is None else f'{eff:.4f}'} | "
                           f"{r.timing.wall:.1f} |", flush=True)
 
 

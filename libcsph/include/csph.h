@@ -168,15 +168,14 @@ enum csph_viscosity_control { CSPH_VCTL_OFF = 0, CSPH_VCTL_ON = 1 };
               "for the cubic spline), so close particles repel (docs/theory/strong-shocks.md)", \
               "none", "peak") \
   CHOICE(viscosity_control, 1, CSPH_ALL(CSPH_VCTL_OFF), 0, \
-              "numerical viscosity control (METHOD 6.3): the viscous stress of a pair uses eta - eta_num, eta_num = " \
-              "c Zbar h the scheme's estimated shear viscosity, so that the effective one is the physical one; not " \
-              "in pairs that approach fast, of two materials or near a free surface; viscous fluid scenes only " \
-              "(docs/theory/viscosity.md)", \
+              "numerical viscosity control (METHOD 6.3): each viscous pair's traction loses the shear part of its " \
+              "own solver dissipation, estimated from the smooth particle gradients, so that the effective " \
+              "viscosity is the physical one; not in pairs that approach fast, of two materials or near a free " \
+              "surface; viscous fluid scenes only (docs/theory/viscosity.md)", \
               "off", "on") \
-  REAL(viscosity_control_muscl, 1, 0.0, 1.0, CSPH_PARAM_AUTO, CSPH_ALL(0.0), 0, \
-            "the share of the first-order estimate c_d Zbar h (METHOD 6.2) that the control removes in pairs " \
-            "reconstructed by MUSCL (METHOD 6.4: measured); 0: 0.014, measured with van Leer " \
-            "(docs/theory/viscosity.md)") \
+  REAL(viscosity_control_kappa, 1, 0.0, 2.0, 0, CSPH_ALL(1.0), 0, \
+            "kappa_c of METHOD 6.3: the share of the pairs' estimated shear dissipation that the control removes " \
+            "(1: all of it; the shear wave then decays at the physical viscosity, docs/theory/viscosity.md)") \
   CHOICE(bc_lo, 3, CSPH_ALL(CSPH_BC_FREE), 0, "boundary at the lower end of each axis", "free", "symmetry", \
               "periodic", "rigid") \
   CHOICE(bc_hi, 3, CSPH_ALL(CSPH_BC_FREE), 0, "boundary at the upper end of each axis", "free", "symmetry", \

@@ -30,6 +30,7 @@ typedef struct field_desc {
 #define STRENGTH_RZ CSPH_NEED_STRENGTH_RZ
 #define VISC CSPH_NEED_VISC
 #define VISCCTL CSPH_NEED_VISCCTL
+#define VISC_WALLS CSPH_NEED_VISC_WALLS
 static const field_desc registry[CSPH_NFIELDS] = {
 #define CSPH_FIELD(id, nm, shape, type, access, need, rate, halo, check, units, doc)                                 \
   {nm, units, doc, SHAPE_##shape, POINT_##shape, CSPH_TYPE_##type, CSPH_FIELD_##access, need, CSPH_RATE_OF_##rate, \
@@ -52,6 +53,7 @@ static const field_desc registry[CSPH_NFIELDS] = {
 #undef STRENGTH_RZ
 #undef VISC
 #undef VISCCTL
+#undef VISC_WALLS
 
 int csph_field_count(void) { return CSPH_NFIELDS; }
 
@@ -62,6 +64,7 @@ int csph_fields_need(const csph_sim *sim) {
          (strength ? CSPH_NEED_STRENGTH : 0) | (strength && (t & CSPH_T_MUSCL) ? CSPH_NEED_STRENGTH_MUSCL : 0) |
          (t & CSPH_T_ARTSTRESS ? CSPH_NEED_ARTSTRESS : 0) | (t & CSPH_T_VISC ? CSPH_NEED_VISC : 0) |
          (t & CSPH_T_VISCCTL ? CSPH_NEED_VISCCTL : 0) |
+         ((t & CSPH_T_VISC) && csph_prescribed_any(sim) ? CSPH_NEED_VISC_WALLS : 0) |
          (strength && sim->cfg.geometry == CSPH_GEOM_RZ ? CSPH_NEED_STRENGTH_RZ : 0);
 }
 

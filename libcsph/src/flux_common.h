@@ -81,7 +81,7 @@ typedef struct csph_flux_view {
   const double *p_lowest;     /* the bottom of each material's EOS range (csph_eos_p_lowest), MUSCL */
   const int32_t *prescribed;  /* 1 for a material with prescribed motion (a wall of the viscous gradient), else 0 */
   int walls;                  /* a material has prescribed motion */
-  double ctl_first, ctl_muscl; /* the viscosity control's c of first-order and reconstructed pairs (METHOD 6.3) */
+  double ctl_kappa;  /* the share of the pairs' shear dissipation the viscosity control removes (METHOD 6.3) */
   double q_core;     /* the pair weights take F(max(q, q_core)): 0, or the kernel's peak (kernel_core) */
   const int64_t *id, *start;
   const int32_t *mat, *list;

@@ -18,7 +18,7 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
   fv->p_lowest = sim->p_lowest;
   fv->prescribed = sim->prescribed;
   fv->walls = csph_prescribed_any(sim);
-  csph_viscosity_control_coefficients(sim, &fv->ctl_first, &fv->ctl_muscl);
+  fv->ctl_kappa = sim->cfg.viscosity_control_kappa;
   fv->q_core = sim->cfg.kernel_core == CSPH_CORE_PEAK
                    ? csph_kernel_peak_q(sim->cfg.kernel == CSPH_KERNEL_WENDLAND_C2, sim->dim)
                    : 0.0;

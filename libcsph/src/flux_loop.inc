@@ -442,22 +442,24 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(hoop_sources_, D)(const csph_flux
 
 /* The viscous traction tau*_ab . nt of a pair (METHOD 6.1; pair/viscosity.h): the contact gradient of
  * the two particle gradients and velocities, or, for a free and a prescribed particle, of the free
- * one's gradient and the wall's extrapolated velocity (csph_wall_beta); with the control (METHOD
- * 6.3) less eta_num,ab (csph_viscosity_control), which at a wall pair (first order, its solver
- * dissipation acts on the particles' own velocity jump) is taken on the contact gradient of the
- * velocities as they are. The same numbers from either side of the pair but nt: odd in a, b. */
+ * one's gradient and the wall's extrapolated velocity (csph_wall_beta). With the control (METHOD
+ * 6.3) less the shear part of the pair's own solver dissipation, estimated from the mean particle
+ * gradient and the share of the first-order jump the solver is fed (csph_viscosity_control_traction;
+ * 1 in first-order pairs, walls included). The same numbers from either side of the pair but n and
+ * nt: odd in a, b. */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(viscous_traction_, D)(const csph_flux_view *fv, int64_t a,
                                                                    const PART *A, int32_t b, const PAIR *P,
                                                                    const int T, const double *cw, const double *nt,
                                                                    double *tv) {
   const int64_t st = fv->st;
-  double Gb[D * D], dv[D], dvw[D], g[D * D];
+  double Gb[D * D], dv[D], g[D * D];
   for (int k = 0; k < D * D; ++k) Gb[k] = fv->gv[k * st + b];
-  for (int k = 0; k < D; ++k) dv[k] = dvw[k] = fv->v[k * st + b] - A->v[k];
+  for (int k = 0; k < D; ++k) dv[k] = fv->v[k * st + b] - A->v[k];
   const double hab = 0.5 * (A->h + fv->h[b]);
   const double inv_r = P->q > 0.0 ? 1.0 / (P->q * hab) : 0.0; /* 0 for padding lanes */
   const double *ga = A->gv, *gb = Gb;
   const int wall = fv->walls && fv->prescribed[A->mat] != fv->prescribed[fv->mat[b]];
+  double beta = 1.0;
   if (wall) {
     const int a_free = !fv->prescribed[A->mat];
     double wn[D], xfw[D];
@@ -465,22 +467,23 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(viscous_traction_, D)(const csph_
       wn[k] = fv->wall_n[k * st + (a_free ? a : b)];
       xfw[k] = a_free ? -P->d[k] : P->d[k];
     }
-    const double beta = csph_wall_beta(D, wn, xfw);
-    for (int k = 0; k < D; ++k) dvw[k] *= beta;
+    beta = csph_wall_beta(D, wn, xfw);
+    for (int k = 0; k < D; ++k) dv[k] *= beta;
     ga = gb = a_free ? A->gv : Gb;
   }
-  csph_pair_velocity_gradient(D, ga, gb, dvw, inv_r, P->n, g);
-  double eta = 0.5 * (fv->viscosity[A->mat] + fv->viscosity[fv->mat[b]]), eta_c = 0.0;
-  if (T & CSPH_T_VISCCTL)
-    eta_c = csph_viscosity_control(fv->mat[b] == A->mat || wall, P->ua - P->ub, A->c < cw[b] ? A->c : cw[b],
-                                   fv->support[a], fv->support[b],
-                                   (T & CSPH_T_MUSCL) && !wall ? fv->ctl_muscl : fv->ctl_first, A->Z, P->Z_b, hab);
-  csph_viscous_traction(D, wall ? eta : eta - eta_c, g, nt, tv);
-  if ((T & CSPH_T_VISCCTL) && wall) {
-    double g0[D * D], t0[D];
-    csph_pair_velocity_gradient(D, ga, gb, dv, inv_r, P->n, g0);
-    csph_viscous_traction(D, eta_c, g0, nt, t0);
-    for (int k = 0; k < D; ++k) tv[k] -= t0[k];
+  csph_pair_velocity_gradient(D, ga, gb, dv, inv_r, P->n, g);
+  const double eta = 0.5 * (fv->viscosity[A->mat] + fv->viscosity[fv->mat[b]]);
+  csph_viscous_traction(D, eta, g, nt, tv);
+  if ((T & CSPH_T_VISCCTL) &&
+      csph_viscosity_control_on(fv->mat[b] == A->mat || wall, P->ua - P->ub, A->c < cw[b] ? A->c : cw[b],
+                                fv->support[a], fv->support[b])) {
+    const double share = (T & CSPH_T_MUSCL) && !wall ? csph_dissipation_share(P->ubr - P->uar, P->ub - P->ua) : 1.0;
+    double gm[D * D], tc[D];
+    for (int k = 0; k < D * D; ++k) gm[k] = 0.5 * (ga[k] + gb[k]);
+    const double r = P->q * hab;
+    csph_viscosity_control_traction(D, fv->ctl_kappa * share * A->Z * P->Z_b / (A->Z + P->Z_b), r / beta, gm, P->n,
+                                    tc);
+    for (int k = 0; k < D; ++k) tv[k] += tc[k];
   }
 }
 

@@ -82,7 +82,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
     const int wall_pairs = (T & CSPH_T_VISC) && fv->walls && !fv->prescribed[fv->mat[a]];
     double wn[D] = {0};
     if (wall_pairs) CSPH_CAT(wall_normal_, D)(fv, a, wendland, xa, wn);
-    if (T & CSPH_T_VISC)
+    if ((T & CSPH_T_VISC) && fv->walls) /* wall_n exists only then (CSPH_NEED_VISC_WALLS) */
       for (int k = 0; k < D; ++k) fv->wall_n_out[k * st + a] = wn[k];
     int64_t count = 0;
     const int64_t j_end = start[a + 1];

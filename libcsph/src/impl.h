@@ -41,7 +41,8 @@ enum {
   CSPH_NEED_ARTSTRESS = 64,      /* strength with the artificial stress on (its tensor R) */
   CSPH_NEED_STRENGTH_RZ = 128,   /* strength in the axisymmetric geometry (the hoop strain rate) */
   CSPH_NEED_VISC = 256,          /* the physical viscosity (the velocity gradient, METHOD 6.1) */
-  CSPH_NEED_VISCCTL = 512        /* its control (the Shepard sum of the free-surface test, METHOD 6.3) */
+  CSPH_NEED_VISCCTL = 512,       /* its control (the Shepard sum of the free-surface test, METHOD 6.3) */
+  CSPH_NEED_VISC_WALLS = 1024    /* the viscosity with prescribed particles (the wall of the viscous gradient) */
 };
 
 /* When a field is checked for finiteness (the "check" column of fields.def). */
@@ -228,11 +229,6 @@ int csph_energy_error(csph_sim *sim, int64_t i, int status, const char *where);
 /* ---- walls (boundaries.c) */
 /* Reflect real particles that crossed a wall (position and normal velocity). */
 void csph_boundary_reflect(csph_sim *sim);
-
-/* ---- the numerical viscosity control (viscosity_control.c, METHOD 6.2-6.3) */
-double csph_viscosity_lattice_coefficient(int dim, double k_h, int wendland); /* c_d of first-order CSPH */
-/* the c of eta_num = c Zbar h removed in first-order and in MUSCL-reconstructed pairs; 0 without the control */
-void csph_viscosity_control_coefficients(const csph_sim *sim, double *first, double *muscl);
 
 /* ---- prescribed particles (prescribed.c) */
 int csph_prescribed_any(const csph_sim *sim);         /* a material has prescribed motion */

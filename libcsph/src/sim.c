@@ -72,6 +72,10 @@ int csph_sim_add_material(csph_sim *sim, const csph_material *mat, int *id) {
     return csph_error(sim->ctx, CSPH_ERR_STATE,
                       "material %d has viscosity: add viscous materials before csph_sim_resize (velocity gradient)",
                       sim->nmat);
+  if (sim->n > 0 && mat->motion == CSPH_MOTION_PRESCRIBED && (sim->need & CSPH_NEED_VISC) &&
+      !(sim->need & CSPH_NEED_VISC_WALLS))
+    return csph_error(sim->ctx, CSPH_ERR_STATE,
+                      "material %d is prescribed in a viscous scene: add it before csph_sim_resize (wall_n)", sim->nmat);
   if (csph_material_check(sim->ctx, mat, NULL) != CSPH_OK) {
     char why[sizeof(sim->ctx->msg)];
     strcpy(why, sim->ctx->msg);

@@ -90,8 +90,8 @@ int main(void) {
       OK(ctx, csph_sim_add_material(sim, &solid, &id));
       OK(ctx, csph_sim_add_material(sim, &gas, &id));
       OK(ctx, csph_sim_resize(sim, 2));
-      /* the fields the VISC and VISCCTL variants read (wall_n, support: the library has them only
-       * in viscous scenes, which exclude strength) */
+      /* the fields the VISC and VISCCTL variants read (grad_v, support: the library has them only
+       * in viscous scenes, which exclude strength; wall_n is read only with prescribed particles) */
       sim->need |= CSPH_NEED_VISC | CSPH_NEED_VISCCTL;
       OK(ctx, csph_parts_reset(sim, 2));
       sim->cfg.conduction = 0.7; /* read by the CONDUCT variants (refused with strength at resize) */

@@ -1,11 +1,10 @@
 /* The value-only pieces of the viscous term (pair/viscosity.h, docs/theory/viscosity.md): the wall's
- * extrapolation factor, the switches of the numerical viscosity control (METHOD 6.3), and the
- * control's coefficient against the lattice columns of METHOD 6.2's table. */
+ * extrapolation factor, the switches of the numerical viscosity control (METHOD 6.3), the share of the
+ * first-order dissipation a pair keeps and the control's traction. */
 #include <float.h>
 #include <math.h>
 
 #include "check.h"
-#include "impl.h"
 #include "pair/viscosity.h"
 
 static int close_to(double got, double want, double tol) { return fabs(got - want) <= tol * fmax(1.0, fabs(want)); }
@@ -23,31 +22,44 @@ static void wall_beta(void) {
 }
 
 static void control_switches(void) {
-  /* on: c Zbar h with Zbar = 2 Za Zb / (Za + Zb) = 3 for Za = 2, Zb = 6 */
-  const double on = csph_viscosity_control(1, 0.0, 1.0, 1.0, 1.0, 0.1, 2.0, 6.0, 0.5);
-  CHECK(close_to(on, 0.1 * 3.0 * 0.5, 4.0 * DBL_EPSILON));
-  CHECK(csph_viscosity_control(1, -5.0, 1.0, 1.0, 1.0, 0.1, 2.0, 6.0, 0.5) == on); /* receding: on */
-  CHECK(csph_viscosity_control(1, 0.33, 1.0, 1.0, 1.0, 0.1, 2.0, 6.0, 0.5) == on); /* 3 x 0.33 < 1 */
-  CHECK(csph_viscosity_control(1, 0.34, 1.0, 1.0, 1.0, 0.1, 2.0, 6.0, 0.5) == 0.0); /* a shock */
-  CHECK(csph_viscosity_control(0, 0.0, 1.0, 1.0, 1.0, 0.1, 2.0, 6.0, 0.5) == 0.0);  /* two materials */
-  CHECK(csph_viscosity_control(1, 0.0, 1.0, 0.97, 1.0, 0.1, 2.0, 6.0, 0.5) == 0.0); /* a free surface */
-  CHECK(csph_viscosity_control(1, 0.0, 1.0, 1.0, 0.97, 0.1, 2.0, 6.0, 0.5) == 0.0);
+  CHECK(csph_viscosity_control_on(1, 0.0, 1.0, 1.0, 1.0));
+  CHECK(csph_viscosity_control_on(1, -5.0, 1.0, 1.0, 1.0));  /* receding: on */
+  CHECK(csph_viscosity_control_on(1, 0.33, 1.0, 1.0, 1.0));  /* 3 x 0.33 < 1 */
+  CHECK(!csph_viscosity_control_on(1, 0.34, 1.0, 1.0, 1.0)); /* a shock */
+  CHECK(!csph_viscosity_control_on(0, 0.0, 1.0, 1.0, 1.0));  /* two materials */
+  CHECK(!csph_viscosity_control_on(1, 0.0, 1.0, 0.97, 1.0)); /* a free surface */
+  CHECK(!csph_viscosity_control_on(1, 0.0, 1.0, 1.0, 0.97));
 }
 
-static void coefficient(void) {
-  /* METHOD 6.2's table, square / cubic lattice columns (4 digits), and the 1D continuum c_d */
-  CHECK(close_to(csph_viscosity_lattice_coefficient(2, 1.2, 0), 0.1208, 1e-3));
-  CHECK(close_to(csph_viscosity_lattice_coefficient(2, 1.5, 0), 0.1339, 1e-3));
-  CHECK(close_to(csph_viscosity_lattice_coefficient(3, 1.2, 0), 0.1101, 1e-3));
-  CHECK(close_to(csph_viscosity_lattice_coefficient(3, 1.5, 0), 0.1178, 1e-3));
-  CHECK(close_to(csph_viscosity_lattice_coefficient(2, 1.2, 1), 0.1122, 1e-3));
-  CHECK(close_to(csph_viscosity_lattice_coefficient(3, 1.5, 1), 0.1090, 1e-3));
-  CHECK(close_to(csph_viscosity_lattice_coefficient(1, 1.45, 0), 0.1556, 1e-3));
+static void dissipation_share(void) {
+  CHECK(csph_dissipation_share(0.5, 2.0) == 0.25);
+  CHECK(csph_dissipation_share(-0.5, -2.0) == 0.25); /* the same from the other side */
+  CHECK(csph_dissipation_share(3.0, 2.0) == 1.0);    /* at most first order */
+  CHECK(csph_dissipation_share(-0.5, 2.0) == 0.0);   /* overshooting reconstruction */
+  CHECK(csph_dissipation_share(0.1, 0.0) == 0.0);    /* no jump */
+}
+
+static void control_traction(void) {
+  /* simple shear u_x = s y, s = 2, the pair at 45 degrees: n . D n = s / 2 = 1, no trace; the
+   * solver's first-order dissipation Zbar/2 (u_b - u_a) n with u_b - u_a = r n . G n = r: the control
+   * removes exactly it, -k r n with k = kappa share Zbar/2 (and r / beta at a wall) */
+  const double g[4] = {0.0, 2.0, 0.0, 0.0}, n[2] = {sqrt(0.5), sqrt(0.5)}, m[2] = {-sqrt(0.5), -sqrt(0.5)};
+  double t[2], u[2];
+  csph_viscosity_control_traction(2, 3.0, 0.5, g, n, t);
+  CHECK(close_to(t[0], -1.5 * n[0], 4.0 * DBL_EPSILON) && close_to(t[1], -1.5 * n[1], 4.0 * DBL_EPSILON));
+  csph_viscosity_control_traction(2, 3.0, 0.5, g, m, u); /* the other visit: odd */
+  CHECK(u[0] == -t[0] && u[1] == -t[1]);
+  /* a pure dilatation has no shear part: nothing removed (the bulk dissipation stays for shocks) */
+  const double dil[9] = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0}, n3[3] = {0.6, 0.0, 0.8};
+  double t3[3];
+  csph_viscosity_control_traction(3, 3.0, 0.5, dil, n3, t3);
+  CHECK(fabs(t3[0]) + fabs(t3[1]) + fabs(t3[2]) < 4.0 * DBL_EPSILON);
 }
 
 int main(void) {
   wall_beta();
   control_switches();
-  coefficient();
+  dissipation_share();
+  control_traction();
   CHECK_DONE();
 }

@@ -94,11 +94,18 @@ def test_conservation_with_the_control(dim, scheme):
     assert np.max(np.abs(sim.v - off.v)) > 1e-6
 
 
-def test_shear_wave_with_the_control():
-    """First-order CSPH at eta_num / eta = 1 decays at 1.99 nu (test_shear_wave_decay); with the
-    control, which removes its estimate c_d Zbar h, at nu to the 1.5 % the estimate is right to."""
-    nu_eff, _ = shear_wave(1.0, "csph-rk2", control="on")
-    assert nu_eff == pytest.approx(1.0, abs=0.03)
+@pytest.mark.parametrize("scheme, ratio, expected, tol", [("csph-rk2", 1.0, 1.014, 0.01),
+                                                          ("tkc-muscl", 10.0, 0.997, 0.01),
+                                                          ("tkc-muscl", 1.0, 0.995, 0.01)])
+def test_shear_wave_with_the_control(scheme, ratio, expected, tol):
+    """With the control (METHOD 6.3, kappa_c = 1: each pair loses the shear part of its own
+    dissipation, from the smooth gradients) the wave decays at the physical viscosity: measured
+    1.014 nu (first order at eta_num / eta = 1, against 1.99 without), 0.997 and 0.995 nu
+    (TKC-MUSCL at 10 and 1, against 1.139 and 1.008), the physical term alone reading 0.995 nu
+    (test_shear_wave_decay at 0.1). The tolerance, 1 %, is 7 % of TKC-MUSCL's residual at 10 and
+    1 % of first order's excess at 1."""
+    nu_eff, _ = shear_wave(ratio, scheme, control="on")
+    assert nu_eff == pytest.approx(expected, abs=tol)
 
 
 def viscous_tube(control, n=200, eta=1e-3):
@@ -115,15 +122,17 @@ def viscous_tube(control, n=200, eta=1e-3):
 
 
 def test_shock_tube_unchanged_by_the_control():
-    """With TKC-MUSCL the control removes 1.4 % of the first-order estimate where it acts (the
-    rarefaction, the contact) and nothing in the shock (3 du > c there): measured max |d rho|
-    6.4e-4 at the rarefaction's head and 1.6e-4 around the shock (x in [0.3, 0.4]), of a jump of
-    0.875 (docs/theory/viscosity.md). The bounds are three times those."""
+    """The control acts in the rarefaction and at the contact (MUSCL's kinks keep most of the
+    first-order dissipation there, so the control removes most of its shear part) and not in the
+    shock's pairs (3 du > c): measured max |d rho| 8.3e-4 at the rarefaction's head and 4.9e-4
+    around the shock (x in [0.3, 0.4], from the pairs at its foot that approach slower than c / 3),
+    0.1 % and 0.06 % of the jump 0.875 (docs/theory/viscosity.md). The bounds are about twice
+    those."""
     x, off = viscous_tube("off")
     _, on = viscous_tube("on")
     change = np.abs(on - off)
     assert change.max() < 2e-3
-    assert change[(x > 0.3) & (x < 0.4)].max() < 5e-4
+    assert change[(x > 0.3) & (x < 0.4)].max() < 1e-3
     assert change.max() > 0.0  # the control acted
 
 
@@ -144,6 +153,55 @@ def test_free_surface_support():
     assert np.all(support[fluid_rows & (row >= 10)] < 0.98)
     assert np.all(support[fluid_rows & (row < 10)] > 0.98)
     assert "support" not in random_box(2, "csph-rk2", 0.05).field_names()
+
+
+@pytest.mark.parametrize("dim, k_h, kernel, expected", [
+    (2, 1.2, "cubic-spline", 0.1208), (2, 1.5, "cubic-spline", 0.1339), (3, 1.2, "cubic-spline", 0.1101),
+    (3, 1.5, "cubic-spline", 0.1178), (2, 1.2, "wendland-c2", 0.1122), (3, 1.5, "wendland-c2", 0.1090),
+    (1, 1.45, "cubic-spline", 0.1556)])
+def test_lattice_coefficient(dim, k_h, kernel, expected):
+    """METHOD 6.2's table: the square / cubic lattice columns (4 digits) and the 1D continuum c_d."""
+    assert lattice_coefficient(dim, k_h, kernel) == pytest.approx(expected, abs=1e-4)
+
+
+def test_wall_n_only_with_prescribed_particles():
+    """The wall of the viscous gradient (wall_n) exists in a viscous scene with prescribed
+    particles only."""
+    assert "wall_n" not in random_box(2, "tkc-muscl", 0.05, control="on").field_names()
+    fluid = cs.LinearElastic(rho0=RHO, c0=1.0, viscosity=ETA)
+    sc = cs.Scene(dim=2, scheme=cases.scheme("tkc-muscl", k_h=K_H))
+    sc.set_boundary(0, "periodic", "periodic", bounds=(0.0, 8e-5))
+    sc.add_block(fluid, (0.0, 0.0), (8e-5, 8e-5), rho=RHO, e=0.0, dx=1e-5)
+    sc.add_block(cs.Prescribed(fluid), (0.0, -4e-5), (8e-5, 0.0), rho=RHO, e=0.0, dx=1e-5)
+    assert "wall_n" in cs.Simulation(sc, threads=1, progress=False).field_names()
+
+
+def sliding_fluids(same, control):
+    """Two layers of a fluid in a periodic box (16 x 16 particles), the upper one sliding at
+    1e-6 m/s (far below a third of the sound speed: no shock switch) on the lower one, of a second
+    material of the same properties unless same; one Euler step of TKC-MUSCL (the rates of the
+    initial state). Returns the velocities."""
+    dx = 1e-5
+    lower = cs.LinearElastic(rho0=RHO, c0=1.0, viscosity=ETA, name="lower")
+    upper = lower if same else cs.LinearElastic(rho0=RHO, c0=1.0, viscosity=ETA, name="upper")
+    sc = cs.Scene(dim=2, scheme=cases.scheme("tkc-muscl", integrator="euler", k_h=K_H, viscosity_control=control))
+    for axis in (0, 1):
+        sc.set_boundary(axis, "periodic", "periodic", bounds=(0.0, 16 * dx))
+    sc.add_block(lower, (0.0, 0.0), (16 * dx, 8 * dx), rho=RHO, e=0.0, dx=dx)
+    sc.add_block(upper, (0.0, 8 * dx), (16 * dx, 16 * dx), rho=RHO, e=0.0, dx=dx, v=(1e-6, 0.0))
+    sim = cs.Simulation(sc, threads=1, progress=False)
+    sim.run(1e30, max_steps=1)
+    return sim.v
+
+
+def test_control_off_at_a_material_interface():
+    """The control acts in pairs of one fluid only (METHOD 6.3). Each layer moves uniformly, so
+    with MUSCL the only pairs with a velocity jump are those across the two interfaces (y = 8 dx
+    and the periodic 0 / 16 dx). Of two materials, the control leaves them alone: the run is the
+    one without it, bit for bit; of one material it takes the shear part of their dissipation
+    off (reconstructed pairs with a jump)."""
+    assert np.array_equal(sliding_fluids(False, "on"), sliding_fluids(False, "off"))
+    assert np.max(np.abs(sliding_fluids(True, "on") - sliding_fluids(True, "off"))) > 1e-12
 
 
 def test_viscous_time_step():

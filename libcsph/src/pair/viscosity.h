@@ -54,19 +54,47 @@ static inline double csph_wall_beta(int d, const double *wn, const double *xfw) 
 /* The Shepard sum below which a particle counts as near a free surface for the control. */
 #define CSPH_VCTL_SUPPORT 0.98
 
-/* The numerical viscosity control (METHOD 6.3): the share of the pair's viscosity that the scheme
- * already supplies, eta_num,ab = c Zbar h_ab, Zbar = 2 Z_a Z_b / (Z_a + Z_b) (METHOD 6.2), c that
- * of first-order or of reconstructed pairs; 0 where the estimate does not hold: a pair of two
+/* Whether the numerical viscosity control (METHOD 6.3) acts in a pair: not in a pair of two
  * materials (a velocity gradient that may jump; a free and a prescribed particle, a wall, count as
- * one: same_material), a pair that
- * approaches faster than a third of the slower sound speed (a shock: 3 (u_a - u_b) > min c, u
- * along n from a to b, the same number from either side), or a particle near a free surface
- * (Shepard sum below CSPH_VCTL_SUPPORT). Symmetric in the pair, so conservation is unchanged. */
-static inline double csph_viscosity_control(int same_material, double approach, double c_min, double support_a,
-                                            double support_b, double c, double Za, double Zb, double hab) {
-  const int on = same_material && 3.0 * approach <= c_min && support_a >= CSPH_VCTL_SUPPORT &&
-                 support_b >= CSPH_VCTL_SUPPORT;
-  return on ? c * 2.0 * Za * Zb / (Za + Zb) * hab : 0.0;
+ * one: same_material), nor in a pair that approaches faster than a third of the slower sound speed
+ * (a shock: 3 (u_a - u_b) > min c, u along n from a to b, the same number from either side), nor
+ * near a free surface (either Shepard sum below CSPH_VCTL_SUPPORT). Symmetric in the pair. */
+static inline int csph_viscosity_control_on(int same_material, double approach, double c_min, double support_a,
+                                            double support_b) {
+  return same_material && 3.0 * approach <= c_min && support_a >= CSPH_VCTL_SUPPORT &&
+         support_b >= CSPH_VCTL_SUPPORT;
+}
+
+/* The share of the first-order dissipation that a pair's solver keeps: its dissipative traction is
+ * Zbar/2 (u_R - u_L) n on the normal velocities fed to the solver, (u_R - u_L) = jump_fed, against
+ * the particles' own jump_raw = u_b - u_a in first order. MUSCL's reconstruction makes the share
+ * small where the profile is linear and near 1 where the limiter clips (an extremum of the
+ * velocity, a kink): the scheme's residual viscosity depends on the flow, and this follows it pair
+ * by pair. In [0, 1]; 0 without a jump. The same number from either side of the pair. */
+static inline double csph_dissipation_share(double jump_fed, double jump_raw) {
+  if (jump_raw == 0.0) return 0.0;
+  const double s = jump_fed / jump_raw;
+  return s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
+}
+
+/* The control's traction of a pair (METHOD 6.3, docs/theory/viscosity.md): minus kappa times the
+ * shear part of the solver's dissipative traction Zbar/2 share (u_b - u_a) n, with the particles'
+ * jump u_b - u_a replaced by its smooth estimate r n . D'(gm) n / beta from the mean particle
+ * gradient gm (D' its symmetric part less a third of its trace, as in the physical stress; beta the
+ * wall extrapolation, 1 off walls). First-order CSPH's shear viscosity (METHOD 6.2) is the lattice
+ * sum of exactly these tractions, so the control removes it for any lattice, kernel and flow
+ * direction; the bulk part (the trace) stays for shocks. It is built from kernel-smoothed
+ * gradients, so at the particle scale, where the solver acts on the pair's own jump, the
+ * dissipation stays (METHOD 6.3). zbar_half = Z_a Z_b / (Z_a + Z_b). Odd in the pair: n changes
+ * sign, nothing else does. */
+static inline void csph_viscosity_control_traction(int d, double kappa_share_zbar_half, double r_over_beta,
+                                                   const double *gm, const double *n, double *t) {
+  double div = 0.0, nDn = 0.0;
+  for (int k = 0; k < d; ++k) div += gm[k * d + k];
+  for (int i = 0; i < d; ++i)
+    for (int j = 0; j < d; ++j) nDn += n[i] * gm[i * d + j] * n[j];
+  const double f = -kappa_share_zbar_half * r_over_beta * (nDn - div / 3.0);
+  for (int k = 0; k < d; ++k) t[k] = f * n[k];
 }
 
 #endif /* CSPH_PAIR_VISCOSITY_H */
