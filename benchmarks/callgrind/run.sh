@@ -2,8 +2,10 @@
 # Instructions (valgrind callgrind: repeatable on a shared machine) of the whole run and of the
 # pair loop (every flux_range_* function) for 1D, 2D and 3D gas and elastic boxes, plain CSPH and
 # TKC-MUSCL (bench_scene.c), for one or more source trees or revisions built the default way
-# (`pip install .` options: release, run-time dispatch). With two, prints the ratios to the first.
-#   bash benchmarks/callgrind/run.sh [REV_OR_DIR ...]      (default: the working tree)
+# (`pip install .` options: release, run-time dispatch; MESON_ARGS adds options to every build,
+# e.g. MESON_ARGS=-Ddispatch=disabled compiles one instruction-set clone, three times faster).
+# With two, prints the ratios to the first.
+#   [MESON_ARGS=...] bash benchmarks/callgrind/run.sh [REV_OR_DIR ...]      (default: the working tree)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
@@ -25,7 +27,8 @@ for src in "$@"; do
     tree="$work/tree-$k"
     git -C "$repo" worktree add --detach "$tree" "$src" >/dev/null 2>&1
   fi
-  meson setup "$work/build-$k" "$tree" -Dpython=false --buildtype=release >/dev/null
+  # shellcheck disable=SC2086
+  meson setup "$work/build-$k" "$tree" -Dpython=false --buildtype=release ${MESON_ARGS:-} >/dev/null
   ninja -C "$work/build-$k" libcsph/libcsph.a >/dev/null
   cc -O2 -std=c99 -I"$repo/tests/c" -I"$tree/libcsph/include" -I"$work/build-$k/libcsph" \
      "$here/bench_scene.c" "$work/build-$k/libcsph/libcsph.a" -lm -fopenmp -o "$work/bench-$k"

@@ -148,21 +148,21 @@ def run(n=40, scheme="csph-rk2", t_end=None, threads=None, progress=False, flow=
     t_end = T_END if t_end is None else float(t_end)
     sim = cs.Simulation(scene(n, flow, ratio, scheme, control), threads=threads, progress=progress)
     samples, wall, steps = [], 0.0, 0
-    nu_fit = None
+    nu_fit = fit_t = None
     for t in [t for t in TIMES if t < t_end] + [t_end]:
         part = cases.timed_run(sim, t)
         wall, steps = wall + part.wall, steps + part.steps
         error, y, u = profile_error(sim, flow)
         samples.append((t, error))
-        if nu_fit is None:  # the first sample time: the flow still develops
-            nu_fit = fitted_viscosity(flow, y, u, sim.t)
+        if nu_fit is None:  # the first sample time: the flow develops, its profile is the viscosity's
+            nu_fit, fit_t = fitted_viscosity(flow, y, u, sim.t), t
     errors = {f"t={t:g}": e for t, e in samples}
     fluid = sim.mat == 0
     y, u = sim.x[1][fluid], sim.v[0][fluid]
     ue, peak = exact(flow, y, sim.t)
     near = np.abs(y - y.min()) < 1e-9 * L  # the row next to the lower plate (at rest)
     metrics = {"c": sound_speed(n, ratio), "u max": float(u.max()), "u max exact": float(ue.max()),
-               "slip": float(np.mean(u[near] - ue[near]) / peak), "nu fit": nu_fit, "nu fit t": samples[0][0]}
+               "slip": float(np.mean(u[near] - ue[near]) / peak), "nu fit": nu_fit, "nu fit t": fit_t}
     if flow == "poiseuille":  # u = a y (L - y) + b in the steady state: eta_eff = rho F / (2 a)
         a, _ = np.linalg.lstsq(np.c_[y * (L - y), np.ones_like(y)], u, rcond=None)[0]
         metrics["eta eff"] = float(RHO * FORCE / (2.0 * a) / ETA)
