@@ -2,7 +2,7 @@
 # Instructions (valgrind callgrind: repeatable on a shared machine) of the whole run and of the
 # pair loop (every flux_range_* function) for 1D, 2D and 3D gas and elastic boxes, plain CSPH and
 # TKC-MUSCL (bench_scene.c), for one or more source trees or revisions built the default way
-# (`pip install .` options: release, run-time dispatch; MESON_ARGS adds options to every build,
+# (`pip install .` options: release, run-time dispatch; without MPI; MESON_ARGS adds options to every build,
 # e.g. MESON_ARGS=-Ddispatch=disabled compiles one instruction-set clone, three times faster).
 # With two, prints the ratios to the first.
 #   [MESON_ARGS=...] bash benchmarks/callgrind/run.sh [REV_OR_DIR ...]      (default: the working tree)
@@ -28,7 +28,9 @@ for src in "$@"; do
     git -C "$repo" worktree add --detach "$tree" "$src" >/dev/null 2>&1
   fi
   # shellcheck disable=SC2086
-  meson setup "$work/build-$k" "$tree" -Dpython=false --buildtype=release ${MESON_ARGS:-} >/dev/null
+  # without MPI: the benchmark links libcsph.a alone (an MPI build's needs the MPI libraries), and
+  # a run without a communicator takes the one-rank path either way (docs/parallel.md)
+  meson setup "$work/build-$k" "$tree" -Dpython=false --buildtype=release -Dmpi=disabled ${MESON_ARGS:-} >/dev/null
   ninja -C "$work/build-$k" libcsph/libcsph.a >/dev/null
   cc -O2 -std=c99 -I"$repo/tests/c" -I"$tree/libcsph/include" -I"$work/build-$k/libcsph" \
      "$here/bench_scene.c" "$work/build-$k/libcsph/libcsph.a" -lm -fopenmp -o "$work/bench-$k"

@@ -3,7 +3,7 @@
 # shared machine) of the same gas workload built against this tree and against a revision from
 # before strength existed (BASE, default 62e7e7e). Reports total instructions and those of the
 # pair-loop functions, and their ratio. Both trees are built the same way: a tree that has the
-# run-time dispatch option is built with -Ddispatch=disabled, so that both run the baseline
+# run-time dispatch option is built with -Ddispatch=disabled (and one with MPI without it), so that both run the baseline
 # x86-64 code (the base, from before the dispatch, has only that; a later base with dispatch
 # would otherwise run its AVX2 clones against the current tree's baseline ones).
 #   bash benchmarks/unused_terms/run.sh [BASE]
@@ -28,13 +28,15 @@ count() { # $1 = source tree, $2 = label, then extra meson options
          awk '/flux_(range|variant|loop)_/{gsub(",","",$1); s+=$1} END{print s+0}')
   echo "$label total_Ir=$total pair_loop_Ir=$pair"
 }
-no_dispatch() { # the option that turns the run-time dispatch off, for a tree that has it
+same_build() { # options that make every tree's build alike: no run-time dispatch, no MPI (the
+  # benchmark links libcsph.a alone), for a tree that has the option
   if grep -q "option('dispatch'" "$1/meson.options" 2>/dev/null; then echo -Ddispatch=disabled; fi
+  if grep -q "option('mpi'" "$1/meson.options" 2>/dev/null; then echo -Dmpi=disabled; fi
 }
 # shellcheck disable=SC2046
-a=$(count "$work/base" base $(no_dispatch "$work/base") | tail -1)
+a=$(count "$work/base" base $(same_build "$work/base") | tail -1)
 # shellcheck disable=SC2046
-b=$(count "$repo" current $(no_dispatch "$repo") | tail -1)
+b=$(count "$repo" current $(same_build "$repo") | tail -1)
 echo "$a"; echo "$b"
 python3 - "$a" "$b" <<'PY'
 import sys
