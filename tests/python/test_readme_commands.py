@@ -137,9 +137,9 @@ VERDICTS = {
          and not bars_part(symmetry)),
     ("pycsph run piston_1d", "pycsph run piston_1d --dim 2 --n 200"):
         ((), lambda one, two: piston_targets(one) and piston_targets(two)),
-    # the wall treatment at ratio 0.1 (0.36 % at n = 20); ratio 1 with the control (0.62 %) and
-    # without it (4.7 %: the fluid-plate pairs' first-order dissipation); first order flows as with
-    # eta + eta_num, here 2 eta (METHOD 6.2)
+    # the wall treatment at ratio 0.1 (0.36 % at n = 20); ratio 1 with the control (within 2 %;
+    # 0.62 % with the control's first version) and without it (4.7 %: the fluid-plate pairs'
+    # first-order dissipation); first order flows as with eta + eta_num, here 2 eta (METHOD 6.2)
     ("pycsph run couette_2d --scheme tkc-muscl", "pycsph run couette_2d --scheme tkc-muscl --ratio 1 --control on",
      "pycsph run couette_2d --scheme tkc-muscl --ratio 1", "pycsph run couette_2d --flow poiseuille --ratio 1"):
         (("--n", "20"), lambda walls, control, off, first: max(channel_errors(walls)) <= 0.02

@@ -199,9 +199,9 @@ def test_control_off_at_a_material_interface():
     with MUSCL the only pairs with a velocity jump are those across the two interfaces (y = 8 dx
     and the periodic 0 / 16 dx). Of two materials, the control leaves them alone: the run is the
     one without it, bit for bit; of one material it takes the shear part of their dissipation
-    off (reconstructed pairs with a jump)."""
+    off (reconstructed pairs with a jump): measured 1.3e-8 m/s of the step's 6.8e-8 m/s change."""
     assert np.array_equal(sliding_fluids(False, "on"), sliding_fluids(False, "off"))
-    assert np.max(np.abs(sliding_fluids(True, "on") - sliding_fluids(True, "off"))) > 1e-12
+    assert np.max(np.abs(sliding_fluids(True, "on") - sliding_fluids(True, "off"))) > 1e-9
 
 
 def test_viscous_time_step():
