@@ -68,7 +68,8 @@ def _add_run_options(parser):
     group.add_argument("--wall", choices=["rigid", "symmetry", "anvil"],
                        help="one bar against a wall of this kind, or an anvil of prescribed "
                             "particles, instead of two bars (bar_rebound_1d)")
-    group.add_argument("--dim", type=int, choices=[1, 2], help="dimensions (default 1; piston_1d)")
+    group.add_argument("--dim", type=int, choices=[1, 2, 3],
+                       help="dimensions (piston_1d: 1 or 2, default 1; sedov_2d: 2 or 3, default 2)")
     group.add_argument("--jitter", type=float, metavar="FRACTION",
                        help="random particle offsets, a fraction of dx in [0, 0.5) (default 0; "
                             "sod_cylindrical_3d)")
