@@ -41,10 +41,11 @@ SCHEMES = {
     # Price's alpha_u = 1 (docs/theory/sod-oscillation.md, "What was shipped")
     "tkc-muscl-shock": dict(integrator="rk2", reconstruction="muscl", limiter="vanleer-shock",
                             correction="tkc", conduction=0.5),
-    # the shock scheme with the two-shock contact solver, for strong shocks and cold gas
-    # (docs/theory/strong-shocks.md)
+    # the shock scheme with the two-shock contact solver, for strong shocks and cold gas, its
+    # conduction only in approaching pairs (docs/theory/strong-shocks.md)
     "tkc-muscl-strong": dict(integrator="rk2", reconstruction="muscl", limiter="vanleer-shock",
-                             correction="tkc", conduction=0.5, solver="two-shock"),
+                             correction="tkc", conduction=0.5, conduction_pairs="approaching",
+                             solver="two-shock"),
 }
 
 

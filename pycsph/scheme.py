@@ -80,6 +80,11 @@ class Scheme:
         (e_b - e_a) F_ab with v_sig = sqrt(|p_a - p_b| / rho-bar): it removes the
         start-up entropy error at contact discontinuities and conserves total
         energy exactly. Fluid scenes only. Default 0 (off).
+    conduction_pairs : {"all", "approaching"}
+        The pairs the conduction acts in: all (default), or only those that
+        approach (u_a.n > u_b.n), so that it acts in shocks but neither in
+        rarefactions nor across a contact (docs/theory/strong-shocks.md:
+        tkc-muscl-strong's Sod error at 400 falls from 3.37e-3 to 2.81e-3).
     solver : {"acoustic", "two-shock"}
         Contact solver of the pairs: the thesis' acoustic one, with the impedances
         rho c of the two particles (default; METHOD 3.3), or "two-shock", with the
@@ -120,6 +125,7 @@ class Scheme:
     dt_min: float = 0.0
     artificial_stress: float = 0.0
     conduction: float = 0.0
+    conduction_pairs: str = "all"
     solver: str = "acoustic"
     kernel_core: str = "none"
     viscosity_control: str = "off"

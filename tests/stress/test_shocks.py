@@ -110,7 +110,8 @@ def test_blast_keeps_particle_order(name, scheme):
 # tkc-muscl-strong: the shock scheme with the two-shock contact solver; the default scheme with the
 # pair weight held near r -> 0 (docs/theory/strong-shocks.md)
 ORDERED = {
-    "tkc-muscl-strong": cs.Scheme(limiter="vanleer-shock", conduction=0.5, solver="two-shock"),
+    "tkc-muscl-strong": cs.Scheme(limiter="vanleer-shock", conduction=0.5, conduction_pairs="approaching",
+                                  solver="two-shock"),
     "muscl-tkc-core": cs.Scheme(reconstruction="muscl", correction="tkc", kernel_core="peak"),
 }
 
