@@ -84,7 +84,7 @@ def test_the_gas_guard_stops_the_default_where_its_e_leaves_the_ideal_gas():
 
 def test_two_shock_scheme_meets_the_noh_targets():
     # issue 15: plateau within 2 % of 4, the shock at 0.200 +/- 1 %, L1 decreasing, and no
-    # particle passing another; measured -1.07 %, -0.86 % / -0.43 %, 0 inversions
+    # particle passing another; measured -1.05 %, -0.86 % / -0.43 %, 0 inversions
     runs = [noh_run("tkc-muscl-strong", n) for n in (100, 200)]
     for r in runs:
         assert abs(r.metrics["plateau error"]) < 0.02

@@ -55,9 +55,10 @@ def test_blast_waves_better_than_the_acoustic_shock_scheme(test):
 
 @pytest.mark.parametrize("scheme", ["tkc-muscl", "tkc-muscl-strong"])
 def test_the_100_to_1_tube_runs_through(scheme):
-    # both run to the end with the shock within 2 % at n = 400 and e > 0 (measured: +1.09 % with
-    # the two-shock scheme, +1.29 % with the default; at n = 200 -2.10 % and -0.74 %, where one
-    # particle spacing is 1.8 % of the 0.28 the shock travels). The default's time step
+    # both run to the end with the shock within 2 % at n = 400 and e > 0 (measured at n = 200:
+    # -0.86 % with the two-shock scheme, -2.10 % before its conduction acted only in approaching
+    # pairs, -0.74 % with the default; one particle spacing is 1.8 % of the 0.28 the shock
+    # travels; at 400 +1.29 % with the default). The default's time step
     # collapsed on it (t = 0.0085 of 0.1) until its MUSCL face pressures were bounded on
     # expanding sides (csph_bound_face; docs/theory/strong-shocks.md, "Positivity of e")
     r = TUBES.run(1, 400, scheme, threads=1)
