@@ -81,10 +81,11 @@ class Scheme:
         start-up entropy error at contact discontinuities and conserves total
         energy exactly. Fluid scenes only. Default 0 (off).
     conduction_pairs : {"all", "approaching"}
-        The pairs the conduction acts in: all (default), or only those that
-        approach (u_a.n > u_b.n), so that it acts in shocks but neither in
-        rarefactions nor across a contact (docs/theory/strong-shocks.md:
-        tkc-muscl-strong's Sod error at 400 falls from 3.37e-3 to 2.81e-3).
+        The pairs the conduction acts in: all (default), or only those that do
+        not separate (u_a.n >= u_b.n), so that it acts in shocks and in the gas
+        at rest of the first step, but neither in rarefactions nor across a
+        moving contact (docs/theory/strong-shocks.md: tkc-muscl-strong's Sod
+        error at 400 falls from 3.37e-3 to 2.80e-3).
     solver : {"acoustic", "two-shock"}
         Contact solver of the pairs: the thesis' acoustic one, with the impedances
         rho c of the two particles (default; METHOD 3.3), or "two-shock", with the

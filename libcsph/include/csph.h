@@ -111,8 +111,9 @@ enum csph_solver { CSPH_SOLVER_ACOUSTIC = 0, CSPH_SOLVER_TWO_SHOCK = 1 };
  * inside the q of that maximum (2/3 for the cubic spline), so that particles that come close keep
  * pushing each other apart (docs/theory/strong-shocks.md). */
 enum csph_kernel_core { CSPH_CORE_NONE = 0, CSPH_CORE_PEAK = 1 };
-/* CSPH_COND_APPROACHING: the heat conduction acts only in pairs that approach (u_a.n > u_b.n),
- * i.e. in shocks, not in rarefactions nor across a contact at rest (docs/theory/strong-shocks.md). */
+/* CSPH_COND_APPROACHING: the heat conduction acts only in pairs that do not separate
+ * (u_a.n >= u_b.n): in shocks and in the gas at rest of the first step, not in rarefactions nor
+ * across a moving contact (docs/theory/strong-shocks.md). */
 enum csph_conduction_pairs { CSPH_COND_ALL = 0, CSPH_COND_APPROACHING = 1 };
 enum csph_viscosity_control { CSPH_VCTL_OFF = 0, CSPH_VCTL_ON = 1 };
 
@@ -163,8 +164,8 @@ enum csph_viscosity_control { CSPH_VCTL_OFF = 0, CSPH_VCTL_ON = 1 };
             "artificial heat conduction alpha_u between particles of one material (Price 2008), fluid scenes only; " \
             "0: off") \
   CHOICE(conduction_pairs, 1, CSPH_ALL(CSPH_COND_ALL), 0, \
-              "pairs the heat conduction acts in: all, or only those that approach (u_a.n > u_b.n: shocks, not " \
-              "rarefactions or contacts; docs/theory/strong-shocks.md)", \
+              "pairs the heat conduction acts in: all, or only those that do not separate (u_a.n >= u_b.n: shocks " \
+              "and gas at rest, not rarefactions or moving contacts; docs/theory/strong-shocks.md)", \
               "all", "approaching") \
   CHOICE(solver, 1, CSPH_ALL(CSPH_SOLVER_ACOUSTIC), 0, \
               "contact solver: the acoustic one (impedance rho c, METHOD 3.3) or two-shock (Hugoniot impedances, " \

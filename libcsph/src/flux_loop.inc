@@ -553,7 +553,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
         /* r-z: m_b becomes rho_b A_b r_c / r_a, the ring weight's (METHOD 7.2), so that m_a times
          * the rate is pi rho_a rho_b A_a A_b (r_a + r_b) (...) and stays odd in a, b */
         const double m_b = CSPH_RZ ? 0.5 * (fv->rho[b] * fv->vol[b] + fv->m[b] * A.inv_r * (1.0 / CSPH_TWO_PI)) : fv->m[b];
-        const int acts = fv->mat[b] == A.mat && (fv->cfg->conduction_pairs == CSPH_COND_ALL || P.ua > P.ub);
+        const int acts = fv->mat[b] == A.mat && (fv->cfg->conduction_pairs == CSPH_COND_ALL || P.ua >= P.ub);
         acc_E[l] += csph_conduction_rate(fv->cfg->conduction, acts ? 1.0 : 0.0, m_b, A.rho, fv->rho[b], A.p, fv->p[b],
                                          A.e, fv->e[b], P.F);
       }
