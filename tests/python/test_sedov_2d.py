@@ -32,3 +32,18 @@ def test_the_default_stops_at_the_gas_guard():
     # RK2 predictor of the first step (docs/theory/strong-shocks.md, "The gas guard")
     with pytest.raises(PhysicsError, match=r"step 0, t = 0: particle \d+ \(material 0\) has internal energy"):
         SEDOV.run(20, "tkc-muscl", threads=1)
+
+
+def test_three_d_octant_keeps_the_core_behind_the_shock():
+    # the octant of the 3D blast (symmetry planes at 0) at n = 10 to t = 0.2 (exact radius
+    # 0.5425): no particle beyond the shock, e > 0, the radius by the density peak within 5 %
+    # (one spacing is 18 % of it). Its conduction in the gas at rest of the first step keeps the
+    # core's neighbours' e positive (without it the octant at n = 30 stops at the gas guard in
+    # step 0, docs/theory/strong-shocks.md)
+    r = SEDOV.run(10, "tkc-muscl-strong", t_end=0.2, threads=1, dim=3)
+    m = r.metrics
+    assert r.t == pytest.approx(0.2)
+    assert m["exact radius"] == pytest.approx(0.5425, abs=1e-4)
+    assert abs(m["peak radius error"]) < 0.05
+    assert m["beyond the shock"] == 0
+    assert m["min e"] > 0.0
