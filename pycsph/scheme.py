@@ -80,6 +80,12 @@ class Scheme:
         (e_b - e_a) F_ab with v_sig = sqrt(|p_a - p_b| / rho-bar): it removes the
         start-up entropy error at contact discontinuities and conserves total
         energy exactly. Fluid scenes only. Default 0 (off).
+    conduction_pairs : {"all", "approaching"}
+        The pairs the conduction acts in: all (default), or only those that do
+        not separate (u_a.n >= u_b.n), so that it acts in shocks and in the gas
+        at rest of the first step, but neither in rarefactions nor across a
+        moving contact (docs/theory/strong-shocks.md: tkc-muscl-strong's Sod
+        error at 400 falls from 3.37e-3 to 2.80e-3).
     solver : {"acoustic", "two-shock"}
         Contact solver of the pairs: the thesis' acoustic one, with the impedances
         rho c of the two particles (default; METHOD 3.3), or "two-shock", with the
@@ -121,6 +127,7 @@ class Scheme:
     dt_min: float = 0.0
     artificial_stress: float = 0.0
     conduction: float = 0.0
+    conduction_pairs: str = "all"
     solver: str = "acoustic"
     kernel_core: str = "none"
     viscosity_control: str = "off"
