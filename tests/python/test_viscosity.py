@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import pycsph as cs
-from pycsph import cases
+from pycsph import _core, cases
 from pycsph.viscosity import estimates, lattice_coefficient
 
 RHO, ETA, LY, K_H = 1e3, 1e-3, 1e-3, 1.55
@@ -194,13 +194,20 @@ def sliding_fluids(same, control):
     return sim.v
 
 
-def test_control_off_at_a_material_interface():
+def test_control_off_at_a_material_interface(monkeypatch):
     """The control acts in pairs of one fluid only (METHOD 6.3). Each layer moves uniformly, so
     with MUSCL the only pairs with a velocity jump are those across the two interfaces (y = 8 dx
     and the periodic 0 / 16 dx). Of two materials, the control leaves them alone: the run is the
-    one without it, bit for bit; of one material it takes the shear part of their dissipation
-    off (reconstructed pairs with a jump): measured 1.3e-8 m/s of the step's 6.8e-8 m/s change."""
-    assert np.array_equal(sliding_fluids(False, "on"), sliding_fluids(False, "off"))
+    one without it, bit for bit in the clone without FMA (generic: in the FMA clones the two
+    compiled variants may contract the shared arithmetic differently, docs/architecture.md), and
+    else within 1e-14 m/s, a millionth of the control's effect; of one material it takes the shear
+    part of their dissipation off (reconstructed pairs with a jump): measured 1.3e-8 m/s of the
+    step's 6.8e-8 m/s change."""
+    exact = "generic" in _core.isa_clones()
+    if exact:
+        monkeypatch.setenv("CSPH_ISA", "generic")
+    apart = sliding_fluids(False, "on") - sliding_fluids(False, "off")
+    assert (np.max(np.abs(apart)) == 0.0) if exact else (np.max(np.abs(apart)) < 1e-14)
     assert np.max(np.abs(sliding_fluids(True, "on") - sliding_fluids(True, "off"))) > 1e-9
 
 
