@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Instructions (valgrind callgrind: repeatable on a shared machine) of the whole run and of the
-# pair loop (every flux_range_* function) for 1D, 2D and 3D gas and elastic boxes, plain CSPH and
+# pair loop (the self cost of every flux_range_* and flux_variant_* function: gcc inlines the range
+# into its variant's OpenMP body in later trees) for 1D, 2D and 3D gas and elastic boxes, plain CSPH and
 # TKC-MUSCL (bench_scene.c), for one or more source trees or revisions built the default way
 # (`pip install .` options: release, run-time dispatch; without MPI; MESON_ARGS adds options to every build,
 # e.g. MESON_ARGS=-Ddispatch=disabled compiles one instruction-set clone, three times faster).
@@ -39,7 +40,7 @@ for src in "$@"; do
     # shellcheck disable=SC2086
     valgrind --tool=callgrind --callgrind-out-file="$out" "$work/bench-$k" $s >/dev/null 2>&1
     total=$(callgrind_annotate "$out" 2>/dev/null | awk '/PROGRAM TOTALS/{gsub(",","",$1); print $1}')
-    pair=$(callgrind_annotate --threshold=100 "$out" 2>/dev/null | awk '/flux_range_/{gsub(",","",$1); s+=$1} END{print s+0}')
+    pair=$(callgrind_annotate --threshold=100 "$out" 2>/dev/null | awk '/flux_(range|variant)_/{gsub(",","",$1); s+=$1} END{print s+0}')
     echo "$k|$src|$s|$total|$pair"
   done
 done | python3 -c '
