@@ -256,7 +256,7 @@ void csph_fields_free(csph_sim *sim) {
 
 int csph_fields_permute(csph_sim *sim, const int64_t *perm) {
   int64_t n = sim->n;
-  CSPH_CALL(csph_grow(sim->ctx, &sim->scratch, &sim->scratch_cap, n, sizeof(double), "reorder scratch"));
+  CSPH_CALL(csph_grow(sim->ctx, &sim->scratch, &sim->scratch_cap, n * (int64_t)sizeof(double), 1, "reorder scratch"));
   for (int f = 0; f < CSPH_NFIELDS; ++f) {
     if (!sim->field[f] || registry[f].access == CSPH_FIELD_INTERNAL) continue;
     int nc = csph_fields_ncomp(sim, f);

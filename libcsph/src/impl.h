@@ -111,8 +111,8 @@ struct csph_sim {
   int64_t cell_hmax_cap;
   double *cand;      /* x_ref and h_ref in the cell order of the neighbour search */
   int64_t cand_cap;
-  void *scratch;
-  int64_t scratch_cap;
+  void *scratch;       /* shared by uses of different element types: */
+  int64_t scratch_cap; /* its capacity in bytes (csph_grow with elem 1) */
 
   /* clock */
   /* t, step, dt_prev (the last step before shortening to an end time: the growth limit's

@@ -214,7 +214,7 @@ static int make_search_grid(csph_sim *sim, search_grid *s) {
  * order of the cells, mostly sorted already along rows). */
 static int canonical_order(csph_sim *sim) {
   const int64_t n = sim->n, all = n + sim->ng;
-  CSPH_CALL(csph_grow(sim->ctx, &sim->scratch, &sim->scratch_cap, all, sizeof(int64_t), "list order keys"));
+  CSPH_CALL(csph_grow(sim->ctx, &sim->scratch, &sim->scratch_cap, all * (int64_t)sizeof(int64_t), 1, "list order keys"));
   int64_t *key = (int64_t *)sim->scratch;
 #pragma omp parallel num_threads(csph_team(sim->ctx, n))
   {
@@ -252,8 +252,8 @@ int csph_neighbors_rebuild_lists(csph_sim *sim) {
   CSPH_CALL(csph_grow(sim->ctx, (void **)&sim->nb_list, &sim->nb_cap, sim->nb_start[n] + CSPH_LANES, sizeof(int32_t),
                       "neighbour lists"));
   memset(sim->nb_list + sim->nb_start[n], 0, CSPH_LANES * sizeof(int32_t));
-  CSPH_CALL(csph_grow(sim->ctx, &sim->scratch, &sim->scratch_cap, (int64_t)csph_threads(sim->ctx) * (maxlen + 1),
-                      sizeof(int32_t), "neighbour list buffers"));
+  CSPH_CALL(csph_grow(sim->ctx, &sim->scratch, &sim->scratch_cap,
+                      (int64_t)csph_threads(sim->ctx) * (maxlen + 1) * (int64_t)sizeof(int32_t), 1, "neighbour list buffers"));
   scan_cells(sim, &s, 1, (int32_t *)sim->scratch, maxlen);
   if (csph_comm_canonical(sim)) CSPH_CALL(canonical_order(sim));
   sim->clock.rebuilds++;
