@@ -1,6 +1,7 @@
 /* A fixed workload for instruction counting (valgrind callgrind): a periodic random-state box
- * (tests/c/scenes.h) of gas or an elastic solid, plain CSPH or TKC-MUSCL, RK2, one thread.
- *   bench_scene DIM elastic|gas plain|tkc-muscl SIDE STEPS */
+ * (tests/c/scenes.h) of gas or an elastic solid, plain CSPH, TKC, MUSCL or TKC-MUSCL, RK2, one
+ * thread.
+ *   bench_scene DIM elastic|gas plain|tkc|muscl|tkc-muscl SIDE STEPS */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -9,19 +10,27 @@
 
 int main(int argc, char **argv) {
   if (argc != 6) {
-    fprintf(stderr, "usage: %s DIM elastic|gas plain|tkc-muscl SIDE STEPS\n", argv[0]);
+    fprintf(stderr, "usage: %s DIM elastic|gas plain|tkc|muscl|tkc-muscl SIDE STEPS\n", argv[0]);
     return 2;
   }
   const int dim = atoi(argv[1]), elastic = strcmp(argv[2], "elastic") == 0;
-  const int tkc_muscl = strcmp(argv[3], "tkc-muscl") == 0, side = atoi(argv[4]), steps = atoi(argv[5]);
+  const char *scheme = argv[3];
+  const int tkc = strcmp(scheme, "tkc") == 0 || strcmp(scheme, "tkc-muscl") == 0;
+  const int muscl = strcmp(scheme, "muscl") == 0 || strcmp(scheme, "tkc-muscl") == 0;
+  const int side = atoi(argv[4]), steps = atoi(argv[5]);
+  if (!tkc && !muscl && strcmp(scheme, "plain") != 0) {
+    fprintf(stderr, "unknown scheme %s\n", scheme);
+    return 2;
+  }
   csph_ctx *ctx;
   OK(ctx, csph_ctx_create(&ctx));
   OK(ctx, csph_ctx_set_threads(ctx, 1));
   csph_config cfg;
   OK(ctx, csph_config_default(&cfg, dim));
-  if (tkc_muscl) {
-    cfg.reconstruction = CSPH_RECON_MUSCL;
+  if (tkc)
     cfg.correction = CSPH_CORR_TKC;
+  if (muscl) {
+    cfg.reconstruction = CSPH_RECON_MUSCL;
     cfg.limiter = elastic ? CSPH_LIM_MINMOD : CSPH_LIM_VANLEER;
   }
   csph_material solid;

@@ -10,6 +10,8 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 repo=$(cd "$here/../.." && pwd)
+# shellcheck source=build.sh
+. "$here/build.sh"
 work=$(mktemp -d)
 cleanup() {
   for w in "$work"/tree-*; do [ -d "$w" ] && git -C "$repo" worktree remove --force "$w" >/dev/null 2>&1; done
@@ -28,17 +30,11 @@ for src in "$@"; do
     tree="$work/tree-$k"
     git -C "$repo" worktree add --detach "$tree" "$src" >/dev/null 2>&1
   fi
-  # shellcheck disable=SC2086
-  # without MPI: the benchmark links libcsph.a alone (an MPI build's needs the MPI libraries), and
-  # a run without a communicator takes the one-rank path either way (docs/parallel.md)
-  meson setup "$work/build-$k" "$tree" -Dpython=false --buildtype=release -Dmpi=disabled ${MESON_ARGS:-} >/dev/null
-  ninja -C "$work/build-$k" libcsph/libcsph.a >/dev/null
-  cc -O2 -std=c99 -I"$repo/tests/c" -I"$tree/libcsph/include" -I"$work/build-$k/libcsph" \
-     "$here/bench_scene.c" "$work/build-$k/libcsph/libcsph.a" -lm -fopenmp -o "$work/bench-$k"
+  build_bench "$tree" "$work/build-$k"
   for s in "${scenes[@]}"; do
     out="$work/cg-$k"
     # shellcheck disable=SC2086
-    valgrind --tool=callgrind --callgrind-out-file="$out" "$work/bench-$k" $s >/dev/null 2>&1
+    valgrind --tool=callgrind --callgrind-out-file="$out" "$work/build-$k/bench" $s >/dev/null 2>&1
     total=$(callgrind_annotate "$out" 2>/dev/null | awk '/PROGRAM TOTALS/{gsub(",","",$1); print $1}')
     pair=$(callgrind_annotate --threshold=100 "$out" 2>/dev/null | awk '/flux_(range|variant)_/{gsub(",","",$1); s+=$1} END{print s+0}')
     echo "$k|$src|$s|$total|$pair"
