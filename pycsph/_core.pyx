@@ -448,10 +448,11 @@ cdef class Simulation:
         """This rank's communication in a split run (csph_sim_comm_stats; not collective): dict
         seconds (wall time in the exchanges and reductions of the context so far), bytes_sent
         (to the other ranks so far) and imports (other ranks' particles in the halo of the last
-        neighbour build); zeros without a communicator."""
+        neighbour build), zeros without a communicator; and pairs (the entries of this rank's
+        neighbour lists, its particles' pairs, from the last build)."""
         cdef c.csph_comm_stats s
         _check(self.context, c.csph_sim_comm_stats(self.ptr, &s))
-        return dict(seconds=s.seconds, bytes_sent=s.bytes_sent, imports=s.imports)
+        return dict(seconds=s.seconds, bytes_sent=s.bytes_sent, imports=s.imports, pairs=s.pairs)
 
     def clock(self):
         """The integrator's private state for a checkpoint: dict t, step, dt_prev, rebuilds,

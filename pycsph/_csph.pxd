@@ -250,6 +250,7 @@ cdef extern from "csph.h" nogil:
         double seconds
         int64_t bytes_sent
         int64_t imports
+        int64_t pairs
     int csph_sim_comm_stats(const csph_sim *sim, csph_comm_stats *stats)
     int csph_sim_set_velocity(csph_sim *sim, int material, const double *v)
 

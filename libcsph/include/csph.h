@@ -58,13 +58,15 @@ CSPH_API int csph_ctx_get_threads(const csph_ctx *ctx, int *nthreads);
 CSPH_API int csph_ctx_create_mpi(csph_ctx **ctx, int comm);
 /** This rank and the number of ranks of the context (0 and 1 for a context without a communicator). */
 CSPH_API int csph_ctx_ranks(const csph_ctx *ctx, int *rank, int *size);
-/** What this rank of a split run spent on communication (docs/parallel.md); zeros without a
- *  communicator or on one rank. Not collective. */
+/** What this rank of a split run spent on communication (docs/parallel.md), zeros without a
+ *  communicator or on one rank, and the work it owns. Not collective. */
 typedef struct csph_comm_stats {
   double seconds;     /**< wall time in the exchanges and reductions of the context since its creation
                            (packing and waiting for the slowest rank included) */
   int64_t bytes_sent; /**< bytes this rank sent to the others (halo and migration) since then */
   int64_t imports;    /**< other ranks' particles in this simulation's halo, from its last neighbour build */
+  int64_t pairs;      /**< entries of this rank's neighbour lists (its particles' pairs) from the last build,
+                           with or without a communicator; 0 before the first build and after an add or remove */
 } csph_comm_stats;
 /** Instruction-set clone of the pair loops of simulations in this context: "auto" (the default:
  * the CSPH_ISA environment variable if it is set, else the widest clone this CPU runs), or a

@@ -78,7 +78,8 @@ int csph_halo_build(struct csph_sim *sim);
 void csph_halo_update(struct csph_sim *sim, int what);
 /* At a sorted rebuild: bring real particles that left a periodic box back into it and, with several
  * ranks, move every real particle to the rank that owns its region (recursive coordinate
- * bisection of the particles by count). */
+ * bisection of the particles weighted by their work: their list lengths at the last build plus a
+ * constant, by count until there are lists). */
 int csph_halo_wrap(struct csph_sim *sim);
 
 #endif /* CSPH_COMM_H */

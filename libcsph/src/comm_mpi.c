@@ -2,7 +2,7 @@
  * other ranks' particles and the migration of particles between ranks at sorted rebuilds.
  *
  * Every rank owns the real particles of one region, cut by recursive coordinate bisection of the
- * particles by count at each sorted rebuild. A rank's ghosts are first the imports, copies of the
+ * particles weighted by their work (their list lengths) at each sorted rebuild. A rank's ghosts are first the imports, copies of the
  * other ranks' particles within reach of its own (src = their own index, no transform, filled by
  * the exchange), then the boundary images (boundaries.c) of its real particles and of the imports.
  * Each global particle is on a rank once, as a real particle or an import, so each of its images
@@ -34,6 +34,8 @@ struct csph_exchange {
   int64_t send_cap;
   int32_t *dest; /* the rank of each real particle at a migration */
   int64_t dest_cap;
+  int64_t *work; /* the work of each real particle at a migration (particle_work) */
+  int64_t work_cap;
   char *sbuf, *rbuf;
   int64_t sbuf_cap, rbuf_cap;
 };
@@ -90,6 +92,7 @@ void csph_comm_release(csph_sim *sim) {
   free(ex->bytes);
   free(ex->send);
   free(ex->dest);
+  free(ex->work);
   free(ex->sbuf);
   free(ex->rbuf);
   free(ex);
@@ -424,20 +427,40 @@ void csph_halo_update(csph_sim *sim, int what) {
 }
 
 /* ---- migration */
+/* The work of every real particle (w), in neighbour-list entries: its list length at the last
+ * build, the pairs that the gradient pre-pass and the pair loops walk, plus CSPH_PARTICLE_WORK
+ * for its own passes (the weight by which the threads share the pair loop, csph_pair_split).
+ * Integers, so that the sums of the bisection are exact. Every particle weighs 1 (the split by
+ * count) until every rank has lists (at init, after particles were added or removed), or when the
+ * environment variable CSPH_SPLIT is "count" on any rank (for comparisons, docs/parallel.md). */
+static int particle_work(csph_sim *sim, int64_t *w) {
+  const char *env = getenv("CSPH_SPLIT");
+  const int count = env && strcmp(env, "count") == 0;
+  int agreed[2] = {!env || !env[0] || count || strcmp(env, "work") == 0, csph_lists_current(sim) && !count};
+  MPI_Allreduce(MPI_IN_PLACE, agreed, 2, MPI_INT, MPI_MIN, comm_of(sim)->comm); /* valid, by work */
+  if (!agreed[0])
+    return csph_error(sim->ctx, CSPH_ERR_ARG, "CSPH_SPLIT must be 'work' (the default) or 'count' on every rank "
+                      "(here: '%s')", env ? env : "");
+  const int64_t *start = sim->nb_start;
+  for (int64_t i = 0; i < sim->n; ++i) w[i] = agreed[1] ? start[i + 1] - start[i] + CSPH_PARTICLE_WORK : 1;
+  return CSPH_OK;
+}
+
 /* The rank of every real particle (dest): recursive coordinate bisection of the current
- * positions. A group of ranks [g, end[g]) with more than one rank cuts its particles across the
- * longest side of their bounding box so that the lower floor(size/2) ranks get their share by
- * count; the cut is found by a search on the coordinate with global counts, CUTS - 1 trial cuts
- * per round (a round is one reduction, so about 53 / log2(CUTS) rounds to the double's
- * precision). Every rank computes the same cuts (integer counts, exact minima and maxima). */
+ * positions, weighted by work (particle_work). A group of ranks [g, end[g]) with more than one
+ * rank cuts its particles across the longest side of their bounding box so that the lower
+ * floor(size/2) ranks get their share of the group's work; the cut is found by a search on the
+ * coordinate with global sums of the work, CUTS - 1 trial cuts per round (a round is one
+ * reduction, so about 53 / log2(CUTS) rounds to the double's precision). Every rank computes the
+ * same cuts (integer sums, exact minima and maxima). */
 #define CUTS 16
-static int bisect(csph_sim *sim, int32_t *dest) {
+static int bisect(csph_sim *sim, int32_t *dest, const int64_t *w) {
   const struct csph_comm *cm = comm_of(sim);
   const int P = cm->size, dim = sim->dim;
   const int64_t n = sim->n, st = sim->stride;
   const double *x = CSPH_R(sim, X);
   double *lo = malloc((size_t)P * 8 * sizeof(double));
-  int64_t *cnt = malloc((size_t)P * CUTS * sizeof(int64_t));
+  int64_t *cnt = malloc((size_t)P * CUTS * sizeof(int64_t)); /* the work of each group, then below */
   int *end = malloc((size_t)P * 2 * sizeof(int));
   if (!lo || !cnt || !end) {
     free(lo), free(cnt), free(end);
@@ -457,7 +480,7 @@ static int bisect(csph_sim *sim, int32_t *dest) {
     for (int g = 0; g < P; ++g) cnt[g] = 0;
     for (int64_t i = 0; i < n; ++i) {
       const int g = dest[i];
-      cnt[g]++;
+      cnt[g] += w[i];
       for (int k = 0; k < dim; ++k) {
         lo[3 * g + k] = fmin(lo[3 * g + k], x[k * st + i]);
         hi[3 * g + k] = fmax(hi[3 * g + k], x[k * st + i]);
@@ -484,20 +507,20 @@ static int bisect(csph_sim *sim, int32_t *dest) {
       for (int64_t i = 0; i < n; ++i) {
         const int g = dest[i];
         if (end[g] <= g + 1) continue;
-        const double xi = x[axis[g] * st + i], w = (b[g] - a[g]) / CUTS;
-        for (int j = 0; j < CUTS - 1; ++j) below[g * (CUTS - 1) + j] += xi < fmin(a[g] + (j + 1) * w, b[g]);
+        const double xi = x[axis[g] * st + i], dw = (b[g] - a[g]) / CUTS;
+        for (int j = 0; j < CUTS - 1; ++j) below[g * (CUTS - 1) + j] += xi < fmin(a[g] + (j + 1) * dw, b[g]) ? w[i] : 0;
       }
       MPI_Allreduce(MPI_IN_PLACE, below, P * (CUTS - 1), MPI_INT64_T, MPI_SUM, cm->comm);
       for (int g = 0; g < P; ++g) {
         if (end[g] <= g + 1 || cnt[g] == 0) continue;
         const int size = end[g] - g, low = size / 2;
         const int64_t share = (cnt[g] * low + size / 2) / size;
-        const double w = (b[g] - a[g]) / CUTS, a0 = a[g];
-        /* below a: fewer than the share, below b: at least; the first trial cut with at least */
+        const double dw = (b[g] - a[g]) / CUTS, a0 = a[g];
+        /* below a: less than the share, below b: at least; the first trial cut with at least */
         int j = 0;
         while (j < CUTS - 1 && below[g * (CUTS - 1) + j] < share) ++j;
-        if (j > 0) a[g] = fmax(a[g], fmin(a0 + j * w, b[g]));
-        if (j < CUTS - 1) b[g] = fmin(a0 + (j + 1) * w, b[g]);
+        if (j > 0) a[g] = fmax(a[g], fmin(a0 + j * dw, b[g]));
+        if (j < CUTS - 1) b[g] = fmin(a0 + (j + 1) * dw, b[g]);
       }
     }
     for (int64_t i = 0; i < n; ++i) {
@@ -526,8 +549,10 @@ static int migrate(csph_sim *sim) {
   CSPH_CALL(csph_grow(sim->ctx, (void **)&ex->send, &ex->send_cap, n + 1, sizeof(int32_t), "migration list"));
   CSPH_CALL(csph_grow(sim->ctx, (void **)&sim->cell_of, &sim->cell_of_cap, n + 1, sizeof(int64_t), "particle map"));
   CSPH_CALL(csph_grow(sim->ctx, (void **)&ex->dest, &ex->dest_cap, n + 1, sizeof(int32_t), "particle ranks"));
+  CSPH_CALL(csph_grow(sim->ctx, (void **)&ex->work, &ex->work_cap, n + 1, sizeof(int64_t), "particle work"));
   int32_t *dest = ex->dest;
-  CSPH_CALL(bisect(sim, dest));
+  CSPH_CALL(particle_work(sim, ex->work));
+  CSPH_CALL(bisect(sim, dest, ex->work));
   /* the particle counts of every rank after the move: no rank may be left without one */
   int64_t *owned = calloc((size_t)P, sizeof(int64_t));
   if (!owned) return csph_error(sim->ctx, CSPH_ERR_NOMEM, "out of memory for the particle counts of %d ranks", P);
@@ -582,6 +607,7 @@ int csph_sim_comm_stats(const csph_sim *sim, csph_comm_stats *out) {
   CSPH_CHECK_HANDLE(sim);
   if (!out) return csph_error(sim->ctx, CSPH_ERR_ARG, "csph_sim_comm_stats: NULL stats");
   const struct csph_comm *cm = comm_of(sim);
-  *out = (csph_comm_stats){cm ? cm->seconds : 0.0, cm ? cm->bytes_sent : 0, sim->nimport};
+  *out = (csph_comm_stats){cm ? cm->seconds : 0.0, cm ? cm->bytes_sent : 0, sim->nimport,
+                           csph_lists_current(sim) ? sim->nb_start[sim->n] : 0};
   return CSPH_OK;
 }

@@ -50,6 +50,6 @@ int csph_halo_wrap(csph_sim *sim) {
 int csph_sim_comm_stats(const csph_sim *sim, csph_comm_stats *out) {
   CSPH_CHECK_HANDLE(sim);
   if (!out) return csph_error(sim->ctx, CSPH_ERR_ARG, "csph_sim_comm_stats: NULL stats");
-  *out = (csph_comm_stats){0.0, 0, 0};
+  *out = (csph_comm_stats){0.0, 0, 0, csph_lists_current(sim) ? sim->nb_start[sim->n] : 0};
   return CSPH_OK;
 }

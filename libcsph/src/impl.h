@@ -256,6 +256,8 @@ int csph_neighbors_check_overlap(csph_sim *sim);
  * lane sums, in list entries); 0 for t = 0, n for t = parts. */
 #define CSPH_PARTICLE_WORK 4
 int64_t csph_pair_split(const csph_sim *sim, int t, int parts);
+/* Whether the lists are those of the current real particles (none since an add or remove). */
+static inline int csph_lists_current(const csph_sim *sim) { return !sim->lists_stale && sim->nb_start != NULL; }
 
 /* ---- right-hand side (step.c), pair loops and pre-pass (flux_*.c, flux_dispatch.c) */
 int csph_rhs(csph_sim *sim);

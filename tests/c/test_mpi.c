@@ -2,10 +2,12 @@
  * over P ranks gives, particle by particle (matched by global id), the same fields bit for bit as
  * the whole scene on one rank with the canonical list order (a context on MPI_COMM_SELF), and the
  * diagnostics within 1e-12 relative, with rebuilds and migration during the run: 2D and 3D gas
- * (TKC-MUSCL) and a 2D elastoplastic solid, each with a periodic axis and rigid walls. It prints
- * how far the run without a communicator (the cell order of the lists) is from it. Bad use: a
- * rank without particles, or a bad particle on one rank, makes init fail on every rank with the
- * same message. */
+ * (TKC-MUSCL) and a 2D elastoplastic solid, each with a periodic axis and rigid walls, and a 2D
+ * gas of unequal work per particle (a dense block beside a sparse one at one constant h), whose
+ * ranks split by work (at the sorted rebuilds) hold equal pair counts within 5 %, against 1.4x
+ * the mean split by count (at init). It prints how far the run without a communicator (the cell
+ * order of the lists) is from it. Bad use: a rank without particles, or a bad particle on one
+ * rank, makes init fail on every rank with the same message. */
 #include <mpi.h>
 #include <stdlib.h>
 
@@ -14,6 +16,7 @@
 typedef struct test_case {
   const char *name;
   int dim, side, solid, steps;
+  int dense; /* 2D only: a dense block beside a sparse one at one constant h (make) */
 } test_case;
 
 /* The fields compared bit for bit (those the scheme has). */
@@ -32,8 +35,8 @@ static int ncomp_of(csph_sim *sim, const char *name) {
 }
 
 /* Periodic along x, rigid walls along y, in 3D a symmetry plane below z and a rigid wall above;
- * TKC-MUSCL. */
-static void config_of(csph_config *cfg, int dim) {
+ * TKC-MUSCL. The dense case: walls at y = 0 and 0.5 (the first cut falls across x) and h constant. */
+static void config_of(csph_config *cfg, int dim, int dense) {
   csph_config_default(cfg, dim);
   cfg->reconstruction = CSPH_RECON_MUSCL;
   cfg->correction = CSPH_CORR_TKC;
@@ -45,41 +48,64 @@ static void config_of(csph_config *cfg, int dim) {
     cfg->box_lo[k] = 0.0;
     cfg->box_hi[k] = 1.0;
   }
+  if (dense) {
+    cfg->box_hi[1] = 0.5;
+    cfg->h_mode = CSPH_H_CONSTANT;
+  }
 }
 
-/* Particles [first, first + count) of the case's jittered lattice with a random state and a shear
- * flow along x (so that particles cross the cuts between ranks); every rank draws the same
- * numbers and keeps its range. */
+/* The points of a case: its jittered lattice of side^dim points in the unit box; or (dense) a 2D
+ * lattice of spacing dx / 2 in [0, 1) x [0, 0.5), whole for x < 0.25 (the dense block, 4x the
+ * density) and every other point on both axes elsewhere (the sparse one, spacing dx, equal masses),
+ * so that with one h a dense particle has about 4x the neighbours of a sparse one. */
+static int64_t lattice_size(const test_case *tc) {
+  int64_t total = 1;
+  for (int k = 0; k < tc->dim; ++k) total *= tc->side;
+  return tc->dense ? (int64_t)(tc->side / 2) * tc->side + (int64_t)(3 * tc->side / 4) * (tc->side / 2) : total;
+}
+
+/* Particles [first, first + count) of the case's lattice with a random state and a shear flow
+ * along x (so that particles cross the cuts between ranks); every rank draws the same numbers and
+ * keeps its range. */
 static csph_sim *make(csph_ctx *ctx, const test_case *tc, int64_t first, int64_t count) {
   csph_config cfg;
-  config_of(&cfg, tc->dim);
+  config_of(&cfg, tc->dim, tc->dense);
   const csph_material solid = test_plastic_solid();
   csph_sim *sim = test_sim_of(ctx, &cfg, tc->solid ? &solid : NULL);
   if (count > 0) OK(ctx, csph_sim_resize(sim, count));
-  int64_t st = 0, total = 1;
-  for (int k = 0; k < tc->dim; ++k) total *= tc->side;
-  double *x = NULL, *v = NULL, *m = NULL, *rho = NULL, *p = NULL;
+  int64_t st = 0, points = 1;
+  const int per_axis[3] = {tc->dense ? 2 * tc->side : tc->side, tc->side, tc->side};
+  for (int k = 0; k < tc->dim; ++k) points *= per_axis[k];
+  double *x = NULL, *v = NULL, *m = NULL, *rho = NULL, *p = NULL, *h = NULL;
   if (count > 0) {
     x = test_field(ctx, sim, "x", &st), v = test_field(ctx, sim, "v", NULL), m = test_field(ctx, sim, "m", NULL);
-    rho = test_field(ctx, sim, "rho", NULL), p = test_field(ctx, sim, "p", NULL);
+    rho = test_field(ctx, sim, "rho", NULL), p = test_field(ctx, sim, "p", NULL), h = test_field(ctx, sim, "h", NULL);
   }
   uint64_t seed = 20261224u + (uint64_t)tc->dim;
-  const double dx = 1.0 / tc->side;
-  for (int64_t i = 0; i < total; ++i) {
-    double xi[3], vi[3];
-    int64_t c = i;
-    for (int k = 0; k < tc->dim; ++k, c /= tc->side) {
-      xi[k] = ((double)(c % tc->side) + 0.5 + 0.4 * (test_rand(&seed) - 0.5)) * dx;
+  const double dx = 1.0 / tc->side, fine = tc->dense ? 0.5 * dx : dx;
+  for (int64_t i = 0, kept = 0; i < points; ++i) {
+    double xi[3] = {0.0, 0.0, 0.0}, vi[3] = {0.0, 0.0, 0.0};
+    int64_t c = i, cell[3] = {0, 0, 0};
+    for (int k = 0; k < tc->dim; ++k) {
+      cell[k] = c % per_axis[k];
+      c /= per_axis[k];
+    }
+    const int in_block = tc->dense && cell[0] < tc->side / 2;
+    const double spacing = tc->dense && !in_block ? dx : fine;
+    for (int k = 0; k < tc->dim; ++k) {
+      xi[k] = (((double)cell[k] + 0.5) * (fine / spacing) + 0.4 * (test_rand(&seed) - 0.5)) * spacing;
       vi[k] = 0.04 * (test_rand(&seed) - 0.5);
     }
     vi[0] += 0.15 * sin(6.283185307179586 * xi[1]);
-    const double rhoi = 0.8 + 0.4 * test_rand(&seed), pi = 0.5 + test_rand(&seed);
-    if (i < first || i >= first + count) continue;
-    const int64_t j = i - first;
+    const double rhoi = (in_block ? 4.0 : 1.0) * (0.8 + 0.4 * test_rand(&seed)), pi = 0.5 + test_rand(&seed);
+    if (tc->dense && !in_block && (cell[0] % 2 || cell[1] % 2)) continue; /* the sparse block */
+    const int64_t j = kept++ - first;
+    if (j < 0 || j >= count) continue;
     for (int k = 0; k < tc->dim; ++k) x[k * st + j] = xi[k], v[k * st + j] = vi[k];
     rho[j] = rhoi;
     p[j] = pi;
-    m[j] = rhoi * pow(dx, tc->dim);
+    m[j] = rhoi * pow(spacing, tc->dim);
+    if (tc->dense) h[j] = 1.5 * dx;
   }
   return sim;
 }
@@ -136,9 +162,18 @@ static int row_width(csph_sim *sim) {
 
 static double rel(double a, double b, double scale) { return fabs(a - b) / scale; }
 
+/* The largest pair count of a rank (its list entries) over the mean of the ranks. */
+static double pair_imbalance(csph_ctx *ctx, csph_sim *sim, int size) {
+  csph_comm_stats cs;
+  OK(ctx, csph_sim_comm_stats(sim, &cs));
+  int64_t most = cs.pairs, all = cs.pairs;
+  MPI_Allreduce(MPI_IN_PLACE, &most, 1, MPI_INT64_T, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &all, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
+  return (double)most * size / (double)all;
+}
+
 static void run_case(const test_case *tc, int rank, int size) {
-  int64_t total = 1;
-  for (int k = 0; k < tc->dim; ++k) total *= tc->side;
+  const int64_t total = lattice_size(tc);
   csph_ctx *ctx;
   OK(ctx, csph_ctx_create_mpi(&ctx, (int)MPI_Comm_c2f(MPI_COMM_WORLD)));
   OK(ctx, csph_ctx_set_threads(ctx, 1));
@@ -156,7 +191,23 @@ static void run_case(const test_case *tc, int rank, int size) {
   int64_t row = 1;
   for (int k = 1; k < tc->dim; ++k) row *= tc->side;
   CHECK(llabs(n * size - total) <= 2 * row * size);
+  const double by_count = pair_imbalance(ctx, sim, size);
   OK(ctx, csph_sim_advance(sim, 1e30, tc->steps, 0.0));
+  /* then split by work at the sorted rebuilds. The dense block, 4/7 of the particles with about 4x
+   * the pairs each, gives a rank of the split by count 1.47x the mean pair count (1.38-1.40
+   * measured on 2, 3 and 4 ranks: fewer pairs at the walls and the block's edges); by work the
+   * ranks are within 5 % of the mean (1.015-1.025 measured): a cut is exact to one particle (~150
+   * pairs, under 1 % of a rank's), the weights also count CSPH_PARTICLE_WORK = 4 entries per
+   * particle (a rank with more of the sparse particles has fewer pairs for its work: up to ~2.5 %),
+   * and the lists change between the build that weighs the particles and the one measured */
+  const double by_work = pair_imbalance(ctx, sim, size);
+  if (rank == 0 && tc->dense && size > 1)
+    printf("%-22s %d ranks: largest pair count of a rank over the mean %.3f split by count (init), %.3f by work\n",
+           tc->name, size, by_count, by_work);
+  if (tc->dense && size > 1) {
+    CHECK(by_count > 1.3);
+    CHECK(by_work < 1.05);
+  }
   csph_stats got;
   OK(ctx, csph_sim_stats(sim, &got));
   csph_sim_count(sim, &n);
@@ -218,7 +269,7 @@ static void run_case(const test_case *tc, int rank, int size) {
 /* A rank without particles: init fails on every rank, with the message of the lowest such rank. */
 static void empty_rank(int rank, int size) {
   if (size < 2) return;
-  const test_case tc = {"empty rank", 2, 8, 0, 1};
+  const test_case tc = {"empty rank", 2, 8, 0, 1, 0};
   csph_ctx *ctx;
   OK(ctx, csph_ctx_create_mpi(&ctx, (int)MPI_Comm_c2f(MPI_COMM_WORLD)));
   csph_sim *sim = make(ctx, &tc, 0, rank == 0 ? 64 : 0);
@@ -233,7 +284,7 @@ static void empty_rank(int rank, int size) {
 /* A bad particle on the last rank: init fails on every rank with its message, which names the
  * particle by its global index (the id it would get). */
 static void bad_particle(int rank, int size) {
-  const test_case tc = {"bad particle", 2, 8, 0, 1};
+  const test_case tc = {"bad particle", 2, 8, 0, 1, 0};
   csph_ctx *ctx;
   OK(ctx, csph_ctx_create_mpi(&ctx, (int)MPI_Comm_c2f(MPI_COMM_WORLD)));
   const int64_t first = 64 * rank / size, count = 64 * (rank + 1) / size - first;
@@ -260,10 +311,11 @@ int main(int argc, char **argv) {
   OK(plain, csph_ctx_ranks(plain, &r, &s));
   CHECK(r == 0 && s == 1);
   csph_ctx_destroy(&plain);
-  const test_case cases[] = {{"2D gas TKC-MUSCL", 2, 24, 0, 60},
-                             {"3D gas TKC-MUSCL", 3, 9, 0, 30},
-                             {"2D elastoplastic", 2, 20, 1, 60}};
-  for (int c = 0; c < 3; ++c) run_case(&cases[c], rank, size);
+  const test_case cases[] = {{"2D gas TKC-MUSCL", 2, 24, 0, 60, 0},
+                             {"3D gas TKC-MUSCL", 3, 9, 0, 30, 0},
+                             {"2D elastoplastic", 2, 20, 1, 60, 0},
+                             {"2D dense beside sparse", 2, 24, 0, 40, 1}};
+  for (int c = 0; c < (int)(sizeof(cases) / sizeof(cases[0])); ++c) run_case(&cases[c], rank, size);
   empty_rank(rank, size);
   bad_particle(rank, size);
   int failed = check_failures;
