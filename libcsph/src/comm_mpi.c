@@ -428,11 +428,11 @@ void csph_halo_update(csph_sim *sim, int what) {
 
 /* ---- migration */
 /* The work of every real particle (w), in neighbour-list entries: its list length at the last
- * build, the pairs that the gradient pre-pass and the pair loops walk, plus CSPH_PARTICLE_WORK
- * for its own passes (the weight by which the threads share the pair loop, csph_pair_split).
- * Integers, so that the sums of the bisection are exact. Every particle weighs 1 (the split by
- * count) until every rank has lists (at init, after particles were added or removed), or when the
- * environment variable CSPH_SPLIT is "count" on any rank (for comparisons, docs/parallel.md). */
+ * build, the pairs that the gradient pre-pass and the pair loops walk, plus CSPH_COMM_PARTICLE_WORK
+ * for the rest of its step. Integers, so that the sums of the bisection are exact. Every particle
+ * weighs 1 (the split by count) until every rank has lists (at init, after particles were added
+ * or removed), or when the environment variable CSPH_SPLIT is "count" on any rank (for
+ * comparisons, docs/parallel.md). */
 static int particle_work(csph_sim *sim, int64_t *w) {
   const char *env = getenv("CSPH_SPLIT");
   const int count = env && strcmp(env, "count") == 0;
@@ -442,7 +442,7 @@ static int particle_work(csph_sim *sim, int64_t *w) {
     return csph_error(sim->ctx, CSPH_ERR_ARG, "CSPH_SPLIT must be 'work' (the default) or 'count' on every rank "
                       "(here: '%s')", env ? env : "");
   const int64_t *start = sim->nb_start;
-  for (int64_t i = 0; i < sim->n; ++i) w[i] = agreed[1] ? start[i + 1] - start[i] + CSPH_PARTICLE_WORK : 1;
+  for (int64_t i = 0; i < sim->n; ++i) w[i] = agreed[1] ? start[i + 1] - start[i] + CSPH_COMM_PARTICLE_WORK : 1;
   return CSPH_OK;
 }
 

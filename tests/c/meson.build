@@ -13,7 +13,8 @@ endforeach
 # OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 in the environment (docs/parallel.md).
 mpiexec = find_program('mpiexec', 'mpirun', required : false)
 if mpi_dep.found() and mpiexec.found()
-  test_mpi = executable('test_mpi', 'test_mpi.c', dependencies : [csph_dep, mpi_dep], c_args : ['-Wno-unknown-pragmas'])
+  test_mpi = executable('test_mpi', 'test_mpi.c', dependencies : [csph_dep, mpi_dep],
+    include_directories : include_directories('../../libcsph/src'), c_args : ['-Wno-unknown-pragmas'])
   foreach ranks : [2, 3, 4]
     test('test_mpi_@0@'.format(ranks), mpiexec, args : ['-n', ranks.to_string(), '--oversubscribe', test_mpi],
       suite : 'mpi', timeout : 300, is_parallel : false)

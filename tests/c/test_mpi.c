@@ -11,6 +11,7 @@
 #include <mpi.h>
 #include <stdlib.h>
 
+#include "comm.h" /* CSPH_COMM_PARTICLE_WORK */
 #include "scenes.h"
 
 typedef struct test_case {
@@ -162,14 +163,18 @@ static int row_width(csph_sim *sim) {
 
 static double rel(double a, double b, double scale) { return fabs(a - b) / scale; }
 
-/* The largest pair count of a rank (its list entries) over the mean of the ranks. */
-static double pair_imbalance(csph_ctx *ctx, csph_sim *sim, int size) {
+/* The largest pair count of a rank (its list entries) over the mean of the ranks (pairs), and the
+ * same of the work by which the ranks are split: pairs + CSPH_COMM_PARTICLE_WORK per particle. */
+static void imbalance(csph_ctx *ctx, csph_sim *sim, int size, double *pairs, double *work) {
   csph_comm_stats cs;
+  int64_t n;
   OK(ctx, csph_sim_comm_stats(sim, &cs));
-  int64_t most = cs.pairs, all = cs.pairs;
-  MPI_Allreduce(MPI_IN_PLACE, &most, 1, MPI_INT64_T, MPI_MAX, MPI_COMM_WORLD);
-  MPI_Allreduce(MPI_IN_PLACE, &all, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
-  return (double)most * size / (double)all;
+  csph_sim_count(sim, &n);
+  int64_t most[2] = {cs.pairs, cs.pairs + CSPH_COMM_PARTICLE_WORK * n}, all[2] = {most[0], most[1]};
+  MPI_Allreduce(MPI_IN_PLACE, most, 2, MPI_INT64_T, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, all, 2, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
+  *pairs = (double)most[0] * size / (double)all[0];
+  *work = (double)most[1] * size / (double)all[1];
 }
 
 static void run_case(const test_case *tc, int rank, int size) {
@@ -191,22 +196,27 @@ static void run_case(const test_case *tc, int rank, int size) {
   int64_t row = 1;
   for (int k = 1; k < tc->dim; ++k) row *= tc->side;
   CHECK(llabs(n * size - total) <= 2 * row * size);
-  const double by_count = pair_imbalance(ctx, sim, size);
+  double count_pairs, count_work, work_pairs, work_work;
+  imbalance(ctx, sim, size, &count_pairs, &count_work);
   OK(ctx, csph_sim_advance(sim, 1e30, tc->steps, 0.0));
   /* then split by work at the sorted rebuilds. The dense block, 4/7 of the particles with about 4x
-   * the pairs each, gives a rank of the split by count 1.47x the mean pair count (1.38-1.40
-   * measured on 2, 3 and 4 ranks: fewer pairs at the walls and the block's edges); by work the
-   * ranks are within 5 % of the mean (1.015-1.025 measured): a cut is exact to one particle (~150
-   * pairs, under 1 % of a rank's), the weights also count CSPH_PARTICLE_WORK = 4 entries per
-   * particle (a rank with more of the sparse particles has fewer pairs for its work: up to ~2.5 %),
-   * and the lists change between the build that weighs the particles and the one measured */
-  const double by_work = pair_imbalance(ctx, sim, size);
+   * the pairs each, gives a rank of the split by count 1.47x the mean pairs (1.38-1.40 measured on
+   * 2, 3 and 4 ranks: fewer pairs at the walls and the block's edges). By work the work of every
+   * rank is within 3 % of the mean (1.001-1.009 measured): a cut is exact to one particle (a dense
+   * one weighs ~165 of the ~15 000 of a rank on 4 ranks, 1.1 %, on two levels of cuts), and the
+   * lists change between the build that weighs the particles and the one measured. Its pairs are
+   * within 10 % (1.05-1.07 measured): a rank's work also counts CSPH_COMM_PARTICLE_WORK = 20 entries
+   * per particle, and the ranks' particle counts differ by the sparse ones (on 2 ranks ~181 dense
+   * ones against ~107 dense and 216 sparse: 20 x (323 - 181) / 2 of ~24 500 pairs, 6 %). */
+  imbalance(ctx, sim, size, &work_pairs, &work_work);
   if (rank == 0 && tc->dense && size > 1)
-    printf("%-22s %d ranks: largest pair count of a rank over the mean %.3f split by count (init), %.3f by work\n",
-           tc->name, size, by_count, by_work);
+    printf("%-22s %d ranks: the largest rank over the mean: split by count (init) %.3f of the pairs, %.3f of the "
+           "work; by work (sorted rebuilds) %.3f of the pairs, %.3f of the work\n",
+           tc->name, size, count_pairs, count_work, work_pairs, work_work);
   if (tc->dense && size > 1) {
-    CHECK(by_count > 1.3);
-    CHECK(by_work < 1.05);
+    CHECK(count_pairs > 1.3);
+    CHECK(work_work < 1.03);
+    CHECK(work_pairs < 1.10);
   }
   csph_stats got;
   OK(ctx, csph_sim_stats(sim, &got));
