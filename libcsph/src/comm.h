@@ -79,11 +79,11 @@ void csph_halo_update(struct csph_sim *sim, int what);
 /* The work of a step for one particle outside its pairs (its EOS, update and guards, its share of
  * the rebuilds and of the list overheads), in neighbour-list entries: the split of the particles
  * over the ranks weighs a particle by its list length plus this (docs/parallel.md). Measured on
- * one core, 2D TKC-MUSCL gas at constant h: 3.5, 9.5, 14.0 and 18.8 us per particle and step at
- * 21, 50, 91 and 141 entries per list. The cost of an entry falls as the lists grow (the lanes
- * fill up), so no one constant fits every range: 20 gives the ratio of the costs at 36 and 141
- * entries (the sparse and the dense block of benchmarks/mpi/balance.py), and the others within
- * 10 to 35 % (docs/performance.md, "Balance by work"). */
+ * one core, 2D TKC-MUSCL gas at constant h, two runs: 3.5 / 3.9, 9.5 / 8.2, 14.0 / 14.8 and
+ * 18.8 / 19.3 us per particle and step at 21, 50, 91 and 141 entries per list. The cost of an
+ * entry falls as the lists grow (the lanes fill up), so no one constant fits every range; the
+ * ratio of the costs at 36 and 141 entries (about the sparse and the dense block of
+ * benchmarks/mpi/balance.py) gives 21 and 13 (docs/performance.md, "Balance by work"). */
 #define CSPH_COMM_PARTICLE_WORK 20
 /* At a sorted rebuild: bring real particles that left a periodic box back into it and, with several
  * ranks, move every real particle to the rank that owns its region (recursive coordinate

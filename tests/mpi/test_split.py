@@ -3,9 +3,9 @@ and ``mpirun -n 3 --oversubscribe ...`` (on one rank the tests still run, on a c
 size 1). Every rank runs the same tests in the same order; skipped without mpi4py or without an
 MPI build of libcsph.
 
-A 2D gas (TKC-MUSCL) with a periodic axis and rigid walls, and a 2D elastoplastic impact on a
-rigid wall (TKC-MUSCL, periodic across), split over the ranks, give the run of the whole scene on
-one rank with a communicator bit for bit, particle by particle matched by global id, and the
+A 2D gas (TKC-MUSCL) with a periodic axis and rigid walls, and a 2D and a 3D elastoplastic
+impact on a rigid wall (TKC-MUSCL, periodic across, in 3D between rigid walls), split over the
+ranks, give the run of the whole scene on one rank with a communicator bit for bit, particle by particle matched by global id, and the
 diagnostics within 1e-12 relative, with rebuilds and particles moving between ranks on the way;
 its snapshots are one HDF5 file per output gathered on rank 0, with the usual XDMF index. A scene
 with fewer particles than ranks is refused on every rank; a rank that fails alone in the script
@@ -55,22 +55,33 @@ def shear_box(nx=32, ny=16, seed=5):
     return scene
 
 
-def impact(nx=24, ny=12):
+def impact(nx=24, ny=12, nz=None):
     """A copper slab (elastoplastic, Mie-Grueneisen, 0.5 mm spacing, jittered) striking a rigid
     wall at y = 0 at 200 m/s, periodic along x, TKC-MUSCL: it yields at the wall within the run;
-    a shear along x (+-100 m/s over the height) carries particles across the cuts."""
+    a shear along x (+-100 m/s over the height) carries particles across the cuts. With nz, in
+    3D: nz layers along z between rigid walls."""
     rng = np.random.default_rng(11)
     dx = 0.5e-3
-    i, j = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
-    x = np.stack([(i.ravel() + 0.5 + 0.2 * (rng.random(i.size) - 0.5)) * dx,
-                  (j.ravel() + 0.5 + 0.2 * (rng.random(i.size) - 0.5)) * dx], axis=1)
+    shape = (nx, ny) if nz is None else (nx, ny, nz)
+    cells = [c.ravel() for c in np.meshgrid(*(np.arange(k) for k in shape), indexing="ij")]
+    x = np.stack([(c + 0.5 + 0.2 * (rng.random(c.size) - 0.5)) * dx for c in cells], axis=1)
     copper = cs.MieGruneisen(rho0=8930.0, c0=3940.0, s=1.49, gamma0=2.0, shear_modulus=45.0e9,
                              yield_stress=90.0e6)
-    scene = cs.Scene(dim=2, scheme=scheme("tkc-muscl"))
-    scene.add_particles(copper, x, m=8930.0 * dx * dx, rho=8930.0, p=0.0, v=np.stack([100.0 * np.sin(2 * np.pi * x[:, 1] / (ny * dx)), np.full(i.size, -200.0)], axis=1))
+    v = np.zeros_like(x)
+    v[:, 0] = 100.0 * np.sin(2 * np.pi * x[:, 1] / (ny * dx))
+    v[:, 1] = -200.0
+    scene = cs.Scene(dim=len(shape), scheme=scheme("tkc-muscl"))
+    scene.add_particles(copper, x, m=8930.0 * dx ** len(shape), rho=8930.0, p=0.0, v=v)
     scene.set_boundary(0, "periodic", "periodic", bounds=(0.0, nx * dx))
     scene.set_boundary(1, "rigid", "free", bounds=(0.0, 1.0))
+    if nz is not None:
+        scene.set_boundary(2, "rigid", "rigid", bounds=(0.0, nz * dx))
     return scene
+
+
+def impact_3d():
+    """The impact in 3D: 12 x 8 x 8 particles."""
+    return impact(12, 8, 8)
 
 
 def by_id(sim, fields=FIELDS):
@@ -79,8 +90,9 @@ def by_id(sim, fields=FIELDS):
     return {name: gather_field(sim.comm, sim.field(name), sim.id) for name in fields}
 
 
-@pytest.mark.parametrize("make, fields, steps", [(shear_box, FIELDS, 80), (impact, SOLID_FIELDS, 60)],
-                         ids=["2D gas", "2D elastoplastic impact"])
+@pytest.mark.parametrize("make, fields, steps", [(shear_box, FIELDS, 80), (impact, SOLID_FIELDS, 60),
+                                                 (impact_3d, SOLID_FIELDS, 48)],
+                         ids=["2D gas", "2D elastoplastic impact", "3D elastoplastic impact"])
 def test_a_split_run_is_the_one_rank_run_bit_for_bit(make, fields, steps):
     split = cs.Simulation(make(), threads=1, progress=False, comm=COMM)
     owned0 = set(COMM.allgather(set(split.id.tolist()))[COMM.rank])
