@@ -55,10 +55,10 @@ def shear_box(nx=32, ny=16, seed=5):
     return scene
 
 
-def impact(nx=24, ny=12, nz=None):
+def impact(nx=24, ny=12, nz=None, shear=100.0):
     """A copper slab (elastoplastic, Mie-Grueneisen, 0.5 mm spacing, jittered) striking a rigid
     wall at y = 0 at 200 m/s, periodic along x, TKC-MUSCL: it yields at the wall within the run;
-    a shear along x (+-100 m/s over the height) carries particles across the cuts. With nz, in
+    a shear along x (+-shear m/s over the height) carries particles across the cuts. With nz, in
     3D: nz layers along z between rigid walls."""
     rng = np.random.default_rng(11)
     dx = 0.5e-3
@@ -68,7 +68,7 @@ def impact(nx=24, ny=12, nz=None):
     copper = cs.MieGruneisen(rho0=8930.0, c0=3940.0, s=1.49, gamma0=2.0, shear_modulus=45.0e9,
                              yield_stress=90.0e6)
     v = np.zeros_like(x)
-    v[:, 0] = 100.0 * np.sin(2 * np.pi * x[:, 1] / (ny * dx))
+    v[:, 0] = shear * np.sin(2 * np.pi * x[:, 1] / (ny * dx))
     v[:, 1] = -200.0
     scene = cs.Scene(dim=len(shape), scheme=scheme("tkc-muscl"))
     scene.add_particles(copper, x, m=8930.0 * dx ** len(shape), rho=8930.0, p=0.0, v=v)
@@ -80,8 +80,10 @@ def impact(nx=24, ny=12, nz=None):
 
 
 def impact_3d():
-    """The impact in 3D: 12 x 8 x 8 particles."""
-    return impact(12, 8, 8)
+    """The impact in 3D: 12 x 8 x 8 particles, a shear of +-400 m/s (in the 48 steps of the test,
+    3.1 us, the slab moves 0.6 mm onto the wall and the shear carries particles up to 1.2 mm, 2.5
+    spacings, along x: across the cuts)."""
+    return impact(12, 8, 8, shear=400.0)
 
 
 def by_id(sim, fields=FIELDS):
