@@ -5,8 +5,9 @@ MPI build of libcsph.
 
 A 2D gas (TKC-MUSCL) with a periodic axis and rigid walls, and a 2D and a 3D elastoplastic
 impact on a rigid wall (TKC-MUSCL, periodic across, in 3D between rigid walls), split over the
-ranks, give the run of the whole scene on one rank with a communicator bit for bit, particle by particle matched by global id, and the
-diagnostics within 1e-12 relative, with rebuilds and particles moving between ranks on the way;
+ranks (one thread each, and a larger gas on two threads per rank), give the run of the whole
+scene on one rank and one thread with a communicator bit for bit, particle by particle matched
+by global id, and the diagnostics within 1e-12 relative, with rebuilds and particles moving between ranks on the way;
 its snapshots are one HDF5 file per output gathered on rank 0, with the usual XDMF index. A scene
 with fewer particles than ranks is refused on every rank; a rank that fails alone in the script
 stops all of them (a separate mpirun, with a time limit: nothing hangs).
@@ -86,17 +87,24 @@ def impact_3d():
     return impact(12, 8, 8, shear=400.0)
 
 
+def wide_shear_box():
+    """The shear box at 192 x 96 particles: over 4096 on each of up to 4 ranks, so that the
+    loops run on the threads (below that a loop keeps to one)."""
+    return shear_box(192, 96)
+
+
 def by_id(sim, fields=FIELDS):
     """The compared fields of every particle in id order, gathered to rank 0 (None elsewhere)."""
     from pycsph.parallel import gather_field
     return {name: gather_field(sim.comm, sim.field(name), sim.id) for name in fields}
 
 
-@pytest.mark.parametrize("make, fields, steps", [(shear_box, FIELDS, 80), (impact, SOLID_FIELDS, 60),
-                                                 (impact_3d, SOLID_FIELDS, 48)],
-                         ids=["2D gas", "2D elastoplastic impact", "3D elastoplastic impact"])
-def test_a_split_run_is_the_one_rank_run_bit_for_bit(make, fields, steps):
-    split = cs.Simulation(make(), threads=1, progress=False, comm=COMM)
+@pytest.mark.parametrize("make, fields, steps, threads", [(shear_box, FIELDS, 80, 1), (impact, SOLID_FIELDS, 60, 1),
+                                                          (impact_3d, SOLID_FIELDS, 48, 1), (wide_shear_box, FIELDS, 8, 2)],
+                         ids=["2D gas", "2D elastoplastic impact", "3D elastoplastic impact",
+                              "2D gas, 2 threads per rank"])
+def test_a_split_run_is_the_one_rank_run_bit_for_bit(make, fields, steps, threads):
+    split = cs.Simulation(make(), threads=threads, progress=False, comm=COMM)
     owned0 = set(COMM.allgather(set(split.id.tolist()))[COMM.rank])
     split.run(10.0, max_steps=steps)
     moved = COMM.allreduce(sum(1 for k in split.id.tolist() if k not in owned0))
