@@ -2,11 +2,11 @@
  * other ranks' particles and the migration of particles between ranks at sorted rebuilds.
  *
  * Every rank owns the real particles of one region, cut by recursive coordinate bisection of the
- * particles weighted by their work (their list lengths) at each sorted rebuild. A rank's ghosts are first the imports, copies of the
- * other ranks' particles within reach of its own (src = their own index, no transform, filled by
- * the exchange), then the boundary images (boundaries.c) of its real particles and of the imports.
- * Each global particle is on a rank once, as a real particle or an import, so each of its images
- * is made once, from the same values as on one rank. A context without a communicator runs the
+ * particles weighted by their work (their list lengths) at each sorted rebuild. A rank's ghosts
+ * are first the imports, copies of the other ranks' particles within reach of its own (src =
+ * their own index, no transform, filled by the exchange), then the boundary images (boundaries.c)
+ * of its real particles and of the imports. Each global particle is on a rank once, as a real
+ * particle or an import, so each of its images is made once, from the same values as on one rank. A context without a communicator runs the
  * one-rank path of every function, as comm_serial.c does. */
 #include <limits.h>
 #include <math.h>
@@ -460,7 +460,7 @@ static int bisect(csph_sim *sim, int32_t *dest, const int64_t *w) {
   const int64_t n = sim->n, st = sim->stride;
   const double *x = CSPH_R(sim, X);
   double *lo = malloc((size_t)P * 8 * sizeof(double));
-  int64_t *cnt = malloc((size_t)P * CUTS * sizeof(int64_t)); /* the work of each group, then below */
+  int64_t *cnt = malloc((size_t)P * CUTS * sizeof(int64_t)); /* cnt[g]: the work of group g; below */
   int *end = malloc((size_t)P * 2 * sizeof(int));
   if (!lo || !cnt || !end) {
     free(lo), free(cnt), free(end);
