@@ -6,8 +6,9 @@
  * are first the imports, copies of the other ranks' particles within reach of its own (src =
  * their own index, no transform, filled by the exchange), then the boundary images (boundaries.c)
  * of its real particles and of the imports. Each global particle is on a rank once, as a real
- * particle or an import, so each of its images is made once, from the same values as on one rank. A context without a communicator runs the
- * one-rank path of every function, as comm_serial.c does. */
+ * particle or an import, so each of its images is made once, from the same values as on one rank.
+ * A context without a communicator runs the one-rank path of every function, as comm_serial.c
+ * does. */
 #include <limits.h>
 #include <math.h>
 #include <mpi.h>
