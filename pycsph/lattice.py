@@ -6,7 +6,7 @@ import numpy as np
 
 from . import memory
 
-__all__ = ["cell_centres", "spacing_for_mass"]
+__all__ = ["cell_centres", "lattice_cells", "spacing_for_mass"]
 
 
 def _per_axis(name, value, dim):
@@ -18,6 +18,32 @@ def _per_axis(name, value, dim):
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} = {tuple(arr.tolist())} must be finite")
     return arr
+
+
+def lattice_cells(lo, hi, dx):
+    """The cells of the lattice of :func:`cell_centres`, without its positions.
+
+    Returns
+    -------
+    counts : ndarray of int64, shape (dim,)
+        Cells per axis.
+    spacing : ndarray, shape (dim,)
+        Spacing used on each axis.
+    """
+    lo = np.atleast_1d(np.asarray(lo, dtype=np.float64))
+    dim = lo.shape[0]
+    lo = _per_axis("lo", lo, dim)
+    hi = _per_axis("hi", hi, dim)
+    dx = _per_axis("dx", dx, dim)
+    if np.any(hi <= lo):
+        raise ValueError(f"box lo = {tuple(lo.tolist())}, hi = {tuple(hi.tolist())}: need lo < hi "
+                         "on every axis")
+    if np.any(dx <= 0.0):
+        raise ValueError(f"dx = {tuple(dx.tolist())} must be > 0")
+    counts = np.maximum(1, np.rint((hi - lo) / dx)).astype(np.int64)
+    if np.prod(counts.astype(float)) > 2.0**31:
+        raise ValueError(f"a lattice of {' x '.join(map(str, counts))} particles is too large")
+    return counts, (hi - lo) / counts
 
 
 def cell_centres(lo, hi, dx):
@@ -43,24 +69,13 @@ def cell_centres(lo, hi, dx):
         Spacing used on each axis; every particle stands for the volume
         ``prod(spacing)``.
     """
+    counts, spacing = lattice_cells(lo, hi, dx)
     lo = np.atleast_1d(np.asarray(lo, dtype=np.float64))
-    dim = lo.shape[0]
-    lo = _per_axis("lo", lo, dim)
-    hi = _per_axis("hi", hi, dim)
-    dx = _per_axis("dx", dx, dim)
-    if np.any(hi <= lo):
-        raise ValueError(f"box lo = {tuple(lo.tolist())}, hi = {tuple(hi.tolist())}: need lo < hi "
-                         "on every axis")
-    if np.any(dx <= 0.0):
-        raise ValueError(f"dx = {tuple(dx.tolist())} must be > 0")
-    counts = np.maximum(1, np.rint((hi - lo) / dx)).astype(np.int64)
-    if np.prod(counts.astype(float)) > 2.0**31:
-        raise ValueError(f"a lattice of {' x '.join(map(str, counts))} particles is too large")
+    dim = counts.shape[0]
     # the coordinate grids and the stacked positions, 2 dim doubles a particle, before they exist (a
     # block of 1e9 particles was killed by the OS while numpy filled them)
     n = int(np.prod(counts))
     memory.check_fits(16 * dim * n, n, subject="the lattice")
-    spacing = (hi - lo) / counts
     axes = [lo[k] + (np.arange(counts[k]) + 0.5) * spacing[k] for k in range(dim)]
     grids = np.meshgrid(*axes, indexing="ij")
     x = np.stack([g.ravel() for g in grids], axis=1)

@@ -16,7 +16,7 @@ py.extension_module('_core', '_core.pyx',
 
 py.install_sources(
   '__init__.py', 'errors.py', 'materials.py', 'material_library.py', 'scheme.py', 'lattice.py', 'clipping.py',
-  'scene.py',
+  'scene.py', 'blocks.py',
   'simulation.py', 'progress.py', 'busy.py', 'memory.py', 'viscosity.py', '_views.py', 'parallel.py',
   subdir : 'pycsph')
 

@@ -1,5 +1,5 @@
-"""Runs split over MPI ranks (docs/parallel.md): the scatter of a scene or of a checkpoint from
-rank 0, the gather of fields to rank 0 for output, and the abort of every rank when one fails
+"""Runs split over MPI ranks (docs/parallel.md): the scene made on every rank for its own share
+(or scattered from rank 0), the scatter of a checkpoint from rank 0, the gather of fields to rank 0 for output, and the abort of every rank when one fails
 outside the library.
 
 Only :class:`pycsph.Simulation` with ``comm=`` uses this module; it never imports mpi4py itself
@@ -12,7 +12,7 @@ import traceback
 
 import numpy as np
 
-__all__ = ["scatter_particles", "scatter_checkpoint", "gather_by_id", "gather_field", "check_comm",
+__all__ = ["share", "split_particles", "scatter_particles", "scatter_checkpoint", "gather_by_id", "gather_field", "check_comm",
            "abort"]
 
 _ABORT_INSTALLED = False
@@ -72,6 +72,70 @@ def _cuts(n, size, what):
         raise ValueError(f"{what} has {n} particles, fewer than the {size} ranks: "
                          "every rank needs at least one (use fewer ranks)")
     return [n * r // size for r in range(size + 1)]
+
+
+def _agreed(comm, work):
+    """work() on every rank; when it raises on some rank, the exception of the lowest failing
+    rank is raised on every rank (with its class, or a RuntimeError naming it)."""
+    result, failure = None, None
+    try:
+        result = work()
+    except Exception as err:  # noqa: BLE001 - re-raised below, on every rank
+        failure = err
+        try:
+            pickle.dumps(err)
+        except Exception:  # noqa: BLE001
+            failure = RuntimeError(f"rank {comm.rank}: {type(err).__name__}: {err}")
+    failures = comm.allgather(failure)
+    failed = [r for r, f in enumerate(failures) if f is not None]
+    if failed:
+        raise (failure if failed[0] == comm.rank else failures[failed[0]])
+    return result
+
+
+def share(comm, scene):
+    """The global ids [a, b) of this rank's share of the scene: the contiguous range
+    [n r / size, n (r + 1) / size) in input order. ValueError on every rank when the ranks'
+    scenes have different particle counts or fewer particles than ranks."""
+    counts = comm.allgather(scene.n)
+    if len(set(counts)) > 1:
+        raise ValueError(f"the ranks' scenes have different particle counts ({', '.join(map(str, counts))}): "
+                         "every rank must build the same scene (or pass scatter=True to use "
+                         "rank 0's)")
+    cuts = _cuts(counts[0], comm.size, "the scene")
+    return cuts[comm.rank], cuts[comm.rank + 1]
+
+
+def split_particles(comm, scene):
+    """This rank's share (:func:`share`) of the scene's particles, made on this rank alone
+    (:meth:`pycsph.Scene.particles`), and the digests of the whole scene's initial state
+    (:func:`pycsph.io.restart.initial_state_digests`, the same as on one rank: rank 0 hashes
+    the ranks' shares in rank order, one field of one rank at a time). An error of one rank is
+    raised on every rank."""
+    a, b = share(comm, scene)
+    data = _agreed(comm, lambda: scene.particles(a, b))
+    return data, _split_digests(comm, data)
+
+
+def _split_digests(comm, data):
+    import hashlib
+    from .io.restart import _INITIAL_FIELDS
+    digests = {}
+    for tag, name in enumerate(_INITIAL_FIELDS):
+        if data.get(name) is None:
+            continue
+        own = np.ascontiguousarray(data[name])
+        if comm.rank != 0:
+            comm.send(own.shape, dest=0, tag=tag)
+            comm.Send(own.reshape(-1), dest=0, tag=tag)
+            continue
+        h = hashlib.sha256(own)
+        for r in range(1, comm.size):
+            part = np.empty(comm.recv(source=r, tag=tag), dtype=own.dtype)
+            comm.Recv(part.reshape(-1), source=r, tag=tag)
+            h.update(part)
+        digests[name] = h.hexdigest()
+    return comm.bcast(digests, root=0)
 
 
 def scatter_particles(comm, scene):

@@ -9,38 +9,26 @@ option names, and that each group of particles has exactly one of ``p`` and
 
 Particles keep the order in which they were added: the global particle id
 (field ``id``) of the k-th particle added is k, and the library's error
-messages name particles by that id.
+messages name particles by that id. A block is kept as its description
+(:mod:`pycsph.blocks`) and its particles are made when the simulation starts,
+only those of a rank's share in a split run (:meth:`Scene.particles`).
 """
 
 import numbers
-from dataclasses import dataclass
-from typing import Optional
 
 import numpy as np
 
 from . import _core, clipping
+from .blocks import ArrayGroup, BlockGroup
 from .errors import InputError, UnknownNameError
-from .lattice import cell_centres, spacing_for_mass
+from .lattice import cell_centres, lattice_cells, spacing_for_mass
 from .materials import Material
 from .scheme import Scheme
 
 __all__ = ["Scene"]
 
-
-@dataclass
-class _Group:
-    """One call of add_block or add_particles, already as arrays."""
-
-    label: str
-    material: int
-    x: np.ndarray  # (n, dim)
-    v: np.ndarray  # (n, dim)
-    m: np.ndarray
-    rho: np.ndarray
-    energy: str  # "p" or "e"
-    value: np.ndarray  # p or e
-    h: Optional[np.ndarray]
-    start: int
+#: particles of a block on which its callables are tried when it is added
+_SAMPLE = 8
 
 
 #: Old names of boundary kinds: the symmetry plane was called a wall.
@@ -201,7 +189,7 @@ class Scene:
     @property
     def n(self):
         """Number of particles added so far."""
-        return sum(g.x.shape[0] for g in self._groups)
+        return sum(g.n for g in self._groups)
 
     def add_block(self, material, lo, hi, rho, p=None, e=None, v=None, dx=None, mass=None,
                   shape=None, exact_mass=False):
@@ -284,24 +272,39 @@ class Scene:
         else:
             dx = _numbers(where, "dx", dx)
         try:
-            x, spacing = cell_centres(lo_a, hi_a, dx)
+            counts, spacing = lattice_cells(lo_a, hi_a, dx)
+            keep = None
+            if shape is not None:  # the mask of the whole lattice (1 byte a cell is kept)
+                keep = np.asarray(shape(cell_centres(lo_a, hi_a, dx)[0]))
         except ValueError as err:
             raise InputError(f"{where}: {err}") from None
+        factor = 1.0
         if shape is not None:
-            keep = np.asarray(shape(x))
-            if keep.shape != (x.shape[0],):
+            n_cells = int(np.prod(counts))
+            if keep.shape != (n_cells,):
                 raise InputError(f"{where}: shape(x) must return a bool array of shape "
-                                 f"({x.shape[0]},), got shape {keep.shape}")
-            x = x[keep.astype(bool)]
-            if x.shape[0] == 0:
+                                 f"({n_cells},), got shape {keep.shape}")
+            keep = keep.astype(bool)
+            if not keep.any():
                 raise InputError(f"{where}: no particle of the lattice lies inside shape")
-        rho_a = _scalar_field(where, "rho", rho, x)
-        m = rho_a * float(np.prod(spacing))
-        if self.geometry == "rz":
-            m = m * (2.0 * np.pi * x[:, 0])  # ring masses (METHOD 7.1)
-        if shape is not None:
-            m = m * self._clipped_block(where, shape, lo_a, hi_a, spacing, keep, exact_mass)
-        return self._add(where, material, x, m, rho_a, p, e, v, None)
+            factor = self._clipped_block(where, shape, lo_a, hi_a, spacing, keep, exact_mass)
+        kind, value = _energy(where, p, e)
+        mid = self.material_id(material)
+
+        def fields(x):
+            return (_scalar_field(where, "rho", rho, x), _scalar_field(where, kind, value, x),
+                    np.zeros_like(x) if v is None else _vector_field(where, "v", v, x))
+
+        block = BlockGroup(f"{where} ({self._materials[mid].label})", mid, lo_a, spacing,
+                           tuple(int(c) for c in counts), keep, self.geometry == "rz", factor,
+                           kind, fields, self.n)
+        try:  # the callables' errors now, on a few particles (the block's own message if any)
+            block.arrays(0, min(block.n, _SAMPLE))
+        except (InputError, TypeError, ValueError):
+            block.arrays(0, block.n)
+            raise
+        self._groups.append(block)
+        return slice(block.start, block.start + block.n)
 
     def _clipped_block(self, where, shape, lo, hi, spacing, keep, exact_mass):
         """The factor of a clipped block's masses (1, or with exact_mass the shape's
@@ -364,13 +367,13 @@ class Scene:
         mid = self.material_id(material)
         start = self.n
         label = f"{where} ({self._materials[mid].label})"
-        self._groups.append(_Group(label, mid, x, vel, m, rho, kind, values, h, start))
+        self._groups.append(ArrayGroup(label, mid, x, vel, m, rho, kind, values, h, start))
         return slice(start, start + x.shape[0])
 
     def describe_particle(self, index):
         """Where global particle id ``index`` came from, e.g. "add_block #1 (air), its particle 5"."""
         for g in self._groups:
-            if g.start <= index < g.start + g.x.shape[0]:
+            if g.start <= index < g.start + g.n:
                 return f"{g.label}, its particle {index - g.start}"
         return f"no particle {index} in this scene"
 
@@ -461,8 +464,12 @@ class Scene:
         s["gravity"] = self._gravity
         return s
 
-    def particles(self):
-        """All particles as arrays, in global-id order.
+    def particles(self, start=0, stop=None):
+        """The particles of global ids start .. stop - 1 (default all) as arrays, in id order.
+
+        Only the particles asked for are made (a split run makes each rank's share alone,
+        docs/parallel.md); they are the same, value for value, as those rows of the whole
+        scene's arrays.
 
         Returns
         -------
@@ -481,6 +488,9 @@ class Scene:
         """
         if not self._groups:
             raise InputError("the scene has no particles: add_block or add_particles first")
+        stop = self.n if stop is None else stop
+        if not 0 <= start <= stop <= self.n:
+            raise ValueError(f"particles({start}, {stop}): the scene has ids 0 .. {self.n - 1}")
         clipping.check_blocks(self._clipped)
         self._clipped = []  # warned once
         with_h = [g for g in self._groups if g.h is not None]
@@ -490,29 +500,35 @@ class Scene:
                              f"{missing.label}: give h for every particle or for none")
         kinds = {g.energy for g in self._groups}
         from_pressure = kinds == {"p"}
-        energy_values = []
+        parts, mats = [], []
         for g in self._groups:
-            if g.energy == "e" or from_pressure:
-                energy_values.append(g.value)
-            else:
-                energy_values.append(self._energy_from_pressure(g))
+            a, b = max(start - g.start, 0), min(stop - g.start, g.n)
+            if a >= b and parts:
+                continue
+            a, b = (a, b) if a < b else (0, 0)  # an empty part keeps the arrays' shapes
+            part = g.arrays(a, b)
+            if g.energy == "p" and not from_pressure:
+                part["value"] = self._energy_from_pressure(g, part, a)
+            parts.append(part)
+            mats.append(np.full(b - a, g.material, dtype=np.int32))
         cat = np.concatenate
         out = dict(
-            x=cat([g.x for g in self._groups]),
-            v=cat([g.v for g in self._groups]),
-            m=cat([g.m for g in self._groups]),
-            rho=cat([g.rho for g in self._groups]),
-            mat=cat([np.full(g.x.shape[0], g.material, dtype=np.int32) for g in self._groups]),
-            h=cat([g.h for g in self._groups]) if with_h else None,
+            x=cat([part["x"] for part in parts]),
+            v=cat([part["v"] for part in parts]),
+            m=cat([part["m"] for part in parts]),
+            rho=cat([part["rho"] for part in parts]),
+            mat=cat(mats),
+            h=cat([part["h"] for part in parts]) if with_h else None,
             from_pressure=from_pressure,
         )
-        out["p" if from_pressure else "e"] = cat(energy_values)
+        out["p" if from_pressure else "e"] = cat([part["value"] for part in parts])
         return out
 
-    def _energy_from_pressure(self, g):
-        """e of a group given by p (csph_material_eval: the checks of csph_sim_init)."""
+    def _energy_from_pressure(self, g, part, offset):
+        """e of the particles part of a group given by p, its particles offset ..
+        (csph_material_eval: the checks of csph_sim_init)."""
         params = self._materials[g.material].params()
         try:
-            return _core.material_eval(params, "energy", g.rho, g.value)
+            return _core.material_eval(params, "energy", part["rho"], part["value"])
         except InputError as err:
-            raise InputError(f"particle {g.start + err.index}: {err}") from None
+            raise InputError(f"particle {g.start + offset + err.index}: {err}") from None

@@ -63,12 +63,18 @@ class Simulation:
     comm : mpi4py communicator, optional
         Split the particles over the ranks of ``comm`` (e.g.
         ``MPI.COMM_WORLD``; docs/parallel.md): every rank makes the same
-        calls, rank 0's scene supplies the particles (scattered), each rank
-        then owns the particles of its region. :attr:`n` and the
+        calls and builds the same scene, of which it makes only its share
+        of the particles (a contiguous range of ids); each rank then owns
+        the particles of its region. :attr:`n` and the
         diagnostics are global, field views hold the rank's own particles,
         snapshots and checkpoints are gathered to rank 0; a checkpoint of any
         number of ranks continues on any number (:meth:`restart`). mpi4py is
         imported only then.
+    scatter : bool
+        With ``comm``: rank 0 makes all the particles of its scene and sends
+        each rank its share (the other ranks' scenes give only the settings
+        and materials), for a small scene that only rank 0 builds. Default
+        False: every rank makes its own share.
 
     Notes
     -----
@@ -92,7 +98,7 @@ class Simulation:
     """
 
     def __init__(self, scene, threads=None, progress="auto", output=None, log="auto",
-                 metadata=None, comm=None):
+                 metadata=None, comm=None, scatter=False):
         if not isinstance(scene, Scene):
             raise TypeError(f"Simulation needs a pycsph.Scene, got {type(scene).__name__}")
         options = session.take()
@@ -111,7 +117,7 @@ class Simulation:
             self._resume(self._read_restart(restart, scene, comm), restart)
             return
         try:
-            self._init_core(scene)
+            self._init_core(scene, scatter)
         except InputError as err:
             raise InputError(self._locate(str(err))) from None
         self._initial = self.stats()
@@ -128,7 +134,7 @@ class Simulation:
             return float(local)
         return float(sum(self.comm.allgather(float(local))))
 
-    def _init_core(self, scene):
+    def _init_core(self, scene, scatter=False):
         """The library simulation of the scene, initialised: its settings, materials and
         particles (the library checks them all). MemoryError before anything large is
         allocated if the library's estimate and the scene's arrays exceed the free memory."""
@@ -137,14 +143,21 @@ class Simulation:
         for mat in self.materials:
             self.core.add_material(mat.params())
         n = scene.n
+        if self.comm is not None and not scatter:
+            from .parallel import share
+            a, b = share(self.comm, scene)
+            n = b - a
         if n > 0:  # the library's storage and the scene's arrays joined for it: x, v, m, rho, e or p, h, mat
             memory.check_fits(self.core.memory_estimate(n) + n * 8 * (2 * scene.dim + 5), n)
         if self.comm is None:
             data = scene.particles()
             self._initial_state = initial_state_digests(data)  # checked by a restart given a scene
-        else:
+        elif scatter:
             from .parallel import scatter_particles
             data, self._initial_state = scatter_particles(self.comm, scene)
+        else:
+            from .parallel import split_particles
+            data, self._initial_state = split_particles(self.comm, scene)
         self.core.resize(data["x"].shape[0])
         names = ["x", "v", "m", "rho", "mat", "p" if data["from_pressure"] else "e"]
         if data["h"] is not None:

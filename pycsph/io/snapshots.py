@@ -31,6 +31,7 @@ global-id order, so that the same row of two snapshots is the same particle.
 import numpy as np
 
 from .._core import GEOMETRY_RZ
+from . import parallel_hdf5
 from ._files import hdf5_file, put_json, require_h5py
 from .metadata import run_metadata
 from .series import OutputSeries
@@ -130,7 +131,7 @@ def _writes(sim):
     return comm is None or comm.rank == 0
 
 
-def write_snapshot(sim, path, fields=None, compression=None):
+def write_snapshot(sim, path, fields=None, compression=None, parallel=None):
     """Write one snapshot of a simulation's current state (atomically).
 
     Parameters
@@ -142,6 +143,11 @@ def write_snapshot(sim, path, fields=None, compression=None):
         See :func:`snapshot_fields`.
     compression : None or "gzip"
         HDF5 compression of the field datasets (default none: fastest).
+    parallel : None or bool
+        A split run: True writes the file from every rank with parallel HDF5
+        (:mod:`pycsph.io.parallel_hdf5`), False gathers the fields on rank 0,
+        which writes it; None (default) writes in parallel when h5py has MPI
+        and there is no compression. The file's content is the same.
 
     Returns
     -------
@@ -152,44 +158,57 @@ def write_snapshot(sim, path, fields=None, compression=None):
     ids = sim.core.field("id")
     n, dim = sim.n, sim.dim
     comm = getattr(sim, "comm", None)
-    if comm is not None:  # a split run: every field gathered to rank 0, which writes the file
-        from ..parallel import gather_field
-        gathered = {name: gather_field(comm, sim.core.field(name), ids) for name in names}
-        if comm.rank != 0:
-            return path
     rz = meta["settings"]["dim"] == GEOMETRY_RZ
     axes = _AXES_RZ if rz else _AXES
-    with hdf5_file(path) as f:
+    if comm is not None and parallel is None:
+        parallel = compression is None and parallel_hdf5.available()
+    if comm is None:
+        lo, rows = 0, {name: _global_order(sim.core.field(name), ids) for name in names}
+    elif parallel:  # every rank its own rows of one file
+        meta = comm.bcast(meta, root=0)  # the attributes: the same on every rank
+        lo, rows = parallel_hdf5.rows_by_id(comm, {name: sim.core.field(name) for name in names}, ids, n)
+    else:  # every field gathered to rank 0, which writes the file
+        from ..parallel import gather_field
+        lo, rows = 0, {name: gather_field(comm, sim.core.field(name), ids) for name in names}
+        if comm.rank != 0:
+            return path
+    with (parallel_hdf5.parallel_file(comm, path) if comm is not None and parallel
+          else hdf5_file(path)) as f:
         write_attributes(f.attrs, meta, FORMAT, FORMAT_VERSION)
         f.attrs["geometry"] = "rz" if rz else "cartesian"
         f.attrs["coordinates"] = " ".join(axes[:dim])
         group = f.create_group("fields")
         for name in names:
             info = sim.core.field_info(name)
-            data = _global_order(sim.core.field(name), ids) if comm is None else gathered[name]
-            ds = group.create_dataset(name, data=data, compression=compression)
+            ds = _put(group, name, rows[name], lo, n, compression)
             ds.attrs["units"] = info["units"]
             ds.attrs["doc"] = info["doc"]
             ds.attrs["shape"] = info["shape"]
             ds.attrs["components"] = _components(info, dim, axes)
-        f.create_dataset("topology", data=np.arange(n, dtype=np.int32 if n < 2**31 else np.int64))
+        count = rows["x"].shape[0]
+        _put(f, "topology", np.arange(lo, lo + count, dtype=np.int32 if n < 2**31 else np.int64), lo, n)
         if dim == 1:
-            xy = np.zeros((n, 2))
-            xy[:, 0] = group["x"][:, 0]
-            f.create_dataset("geometry", data=xy)
+            xy = np.zeros((count, 2))
+            xy[:, 0] = rows["x"][:, 0]
+            _put(f, "geometry", xy, lo, n)
         if rz:
-            _write_rz_names(f, group)
+            named = f.create_group("rz")  # the coordinates and velocity components as named
+            for field, components in (("x", ("r", "z")), ("v", ("u_r", "u_z"))):  # scalars, for
+                if field in rows:  # the XDMF index (a viewer shows r >= 0 as x = r, y = z)
+                    for k, component in enumerate(components):
+                        _put(named, component, np.ascontiguousarray(rows[field][:, k]), lo, n)
     return path
 
 
-def _write_rz_names(f, group):
-    """r-z: the coordinates and velocity components as named scalars (``/rz``), for the XDMF
-    index (a viewer shows the half-plane r >= 0 with x = r, y = z)."""
-    named = f.create_group("rz")
-    for field, names in (("x", ("r", "z")), ("v", ("u_r", "u_z"))):
-        if field in group:
-            for k, name in enumerate(names):
-                named.create_dataset(name, data=group[field][:, k])
+def _put(parent, name, rows, lo, n, compression=None):
+    """A dataset of n rows of which this process holds rows [lo, lo + len(rows)): all of them
+    (one process writes the file) or its own (each rank writes its rows of a parallel file)."""
+    if rows.shape[0] == n:
+        return parent.create_dataset(name, data=rows, compression=compression)
+    ds = parent.create_dataset(name, shape=(n,) + rows.shape[1:], dtype=rows.dtype,
+                               compression=compression)
+    ds[lo:lo + rows.shape[0]] = rows
+    return ds
 
 
 class Snapshots(OutputSeries):
