@@ -1,5 +1,5 @@
 """Runs split over MPI ranks (docs/parallel.md): the scene made on every rank for its own share
-(or scattered from rank 0), the scatter of a checkpoint from rank 0, the gather of fields to rank 0 for output, and the abort of every rank when one fails
+(or scattered from rank 0), a checkpoint read by every rank for its share, the gather of fields to rank 0 for output, and the abort of every rank when one fails
 outside the library.
 
 Only :class:`pycsph.Simulation` with ``comm=`` uses this module; it never imports mpi4py itself
@@ -158,9 +158,10 @@ def scatter_particles(comm, scene):
 
 def scatter_checkpoint(comm, path, scene=None):
     """The state of a checkpoint (:func:`pycsph.io.checkpoint.read_checkpoint`) for this rank:
-    rank 0 reads and validates the file (and checks scene against it,
-    :func:`pycsph.io.restart.check_scene`), every rank gets its metadata and a contiguous range of
-    its particles in the stored order, whatever the number of ranks that wrote it.
+    rank 0 validates the file, read in pieces (and checks scene against it,
+    :func:`pycsph.io.restart.check_scene`), then every rank reads its contiguous range of the
+    particles in the stored order, whatever the number of ranks that wrote it: no rank holds
+    more than its own particles.
 
     Raises on every rank: ValueError if the ranks name different files or the checkpoint holds
     fewer particles than there are ranks; CheckpointError for a file that cannot be used;
@@ -172,17 +173,19 @@ def scatter_checkpoint(comm, path, scene=None):
         raise ValueError(f"restart: the ranks were given different checkpoints ({', '.join(paths)}); "
                          "every rank must continue the same run from the same file")
 
-    def split():
-        state = checkpoint.read_checkpoint(path)
+    def validate():
+        state = checkpoint.read_checkpoint(path, rows=(0, 0))
         meta = state["meta"]
         if scene is not None:
             restart.check_scene(scene, meta, path)
-        cuts = _cuts(int(meta["n"]), comm.size, f"checkpoint {path}")
-        return [{"meta": meta, "units": state["units"], "count": cuts[r + 1] - cuts[r],
-                 "fields": {name: data[..., cuts[r]:cuts[r + 1]] for name, data in state["fields"].items()}}
-                for r in range(comm.size)]
+        _cuts(int(meta["n"]), comm.size, f"checkpoint {path}")
+        return {"meta": meta, "units": state["units"], "names": list(state["fields"])}
 
-    return comm.scatter(_on_root(comm, split), root=0)
+    state = comm.bcast(_on_root(comm, validate), root=0)
+    cuts = _cuts(int(state["meta"]["n"]), comm.size, f"checkpoint {path}")
+    rows, names = (cuts[comm.rank], cuts[comm.rank + 1]), state.pop("names")
+    fields = _agreed(comm, lambda: checkpoint.read_rows(path, names, rows))
+    return {**state, "count": rows[1] - rows[0], "fields": fields}
 
 
 def gather_by_id(comm, view, ids):

@@ -2,8 +2,8 @@
 block of n x n gas particles (density and pressure given as functions of the position), made
 per rank (the default) or by rank 0 and scattered (``scatter``). Prints, per rank, the peak of
 the Python allocations during the setup (tracemalloc: the numpy arrays of the particles and
-the pickles of the scatter) and the process's peak resident size (ru_maxrss: also the
-library's storage and the interpreter).
+the pickles of the scatter) and the process's peak resident size (ru_maxrss) before and after
+it (after: also the library's storage of the rank's particles).
 
     mpirun -n 2 python benchmarks/mpi/setup_memory.py 1000           # per rank
     mpirun -n 2 python benchmarks/mpi/setup_memory.py 1000 scatter
@@ -29,17 +29,18 @@ def scene(n):
 
 def main(n, scatter):
     comm = MPI.COMM_WORLD
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # MiB (KiB on Linux)
     tracemalloc.start()
     sim = cs.Simulation(scene(n), threads=1, progress=False, comm=comm, scatter=scatter)
     _, peak = tracemalloc.get_traced_memory()
     tracemalloc.stop()
-    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # KiB on Linux
-    rows = comm.gather((comm.rank, sim.core.n, peak / 2**20, rss), root=0)
+    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    rows = comm.gather((comm.rank, sim.core.n, peak / 2**20, before, rss), root=0)
     if comm.rank == 0:
         print(f"{sim.n} particles on {comm.size} ranks, {'scattered from rank 0' if scatter else 'made per rank'}")
-        print("rank  particles  python peak MiB  max RSS MiB")
-        for rank, count, py, rss in rows:
-            print(f"{rank:4d}  {count:9d}  {py:15.1f}  {rss:11.1f}")
+        print("rank  particles  python peak MiB  max RSS MiB before / after")
+        for rank, count, py, before, rss in rows:
+            print(f"{rank:4d}  {count:9d}  {py:15.1f}  {before:11.1f} / {rss:.1f}")
 
 
 if __name__ == "__main__":

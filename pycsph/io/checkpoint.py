@@ -39,7 +39,7 @@ from .metadata import run_metadata
 from .series import OutputSeries
 from .snapshots import Snapshots, write_attributes
 
-__all__ = ["CheckpointError", "CheckpointWarning", "Checkpoints", "write_checkpoint",
+__all__ = ["CheckpointError", "CheckpointWarning", "Checkpoints", "write_checkpoint", "read_rows",
            "read_checkpoint", "checkpoint_fields", "stored_outputs", "FORMAT", "FORMAT_VERSION"]
 
 FORMAT = "csph-checkpoint"
@@ -126,8 +126,17 @@ def write_checkpoint(sim, path, python_state=None):
     return path
 
 
-def read_checkpoint(path):
+def read_checkpoint(path, rows=None):
     """Read and validate a checkpoint.
+
+    Parameters
+    ----------
+    path : str or Path
+    rows : (int, int), optional
+        Keep only the particles rows[0] .. rows[1] - 1 (in the stored order) of every field: the
+        whole file is still validated, read in pieces of at most 2^20 values a field, so that the
+        memory holds only those rows (a rank's part of a checkpoint larger than one node;
+        ``(0, 0)`` validates the file and keeps no particle).
 
     Returns
     -------
@@ -152,7 +161,7 @@ def read_checkpoint(path):
         _fail(path, f"not a readable HDF5 file, probably truncated or corrupt ({error_text(err)})")
     try:
         with f:
-            return _read(f, path)
+            return _read(f, path, rows)
     except CheckpointError:
         raise
     except Exception as err:  # noqa: BLE001 - h5py's errors on damaged metadata are of many types
@@ -160,11 +169,39 @@ def read_checkpoint(path):
         _fail(path, f"the file is damaged, HDF5 cannot read it ({error_text(err)})")
 
 
+def read_rows(path, names, rows):
+    """The particles rows[0] .. rows[1] - 1 of the fields names of a checkpoint that
+    :func:`read_checkpoint` validated (name: array in the stored memory order)."""
+    h5py = require_h5py()
+    try:
+        with h5py.File(path, "r") as f:
+            return {name: f["fields"][name][..., rows[0]:rows[1]] for name in names}
+    except Exception as err:  # noqa: BLE001 - as in read_checkpoint
+        _fail(path, f"the fields cannot be read ({error_text(err)})")
+
+
+_PIECE = 2**20  # values of a field read at once when only some rows are kept
+
+
+def _field(ds, rows):
+    """A field's SHA-256 (of its bytes in the stored order) and its data, or with rows only
+    those particles, read piece by piece."""
+    if rows is None:
+        data = ds[()]
+        return _sha256(data), data
+    h = hashlib.sha256()
+    n = ds.shape[-1]
+    for lead in np.ndindex(*ds.shape[:-1]):
+        for start in range(0, n, _PIECE):
+            h.update(np.ascontiguousarray(ds[lead + (slice(start, min(start + _PIECE, n)),)]))
+    return h.hexdigest(), ds[..., rows[0]:rows[1]]
+
+
 def _fail(path, problem):
     raise CheckpointError(f"checkpoint {path}: {problem}") from None
 
 
-def _read(f, path):
+def _read(f, path, rows=None):
     """read_checkpoint of an open file: attributes and digest first, then the fields."""
     meta = {key: attr_value(value) for key, value in f.attrs.items()}
     if meta.get("format") != FORMAT:
@@ -185,11 +222,10 @@ def _read(f, path):
             _fail(path, f"field {name!r} is missing")
         ds = f["fields"][name]
         try:
-            data = ds[()]
+            digests[name], data = _field(ds, rows)
         except Exception as err:  # noqa: BLE001 - as in read_checkpoint
             _fail(path, f"field {name!r} cannot be read, the data are corrupt "
                         f"({error_text(err)})")
-        digests[name] = _sha256(data)
         if digests[name] != attr_value(ds.attrs.get("sha256")):
             _fail(path, f"field {name!r} fails its SHA-256 checksum: the data were changed or damaged")
         fields[name] = data
@@ -200,9 +236,9 @@ def _read(f, path):
     for key in _JSON_KEYS:
         meta[key] = json.loads(meta[key])
     n = int(meta["n"])
-    for name, data in fields.items():
-        if data.shape[-1] != n:
-            _fail(path, f"field {name!r} has shape {data.shape}, expected {n} particles")
+    for name in fields:
+        if f["fields"][name].shape[-1] != n:
+            _fail(path, f"field {name!r} has shape {f['fields'][name].shape}, expected {n} particles")
     return {"meta": meta, "fields": fields, "units": units}
 
 
