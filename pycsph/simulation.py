@@ -67,7 +67,8 @@ class Simulation:
         of the particles (a contiguous range of ids); each rank then owns
         the particles of its region. :attr:`n` and the
         diagnostics are global, field views hold the rank's own particles,
-        snapshots and checkpoints are gathered to rank 0; a checkpoint of any
+        snapshots are written by every rank (parallel HDF5) or gathered to
+        rank 0, checkpoints gathered to rank 0; a checkpoint of any
         number of ranks continues on any number (:meth:`restart`). mpi4py is
         imported only then.
     scatter : bool
