@@ -75,7 +75,9 @@ def test_scene_larger_than_the_address_space_limit_is_refused(tmp_path):
 
 def test_block_whose_lattice_does_not_fit_is_refused_before_it_is_made(tmp_path):
     """add_block of 1000^3 cells (1e9 particles, 45 GiB of coordinates) was killed by the OS while
-    numpy filled the lattice; under a 300 MB address-space headroom it is a MemoryError with the sizes."""
+    numpy filled the lattice; a block is now kept as its description (nothing of it is made when
+    it is added), and under a 300 MB address-space headroom the simulation of it is a
+    MemoryError with the sizes before any particle is made."""
     code = textwrap.dedent("""
         import os, resource
         import pycsph as cs
@@ -83,13 +85,15 @@ def test_block_whose_lattice_does_not_fit_is_refused_before_it_is_made(tmp_path)
             size = int(f.read().split()[0]) * os.sysconf("SC_PAGE_SIZE")
         resource.setrlimit(resource.RLIMIT_AS, (size + 300 * 2**20, resource.RLIM_INFINITY))
         scene = cs.Scene(dim=3)
+        scene.add_block(cs.IdealGas(), lo=(0, 0, 0), hi=(1, 1, 1), dx=1e-3, rho=1.0, p=1.0)
+        print("added", scene.n)
         try:
-            scene.add_block(cs.IdealGas(), lo=(0, 0, 0), hi=(1, 1, 1), dx=1e-3, rho=1.0, p=1.0)
+            cs.Simulation(scene, threads=1, progress=False)
         except MemoryError as err:
             print("MemoryError:", err)
     """)
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120,
                          cwd=tmp_path, env=dict(os.environ, OMP_NUM_THREADS="1"))  # the installed pycsph
     assert out.returncode == 0, out.stderr
-    assert "MemoryError: the lattice of 1000000000 particles needs about 44.70 GiB (48 bytes per particle)" \
-        in out.stdout, out.stdout
+    assert "added 1000000000" in out.stdout, out.stdout
+    assert "MemoryError: the simulation of 1000000000 particles needs about" in out.stdout, out.stdout
