@@ -65,9 +65,8 @@ class BlockGroup:
     start: int
     h = None
 
-    @property
-    def n(self):
-        return int(np.prod(self.counts)) if self.keep is None else int(np.count_nonzero(self.keep))
+    def __post_init__(self):
+        self.n = int(np.prod(self.counts)) if self.keep is None else int(np.count_nonzero(self.keep))
 
     def positions(self, a, b):
         """The positions (b - a, dim) of the block's particles a .. b - 1."""

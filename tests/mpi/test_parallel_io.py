@@ -14,6 +14,7 @@ import pycsph as cs  # noqa: E402
 from pycsph import _core  # noqa: E402
 from pycsph.io import parallel_hdf5  # noqa: E402
 from pycsph.io.snapshots import write_snapshot  # noqa: E402
+from ranks import checked_on_rank_0  # noqa: E402
 
 COMM = MPI.COMM_WORLD
 
@@ -71,10 +72,12 @@ def test_a_parallel_snapshot_holds_the_gathered_one(tmp_path, dim, geometry):
     sim.run(10.0, max_steps=5)  # particles of every rank in another order than their ids
     parallel = write_snapshot(sim, directory / "parallel.h5", fields="all", parallel=True)
     gathered = write_snapshot(sim, directory / "gathered.h5", fields="all", parallel=False)
-    if COMM.rank == 0:
+
+    def check():
         assert_same(contents(parallel), contents(gathered))
         assert not list(directory.glob(".*.tmp"))
-    COMM.Barrier()
+
+    checked_on_rank_0(COMM, check)
 
 
 @needs_parallel_hdf5
@@ -83,14 +86,16 @@ def test_the_series_writes_in_parallel_with_an_index(tmp_path):
     sim = cs.Simulation(gas(2), threads=1, progress=False, comm=COMM,
                         output=cs.io.Snapshots(directory, every_steps=5))
     sim.run(10.0, max_steps=5)
-    COMM.Barrier()
-    if COMM.rank == 0:
+    n = sim.n
+
+    def check():
         files = sorted(directory.glob("*.h5"))
         assert len(files) == 2
         with h5py.File(files[-1], "r") as f:
-            assert np.array_equal(f["fields/id"][:], np.arange(sim.n))
+            assert np.array_equal(f["fields/id"][:], np.arange(n))
         assert all(f"{p.name}:/fields/x" in (directory / "snapshot.xdmf").read_text() for p in files)
-    COMM.Barrier()
+
+    checked_on_rank_0(COMM, check)
 
 
 @pytest.mark.skipif(parallel_hdf5.available(), reason="h5py has MPI")

@@ -13,6 +13,7 @@ from pycsph import _core  # noqa: E402
 from pycsph.cases import scheme  # noqa: E402
 from pycsph.io.restart import initial_state_digests  # noqa: E402
 from pycsph.parallel import gather_field  # noqa: E402
+from ranks import checked_on_rank_0  # noqa: E402
 
 COMM = MPI.COMM_WORLD
 FIELDS = ("x", "v", "m", "rho", "e", "p", "E", "h", "mat")
@@ -66,13 +67,19 @@ def test_a_run_set_up_per_rank_is_the_scattered_run_bit_for_bit():
     split = cs.Simulation(mixed_scene(), threads=1, progress=False, comm=COMM)
     scattered = cs.Simulation(mixed_scene(), threads=1, progress=False, comm=COMM, scatter=True)
     assert split._initial_state == scattered._initial_state
-    if COMM.rank == 0:
+
+    def whole_scene():
         assert split._initial_state == initial_state_digests(mixed_scene().particles())
+
+    checked_on_rank_0(COMM, whole_scene)
     for when in ("start", "after 20 steps"):
         got, want = by_id(split), by_id(scattered)
-        if COMM.rank == 0:
+
+        def check():
             for name in FIELDS:
                 assert np.array_equal(got[name], want[name]), f"{name} at the {when}"
+
+        checked_on_rank_0(COMM, check)
         split.run(10.0, max_steps=20)
         scattered.run(10.0, max_steps=20)
     assert split.stats()["rebuilds"] == scattered.stats()["rebuilds"] > 1
