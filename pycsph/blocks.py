@@ -6,8 +6,10 @@ description and materialised only for the ids asked for, or particles given as a
 particles a .. b - 1 (in the group's order) and is the same, value for value, as the
 corresponding rows of ``arrays(0, n)``: so each rank of a split run can make its own share of a
 scene without making the others' (docs/parallel.md). The callables of a block (``rho``, ``p``,
-``e``, ``v``, ``shape``) are therefore evaluated on parts of the lattice: they must give each
-particle's value from its own position only (numpy's elementwise functions do).
+``e``, ``v``) are then evaluated on parts of the lattice, which gives each particle the value of
+the whole evaluation when they give it from its own position only (numpy's elementwise
+functions do); a block whose callables do not (a normalisation by a sum over the block, random
+numbers: :meth:`BlockGroup.elementwise`) is made whole when it is added, as before.
 """
 
 from dataclasses import dataclass
@@ -70,10 +72,33 @@ class BlockGroup:
 
     def positions(self, a, b):
         """The positions (b - a, dim) of the block's particles a .. b - 1."""
-        cells = np.arange(a, b) if self.keep is None else np.flatnonzero(self.keep)[a:b]
+        return self._at(np.arange(a, b))
+
+    def _at(self, particles):
+        """The positions of the block's particles of the given indices."""
+        cells = particles if self.keep is None else np.flatnonzero(self.keep)[particles]
         index = np.unravel_index(cells, self.counts)
         return np.stack([self.lo[k] + (index[k] + 0.5) * self.spacing[k]
                          for k in range(len(self.counts))], axis=1)
+
+    def elementwise(self, k):
+        """Whether the callables give the first k particles finite values, the same when
+        evaluated with particles from across the block: false for a callable that normalises by
+        a sum over the block or draws random numbers, which must see the whole block at once (a
+        probe: a callable can pass it and still depend on the others, e.g. a maximum that the
+        particles probed do not reach)."""
+        first = self._at(np.arange(k))
+        spread = np.linspace(0, self.n - 1, 9).round().astype(np.int64)
+        with np.errstate(all="ignore"):  # e.g. 0 / 0 of a sum over a few particles: a probe only
+            alone = self.fields(first)
+            together = self.fields(np.concatenate([first, self._at(spread)]))
+        return all(np.all(np.isfinite(a)) and np.array_equal(a, b[:k]) for a, b in zip(alone, together))
+
+    def as_arrays(self):
+        """The whole block made now, as an :class:`ArrayGroup`."""
+        whole = self.arrays(0, self.n)
+        return ArrayGroup(self.label, self.material, whole["x"], whole["v"], whole["m"], whole["rho"],
+                          self.energy, whole["value"], None, self.start)
 
     def arrays(self, a, b):
         x = self.positions(a, b)

@@ -27,7 +27,8 @@ from .scheme import Scheme
 
 __all__ = ["Scene"]
 
-#: particles of a block on which its callables are tried when it is added
+#: particles of a block on which its callables are tried when it is added (and again with
+#: others from across the block: BlockGroup.elementwise)
 _SAMPLE = 8
 
 
@@ -299,11 +300,11 @@ class Scene:
                            tuple(int(c) for c in counts), keep, self.geometry == "rz", factor,
                            kind, fields, self.n)
         try:  # the callables' errors now, on a few particles (the block's own message if any)
-            block.arrays(0, min(block.n, _SAMPLE))
+            local = block.elementwise(min(block.n, _SAMPLE))
         except (InputError, TypeError, ValueError):
             block.arrays(0, block.n)
             raise
-        self._groups.append(block)
+        self._groups.append(block if local else block.as_arrays())
         return slice(block.start, block.start + block.n)
 
     def _clipped_block(self, where, shape, lo, hi, spacing, keep, exact_mass):
