@@ -94,17 +94,18 @@ def test_ranks_with_different_scenes_are_refused_on_every_rank():
 
 
 def refuse_the_end(x):
-    if np.any(x[:, 0] > 0.99):
-        raise ValueError("no gas beyond x = 0.99")
+    """Raises for particle 97 (x = 0.975) only, which the probe of add_block does not try."""
+    if np.any((x[:, 0] > 0.97) & (x[:, 0] < 0.98)):
+        raise ValueError("no gas at x = 0.975")
     return np.ones(x.shape[0])
 
 
 @pytest.mark.parametrize("rho, error, match", [
     (lambda x: np.where(x[:, 0] > 0.99, -1.0, 1.0), cs.InputError, "particle 99"),  # the library's check
-    (refuse_the_end, ValueError, "no gas beyond"),  # the scene's callable, on the last rank alone
+    (refuse_the_end, ValueError, "no gas at"),  # the scene's callable, on the last rank alone
 ], ids=["negative density", "callable raises"])
 def test_an_error_of_one_share_is_raised_on_every_rank(rho, error, match):
-    """The last particle, in the last rank's share, is bad: every rank raises the error."""
+    """A particle of the last rank's share is bad: every rank raises the error."""
     if COMM.size == 1:
         pytest.skip("needs several ranks")
     scene = cs.Scene(dim=1)
