@@ -10,11 +10,15 @@
 #include "csph.h"
 #include "errors.h"
 
-/* The rate column of fields.def: NONE, or RATE(F) for a field evolved by dq/dt = F. An evolved
+/* The rate column of fields.def: NONE, RATE(F) for a field evolved by dq/dt = F, or AVERAGED for
+ * a field a stage changes by increments of its own (the plastic strain of the radial return): no
+ * rate, but Heun's average q = (q0 + q1)/2 like the rest of the state. An evolved or averaged
  * field has an RK2 stage copy, generated after the listed fields with CSPH_IF_EVOLVED. */
 #define CSPH_RATE_OF_NONE (-1)
+#define CSPH_RATE_OF_AVERAGED (-2)
 #define CSPH_RATE_OF_RATE(f) CSPH_F_##f
 #define CSPH_IF_EVOLVED_NONE(...)
+#define CSPH_IF_EVOLVED_AVERAGED(...) __VA_ARGS__
 #define CSPH_IF_EVOLVED_RATE(f) CSPH_EXPAND
 #define CSPH_EXPAND(...) __VA_ARGS__
 
@@ -285,7 +289,7 @@ int csph_isa_runs(int isa);
 int csph_isa_resolve(csph_ctx *ctx);
 /* strength (pass_strength.c): Jaumann rate of S, and the radial return after a stage */
 void csph_strength_rates(csph_sim *sim);
-void csph_strength_return(csph_sim *sim, int final);
+void csph_strength_return(csph_sim *sim);
 /* artificial stress tensor R of every real and ghost particle from its p and S (after the halo) */
 void csph_artificial_stress(csph_sim *sim);
 

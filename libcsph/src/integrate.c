@@ -172,11 +172,11 @@ static void euler_stage(csph_sim *sim, double dt, int symplectic) {
   }
 }
 
-/* Copy every evolved field into its RK2 stage copy (to_stage) or back. */
+/* Copy every evolved or averaged field into its RK2 stage copy (to_stage) or back. */
 static void copy_state(csph_sim *sim, int to_stage) {
   const int64_t n = sim->n, st = sim->stride;
   for (int f = 0; f < CSPH_NFIELDS; ++f) {
-    if (csph_fields_rate(f) < 0 || !sim->field[f]) continue;
+    if (csph_fields_rate(f) == CSPH_RATE_OF_NONE || !sim->field[f]) continue;
     const int stage = csph_fields_stage(f);
     for (int c = 0; c < csph_fields_ncomp(sim, f); ++c) {
       double *field = (double *)sim->field[f] + c * st, *copy = (double *)sim->field[stage] + c * st;
@@ -186,16 +186,22 @@ static void copy_state(csph_sim *sim, int to_stage) {
 }
 
 /* Heun's final average q = (q0 + q1 + dt rate(q1))/2 of every evolved field (METHOD 10.2), in
- * registry order: x before v, so that x takes the rate v1. */
+ * registry order: x before v, so that x takes the rate v1; q = (q0 + q1)/2 of an averaged one. */
 static void rk2_average(csph_sim *sim, double dt) {
   const int64_t n = sim->n, st = sim->stride;
 #pragma omp parallel num_threads(csph_team(sim->ctx, sim->n))
   for (int f = 0; f < CSPH_NFIELDS; ++f) {
-    if (csph_fields_rate(f) < 0 || !sim->field[f]) continue;
+    const int rate = csph_fields_rate(f);
+    if (rate == CSPH_RATE_OF_NONE || !sim->field[f]) continue;
     for (int c = 0; c < csph_fields_ncomp(sim, f); ++c) {
       double *q = (double *)sim->field[f] + c * st;
       const double *q0 = (const double *)sim->field[csph_fields_stage(f)] + c * st;
-      const double *r = (const double *)sim->field[csph_fields_rate(f)] + c * st;
+      if (rate == CSPH_RATE_OF_AVERAGED) {
+#pragma omp for schedule(static) nowait
+        for (int64_t i = 0; i < n; ++i) q[i] = 0.5 * (q0[i] + q[i]);
+        continue;
+      }
+      const double *r = (const double *)sim->field[rate] + c * st;
 #pragma omp for schedule(static) nowait
       for (int64_t i = 0; i < n; ++i) q[i] = 0.5 * (q0[i] + q[i] + dt * r[i]);
     }
@@ -321,7 +327,7 @@ static int one_step(csph_sim *sim, double t_end, double dt_max) {
   if (sim->cfg.integrator == CSPH_INT_RK2) {
     copy_state(sim, 1);
     euler_stage(sim, dt, 0);
-    if (strength) csph_strength_return(sim, 0);
+    if (strength) csph_strength_return(sim);
     csph_boundary_reflect(sim);
     int rc = csph_comm_agree(sim, update_state(sim, "RK2 predictor"));
     if (rc == CSPH_OK) rc = csph_neighbors_refresh(sim, 0, 0.0);
@@ -339,7 +345,7 @@ static int one_step(csph_sim *sim, double t_end, double dt_max) {
     euler_stage(sim, dt, 1);
     work = dt * power0;
   }
-  if (strength) csph_strength_return(sim, 1);
+  if (strength) csph_strength_return(sim);
   csph_boundary_reflect(sim);
   CSPH_CALL(csph_comm_agree(sim, update_state(sim, "state update")));
   sim->clock.t = sim->clock.dt_limit == CSPH_DT_END && dt == t_end - sim->clock.t ? t_end : sim->clock.t + dt;

@@ -61,9 +61,13 @@ void csph_strength_rates(csph_sim *sim) {
   if (hoop) hoop_rates(sim, hoop);
 }
 
-/* Radial return to the yield surface sigma_eq = sqrt(3 J2) <= Y0 + H eps_p (Wilkins 1964);
- * final: the stage ends the step, so the plastic strain increment (sigma_eq - Y)/(3G) counts. */
-void csph_strength_return(csph_sim *sim, int final) {
+/* Radial return to the yield surface sigma_eq = sqrt(3 J2) <= Y0 + H eps_p (Wilkins 1964), after
+ * each stage (METHOD 10.2), each adding its plastic strain increment (sigma_eq - Y)/(3G + H). With
+ * RK2 eps_p is averaged like S (fields.def): half of the predictor's return survives in
+ * S = (S0 + S1 + dt dS1)/2, so half of its increment counts, and the step's plastic strain is
+ * dep1 / 2 + dep2 (counting dep2 alone, as before, gave half the plastic strain of a steady flow,
+ * and half its hardening: docs/theory/bending.md, "The energy balance of the rod"). */
+void csph_strength_return(csph_sim *sim) {
   const int64_t n = sim->n, st = sim->stride;
   double *S = CSPH_R(sim, S), *eps_p = CSPH_R(sim, EPS_P);
   const int32_t *mat = CSPH_I32(sim, MAT);
@@ -80,7 +84,7 @@ void csph_strength_return(csph_sim *sim, int final) {
     const double dep = (seq - Y) / (3.0 * m->shear_modulus + m->hardening); /* linear hardening */
     const double f = (Y + m->hardening * dep) / seq;
     for (int k = 0; k < 6; ++k) S[k * st + a] *= f;
-    if (final) eps_p[a] += dep;
+    eps_p[a] += dep;
   }
 }
 
