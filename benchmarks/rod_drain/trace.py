@@ -1,5 +1,7 @@
-"""Step-by-step heat of one particle of the r-z copper rod (cases/copper_rod_rz) before the solid
-energy guard stops it (docs/theory/bending.md, "The rod at 16 per radius").
+"""Step-by-step heat of one particle of the r-z copper rod (cases/copper_rod_rz) at the stagnation
+corner, where the solid energy guard stopped the rod at 16 per radius while the plastic strain counted
+only the corrector's return (docs/theory/bending.md, "The rod at 16 per radius"; since b1fbae1 the rod
+runs through).
 
 Per step: the particle's thermal energy e - e_cold - S:S/(4 G rho), its density, pressure, plastic
 strain and kernel correction C, the rate of its internal energy from the pair sums (dE - v.dv) and
