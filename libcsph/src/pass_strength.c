@@ -65,8 +65,8 @@ void csph_strength_rates(csph_sim *sim) {
  * each stage (METHOD 10.2), each adding its plastic strain increment (sigma_eq - Y)/(3G + H). With
  * RK2 eps_p is averaged like S (fields.def): half of the predictor's return survives in
  * S = (S0 + S1 + dt dS1)/2, so half of its increment counts, and the step's plastic strain is
- * dep1 / 2 + dep2 (counting dep2 alone, as before, gave half the plastic strain of a steady flow,
- * and half its hardening: docs/theory/bending.md, "The energy balance of the rod"). */
+ * dep1 / 2 + dep2 (dep2 alone is half the plastic strain of a steady flow, and gives half its
+ * hardening: docs/theory/bending.md, "The plastic strain of the RK2 step"). */
 void csph_strength_return(csph_sim *sim) {
   const int64_t n = sim->n, st = sim->stride;
   double *S = CSPH_R(sim, S), *eps_p = CSPH_R(sim, EPS_P);
