@@ -3,7 +3,8 @@
  * row along axis 0 are consecutive: the candidates of a cell are a few contiguous index ranges
  * (rows), and every real particle of the cell filters them with a branch-free distance test:
  * b is a neighbour of a when r_ab < (kappa + skin) h_ab at the reference positions x_ref.
- * Cells are a fraction of the largest reach (kappa + skin) h_max, and a row is trimmed to the
+ * Cells are a fraction of the largest reach (kappa + skin) h_max (a finer one where h_max is well
+ * above the mean h: a blast's hot core), and a row is trimmed to the
  * cells whose closest distance is below the reach of the largest h in either cell: where h varies
  * strongly (an 8x density contrast in 1D gives 8x in h) the candidates follow the local h, not
  * the global largest one. The order of each list (cells in fixed order, members by index) does
@@ -25,8 +26,13 @@
  * candidates (the (2 R + 1)^dim cells around a cell cover (2 R + 1)^dim / R^dim reach^dim: 27 in
  * 3D at R = 1, 15.6 at R = 2), but cost more cell visits */
 static const int CELLS_PER_REACH[4] = {1, 8, 2, 2};
+/* where the largest h is well above the mean (the hot core of a point blast: 16 times the
+ * lattice's h in 2D), cells of the largest reach over CELLS_PER_REACH would hold hundreds of
+ * candidates for each of the many small particles: the cells per largest reach are then raised
+ * to CELLS_PER_REACH h_max / h_mean, up to these (the (2 R + 1)^dim cells a cell visits) */
+static const int MOST_CELLS_PER_REACH[4] = {1, 15, 15, 4};
 
-#define CSPH_MAX_REACH 16 /* R <= CELLS_PER_REACH + 1 */
+#define CSPH_MAX_REACH 16 /* R <= MOST_CELLS_PER_REACH + 1 (rounding of the cell) */
 #define CSPH_MAX_ROWS ((2 * CSPH_MAX_REACH + 1) * (2 * CSPH_MAX_REACH + 1))
 
 typedef struct search_grid {
@@ -179,10 +185,18 @@ static int make_search_grid(csph_sim *sim, search_grid *s) {
   const int64_t all = sim->n + sim->ng, st = sim->stride;
   const int dim = sim->dim;
   const double *hr = CSPH_R(sim, H_REF), *xr = CSPH_R(sim, X_REF);
-  double hmax = 0.0; /* local: the grid holds this rank's particles and its halo */
-  for (int64_t i = 0; i < all; ++i) hmax = hr[i] > hmax ? hr[i] : hmax;
+  double hmax = 0.0, hsum = 0.0; /* local: the grid holds this rank's particles and its halo */
+  for (int64_t i = 0; i < all; ++i) {
+    hmax = hr[i] > hmax ? hr[i] : hmax;
+    hsum += hr[i];
+  }
   const double reach = (CSPH_KAPPA + sim->cfg.skin) * hmax;
-  csph_grid_make(sim->ctx, &s->g, xr, st, dim, all, reach / CELLS_PER_REACH[dim]);
+  /* cells per reach: CELLS_PER_REACH unless h_max / h_mean reaches (CELLS_PER_REACH + 1) /
+   * CELLS_PER_REACH (nearly uniform h keeps the grid, and so the lists' order, it always had) */
+  const double spread = all > 0 && hsum > 0.0 ? hmax * (double)all / hsum : 1.0;
+  int per_reach = (int)fmin(floor(CELLS_PER_REACH[dim] * spread), MOST_CELLS_PER_REACH[dim]);
+  per_reach = per_reach > CELLS_PER_REACH[dim] ? per_reach : CELLS_PER_REACH[dim];
+  csph_grid_make(sim->ctx, &s->g, xr, st, dim, all, reach / per_reach);
   CSPH_CALL(csph_grid_bin(sim, &s->g, xr, all));
   s->reach = (int)ceil(reach / s->g.cell);
   s->reach = s->reach < 1 ? 1 : s->reach;

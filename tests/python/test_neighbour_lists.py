@@ -1,6 +1,8 @@
 """The neighbour lists hold exactly the pairs closer than (kappa + skin) h_ab, h_ab the mean of the
 two smoothing lengths (METHOD 13), counted against all pairs by brute force: random points whose h
-varies by 2x (the cell search trims its rows by the largest h per cell), periodic images included."""
+varies by 2x (the cell search trims its rows by the largest h per cell), periodic images included.
+With the heavier particles 15 % of the points, the largest h is 1.7 (3D) to 3.9 (1D) times the mean,
+and the search cells are finer than the largest reach over their usual count (neighbor_lists.c)."""
 import numpy as np
 import pytest
 
@@ -20,10 +22,11 @@ def brute_force_pairs(x, h, reach):
 
 @pytest.mark.parametrize("dim,n", [(1, 300), (2, 900), (3, 3000)])
 @pytest.mark.parametrize("skin", [0.1, 0.25])
-def test_lists_hold_the_pairs_within_reach(dim, n, skin):
+@pytest.mark.parametrize("heavy", [0.5, 0.15])
+def test_lists_hold_the_pairs_within_reach(dim, n, skin, heavy):
     rng = np.random.default_rng(7 + dim)
     x = rng.random((n, dim))
-    m = (1.0 + 7.0 * (x[:, 0] > 0.5)) / n  # 8x the mass on one half: 2x h in 3D, 8x in 1D
+    m = (1.0 + 7.0 * (x[:, 0] < heavy)) / n  # 8x the mass on a slab: 2x h in 3D, 8x in 1D
     scene = cs.Scene(dim=dim, scheme=cs.Scheme(skin=skin, correction="none", reconstruction="none"))
     scene.add_particles(cs.IdealGas(gamma=1.4), x=x, m=m, rho=np.ones(n), p=np.ones(n))
     for k in range(dim):
