@@ -4,14 +4,20 @@ Gas at rest between walls at x = -0.5 and 0.5, gamma = 1.4: rho = 1, p = 1
 for x < 0 and rho = 0.125, p = 0.1 for x > 0; compared at t = 0.2, before
 any wave reaches a wall. Usage: python run.py [--n 400] [--scheme tkc-muscl]
 [--equal-mass] [--cfl 0.7] [--out FILE.png]; python run.py --table prints the
-convergence table of README.md, python run.py --cfl-scan the Courant number scan.
+convergence table of README.md, python run.py --cfl-scan the Courant number scan,
+python run.py --startup the error of tkc-muscl-strong started from the exact solution at
+later times (docs/theory/strong-shocks.md).
 The shock scheme meets the 2 % oscillation target at k_h = 1.3 (README.md):
 ``run(400, "tkc-muscl-shock", k_h=SHOCK_K_H)``.
 """
 
 import sys
 
+import numpy as np
+
+import pycsph as cs
 from pycsph import norms
+from pycsph.cases import scheme as named_scheme
 from pycsph.shocktube import ShockTube, run_tube
 
 SOD = ShockTube(left=(1.0, 0.0, 1.0), right=(0.125, 0.0, 0.1), x0=0.0, view=(-0.5, 0.5),
@@ -76,6 +82,49 @@ def cfl_scan(cfls=(0.1, 0.2, 0.3, 0.5, 0.7, 0.85, 1.0), resolutions=(200, 400, 8
         print(f"| {cfl:g} | " + " | ".join(f"{e:.3e}" for e in errors) + " |", flush=True)
 
 
+# where L1(rho) at t = 0.2 lies: ahead of the fan, the fan, the star plateau, the contact
+# (exact 0.1855), the shock (exact 0.3504)
+REGIONS = (("ahead", -0.5, -0.26), ("fan", -0.26, 0.0), ("plateau", 0.0, 0.1), ("contact", 0.1, 0.27),
+           ("shock", 0.27, 0.5))
+
+
+def started(n, scheme, t0, k_h=None, threads=1):
+    """L1(rho) at t = 0.2 by region (REGIONS, and the total) of the tube with equal spacing 1/n
+    started from the exact solution at t0 (masses rho dx; t0 = 0 is the step of ``run``), so that
+    the error the first steps at the discontinuity leave is what t0 > 0 takes away."""
+    settings = named_scheme(scheme, **({} if k_h is None else {"k_h": k_h}))
+    dx = (SOD.view[1] - SOD.view[0]) / n
+    if t0 == 0.0:
+        sim = cs.Simulation(SOD.scene(n, settings, False, SOD.t_end), threads=threads, progress=False, log=None)
+    else:
+        lo, hi = SOD.walls(dx, dx, SOD.t_end)
+        x = np.arange(lo + 0.5 * dx, hi, dx)
+        exact = SOD.exact(x, t0)
+        scene = cs.Scene(dim=1, scheme=settings)
+        scene.add_particles(cs.IdealGas(gamma=SOD.gamma), x=x[:, None], m=exact.rho * dx, rho=exact.rho, p=exact.p)
+        scene.set_boundary(0, "symmetry", "symmetry", bounds=(lo, hi))
+        sim = cs.Simulation(scene, threads=threads, progress=False, log=None)
+        sim.v[0][:] = exact.u[sim.id]
+    sim.run(SOD.t_end - t0)
+    x = sim.x[0]
+    inside = (x >= SOD.view[0]) & (x <= SOD.view[1])
+    err = np.abs(sim.rho - SOD.exact(x, SOD.t_end).rho) * sim.m / sim.rho * inside
+    parts = {name: float(err[(x >= a) & (x < b)].sum()) for name, a, b in REGIONS}
+    return {"L1(rho)": float(err.sum()), **parts}
+
+
+def startup(n=400, scheme="tkc-muscl-strong", starts=(0.0, 0.002, 0.005, 0.01, 0.02, 0.05), k_h=SHOCK_K_H,
+            threads=1):
+    """Print L1(rho) at t = 0.2 by region for starts from the exact solution at each t0."""
+    print("| t0 | L1(rho) | " + " | ".join(name for name, _, _ in REGIONS) + " |")
+    print("|---:|---:|" + "---:|" * len(REGIONS))
+    for t0 in starts:
+        r = started(n, scheme, t0, k_h, threads)
+        print(f"| {t0:g} | {r['L1(rho)']:.3e} | " + " | ".join(f"{r[name]:.2e}" for name, _, _ in REGIONS) + " |",
+              flush=True)
+
+
 if __name__ == "__main__":
     from pycsph.cli import script_main
-    sys.exit(script_main(sys.modules[__name__], commands={"table": table, "cfl_scan": cfl_scan}))
+    sys.exit(script_main(sys.modules[__name__], commands={"table": table, "cfl_scan": cfl_scan,
+                                                                  "startup": startup}))

@@ -116,3 +116,15 @@ def test_star_state_of_tkc_muscl():
     plateau = (r.x > 0.02) & (r.x < 0.32)
     assert abs(r.profile["p"][plateau].mean() / 0.30313 - 1.0) < 0.015
     assert abs(r.profile["u"][plateau].mean() / 0.92745 - 1.0) < 0.005
+
+
+def test_the_strong_scheme_error_at_400_is_partly_its_start_up():
+    # docs/theory/strong-shocks.md, "the start-up": tkc-muscl-strong at k_h 1.3 ends at 2.810e-3
+    # from the step at rest, 2.400e-3 started from the exact solution at t = 0.002; the shock's
+    # part is the same from both (3.26e-4, 3.76e-4), the fan's and the contact's fall
+    from_rest = SOD.started(400, "tkc-muscl-strong", 0.0, k_h=SOD.SHOCK_K_H)
+    later = SOD.started(400, "tkc-muscl-strong", 0.002, k_h=SOD.SHOCK_K_H)
+    assert from_rest["L1(rho)"] == pytest.approx(2.810e-3, rel=0.02)
+    assert later["L1(rho)"] < 2.5e-3
+    assert later["fan"] < 0.85 * from_rest["fan"]
+    assert later["contact"] < 0.85 * from_rest["contact"]
