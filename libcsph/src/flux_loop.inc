@@ -259,6 +259,18 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(c2_pressure_contact_, D)(const cs
   }
 }
 
+/* One solve of a fluid pair's contact: c2_pressure_contact with TKC (or viscosity), else
+ * normal_contact. */
+static inline CSPH_ALWAYS_INLINE void CSPH_CAT(fluid_solve_, D)(const csph_flux_view *fv, const PART *A, int32_t b,
+                                                              const PAIR *P, const int T, double *Ustar,
+                                                              double *Tstar, double *nt, double *us, double *tsn) {
+  if (T & (CSPH_T_TKC | CSPH_T_VISC)) CSPH_CAT(c2_pressure_contact_, D)(fv, A, b, P, T, Ustar, Tstar, nt, us);
+  else {
+    CSPH_CAT(normal_contact_, D)(fv, A, b, P, T, us, tsn);
+    for (int k = 0; k < D; ++k) Tstar[k] = *tsn * P->n[k];
+  }
+}
+
 /* A fluid pair's contact (c2_pressure_contact with TKC, else normal_contact): U* and T* in a's
  * frame, *us the normal contact velocity, *tsn the normal traction (without TKC). With MUSCL the
  * face pressure of a side that is expanding (its velocity divergence, the trace of its MUSCL
@@ -271,25 +283,21 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(c2_pressure_contact_, D)(const cs
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(fluid_contact_, D)(const csph_flux_view *fv, const PART *A, int32_t b,
                                                                 PAIR *P, const int T, double *Ustar, double *Tstar,
                                                                 double *nt, double *us, double *tsn) {
-  for (int pass = 0; pass < 2; ++pass) {
-    if (T & (CSPH_T_TKC | CSPH_T_VISC)) CSPH_CAT(c2_pressure_contact_, D)(fv, A, b, P, T, Ustar, Tstar, nt, us);
-    else {
-      CSPH_CAT(normal_contact_, D)(fv, A, b, P, T, us, tsn);
-      for (int k = 0; k < D; ++k) Tstar[k] = *tsn * P->n[k];
-    }
-    if (!(T & CSPH_T_MUSCL) || pass) return;
-    double div_a = 0.0, div_b = 0.0;
-    for (int k = 0; k < D; ++k) {
-      div_a += A->gv[k * D + k];
-      div_b += fv->gv[(k * D + k) * fv->st + b];
-    }
-    const int bound_a = *us > P->ua && div_a > 0.0, bound_b = *us < P->ub && div_b > 0.0;
-    const double pa = bound_a ? csph_bound_face(A->p, fv->p_lowest[A->mat], P->par) : P->par;
-    const double pb = bound_b ? csph_bound_face(fv->p[b], fv->p_lowest[fv->mat[b]], P->pbr) : P->pbr;
-    if (pa == P->par && pb == P->pbr) return;
-    P->par = pa;
-    P->pbr = pb;
+  CSPH_CAT(fluid_solve_, D)(fv, A, b, P, T, Ustar, Tstar, nt, us, tsn);
+  if (!(T & CSPH_T_MUSCL)) return;
+  double div_a = 0.0, div_b = 0.0;
+  for (int k = 0; k < D; ++k) {
+    div_a += A->gv[k * D + k];
+    div_b += fv->gv[(k * D + k) * fv->st + b];
   }
+  const int bound_a = *us > P->ua && div_a > 0.0, bound_b = *us < P->ub && div_b > 0.0;
+  const double fa = csph_bound_face(A->p, fv->p_lowest[A->mat], P->par);
+  const double fb = csph_bound_face(fv->p[b], fv->p_lowest[fv->mat[b]], P->pbr);
+  P->par = bound_a ? fa : P->par;
+  P->pbr = bound_b ? fb : P->pbr;
+  /* solved again whether or not a bound applied: the same inputs give the same bits, and a lane
+   * loop without a data-dependent branch vectorises */
+  CSPH_CAT(fluid_solve_, D)(fv, A, b, P, T, Ustar, Tstar, nt, us, tsn);
 }
 
 /* Strength: elastic tractions t = (-p I + S) n~ of both sides, n~ = n or the C2 normal (METHOD 3.2,
@@ -361,8 +369,8 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
     tbn = rbn;
   }
   /* a pair with a particle that has yielded (eps_p > 0) keeps METHOD 3.3's contact whole (below) */
-  const int yielded = A->eps_p > 0.0 || fv->eps_p[b] > 0.0;
-  if ((T & CSPH_T_TKC) && !yielded) {
+  const int yielded = (A->eps_p > 0.0) | (fv->eps_p[b] > 0.0); /* | not ||: no conditional load */
+  if (T & CSPH_T_TKC) {
     /* each side's traction with its own corrected normal: sigma_a C_a n = sigma_a n~ + sigma_a (C_a -
      * C_b) n / 2, and b's likewise, so that the pair force is the adjoint of the strain rate G
      * (METHOD 3.6, C_a n): the stress power and the work T*.U* then differ by the solver's
@@ -378,10 +386,11 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
         da += A->S[i * D + k] * dn[k];
         db += fv->S[csph_sym_index(i, k) * st + b] * dn[k];
       }
-      ta[i] += da;
-      tb[i] -= db;
-      tan_ += da * n[i];
-      tbn -= db * n[i];
+      /* not for a yielded pair: computed and not taken, so that the lane loop has no branch */
+      ta[i] = yielded ? ta[i] : ta[i] + da;
+      tb[i] = yielded ? tb[i] : tb[i] - db;
+      tan_ = yielded ? tan_ : tan_ + da * n[i];
+      tbn = yielded ? tbn : tbn - db * n[i];
     }
   }
   /* with TKC, between two solids neither of which has yielded, the contact velocity (METHOD 3.3)
@@ -556,7 +565,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
         /* r-z: m_b becomes rho_b A_b r_c / r_a, the ring weight's (METHOD 7.2), so that m_a times
          * the rate is pi rho_a rho_b A_a A_b (r_a + r_b) (...) and stays odd in a, b */
         const double m_b = CSPH_RZ ? 0.5 * (fv->rho[b] * fv->vol[b] + fv->m[b] * A.inv_r * (1.0 / CSPH_TWO_PI)) : fv->m[b];
-        const int acts = fv->mat[b] == A.mat && (fv->cfg->conduction_pairs == CSPH_COND_ALL || P.ua >= P.ub);
+        const int acts = (fv->mat[b] == A.mat) & ((fv->cfg->conduction_pairs == CSPH_COND_ALL) | (P.ua >= P.ub));
         acc_E[l] += csph_conduction_rate(fv->cfg->conduction, acts ? 1.0 : 0.0, m_b, A.rho, fv->rho[b], A.p, fv->p[b],
                                          A.e, fv->e[b], P.F);
       }

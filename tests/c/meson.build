@@ -8,6 +8,13 @@ foreach t : c_tests
   test(t, exe, suite : 'c', timeout : 300)
 endforeach
 
+# The lane loop of every pair-loop variant vectorised in the x86-64-v3 clone (gcc; skipped otherwise)
+python3 = find_program('python3', 'python', required : false)
+if python3.found()
+  test('check_vectorised', python3, args : [files('check_vectorised.py'), meson.project_build_root(),
+    meson.project_source_root()], suite : 'c', timeout : 900)
+endif
+
 # The MPI decomposition (suite 'mpi'): the same test on 2, 3 (an odd count) and 4 ranks (more ranks
 # than cores need --oversubscribe). As root, Open MPI also wants OMPI_ALLOW_RUN_AS_ROOT=1 and
 # OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 in the environment (docs/parallel.md).
