@@ -116,8 +116,9 @@ class Scene:
         masses. Axis 0 (r) starts at the axis r = 0, a mirror boundary; the
         other boundaries are set as in Cartesian scenes. Gas, stiffened gas
         and strength materials (the hoop stress S_tt is the zz component of
-        the field ``S``), heat conduction with the ring weights; no physical
-        viscosity yet. Snapshots name the coordinates r and z (docs/output.md).
+        the field ``S``), heat conduction with the ring weights, physical
+        viscosity of fluids and its control (the hoop rate u_r / r in the
+        viscous stress). Snapshots name the coordinates r and z (docs/output.md).
 
     Attributes
     ----------

@@ -420,8 +420,10 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
 
 /* r-z: the hoop sources of particle a (METHOD 7.2, abstract (11)-(12); 7.4 with strength):
  * d eps/dt += U^r_a k_a, the hoop strain rate D_tt = U^r / r, and dU^r/dt += -sigma_tt k_a / rho_a,
- * the hoop force -sigma_tt / (rho r) e_r with sigma_tt = -p_a + S_tt,a (S_tt: the out-of-plane
- * component zz of S), with 1/r_a discretised in both as k_a = sum_b (w_ab - 2 A_b F_ab) n~^r_ab,
+ * the hoop force -sigma_tt / (rho r) e_r with sigma_tt = -p_a + S_tt,a + tau_tt,a (S_tt: the
+ * out-of-plane component zz of S; tau_tt the viscous hoop stress of csph_viscous_hoop_stress, its
+ * hoop rate U^r / r_a as in the contact tractions, so that a uniform viscous stress is a uniform
+ * stress here too), with 1/r_a discretised in both as k_a = sum_b (w_ab - 2 A_b F_ab) n~^r_ab,
  * the r_c / r_a part of the pair weights: a uniform pressure's pair sum and its hoop force
  * cancel to round-off at every particle, the axis included; a uniform stress's pair sum is
  * (sigma_rr e_r + sigma_rz e_z) k_a / rho, so the total is the discrete ((sigma_rr - sigma_tt) e_r +
@@ -435,14 +437,18 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(hoop_sources_, D)(const csph_flux
                                                                const int T, double k_a) {
   const double d_tt = A->v[0] * k_a;
   fv->deps[a] += d_tt;
-  const double minus_sigma_tt = (T & CSPH_T_STRENGTH) ? A->p - fv->S[2 * fv->st + a] : A->p;
+  double minus_sigma_tt = (T & CSPH_T_STRENGTH) ? A->p - fv->S[2 * fv->st + a] : A->p;
+  if (T & CSPH_T_VISC) /* the viscous hoop stress tau_tt (METHOD 7.4) with the hoop rate U^r / r_a */
+    minus_sigma_tt -= csph_viscous_hoop_stress(fv->viscosity[A->mat], A->gv, fv->hoop_v[a]);
   fv->dv[a] += minus_sigma_tt * k_a * A->inv_rho;
   if (T & CSPH_T_STRENGTH) fv->hoop[a] = d_tt;
 }
 
 /* The viscous traction tau*_ab . nt of a pair (METHOD 6.1; pair/viscosity.h): the contact gradient of
  * the two particle gradients and velocities, or, for a free and a prescribed particle, of the free
- * one's gradient and the wall's extrapolated velocity (csph_wall_beta). With the control (METHOD
+ * one's gradient and the wall's extrapolated velocity (csph_wall_beta); in r-z with the contact's
+ * hoop rate, the mean of the two particles' U^r / r (the field hoop_v, a mirror image's its
+ * owner's; the free particle's at a wall, as its gradient), in the deviator's trace (METHOD 7.4). With the control (METHOD
  * 6.3) less the shear part of the pair's own solver dissipation, estimated from the mean particle
  * gradient and the share of the first-order jump the solver is fed (csph_viscosity_control_traction;
  * 1 in first-order pairs, walls included). The same numbers from either side of the pair but n and
@@ -459,9 +465,11 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(viscous_traction_, D)(const csph_
   const double inv_r = P->q > 0.0 ? 1.0 / (P->q * hab) : 0.0; /* 0 for padding lanes */
   const double *ga = A->gv, *gb = Gb;
   const int wall = fv->walls && fv->prescribed[A->mat] != fv->prescribed[fv->mat[b]];
-  double beta = 1.0;
+  const double hoop_a = CSPH_RZ ? fv->hoop_v[a] : 0.0, hoop_b = CSPH_RZ ? fv->hoop_v[b] : 0.0;
+  double beta = 1.0, hoop = CSPH_RZ ? 0.5 * (hoop_a + hoop_b) : 0.0;
   if (wall) {
     const int a_free = !fv->prescribed[A->mat];
+    if (CSPH_RZ) hoop = a_free ? hoop_a : hoop_b;
     double wn[D], xfw[D];
     for (int k = 0; k < D; ++k) {
       wn[k] = fv->wall_n[k * st + (a_free ? a : b)];
@@ -473,7 +481,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(viscous_traction_, D)(const csph_
   }
   csph_pair_velocity_gradient(D, ga, gb, dv, inv_r, P->n, g);
   const double eta = 0.5 * (fv->viscosity[A->mat] + fv->viscosity[fv->mat[b]]);
-  csph_viscous_traction(D, eta, g, nt, tv);
+  csph_viscous_traction(D, eta, g, hoop, nt, tv);
   if ((T & CSPH_T_VISCCTL) &&
       csph_viscosity_control_on(fv->mat[b] == A->mat || wall, P->ua - P->ub, A->c < cw[b] ? A->c : cw[b],
                                 fv->support[a], fv->support[b])) {
@@ -481,8 +489,8 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(viscous_traction_, D)(const csph_
     double gm[D * D], tc[D];
     for (int k = 0; k < D * D; ++k) gm[k] = 0.5 * (ga[k] + gb[k]);
     const double r = P->q * hab;
-    csph_viscosity_control_traction(D, fv->ctl_kappa * share * A->Z * P->Z_b / (A->Z + P->Z_b), r / beta, gm, P->n,
-                                    tc);
+    csph_viscosity_control_traction(D, fv->ctl_kappa * share * A->Z * P->Z_b / (A->Z + P->Z_b), r / beta, gm, hoop,
+                                    P->n, tc);
     for (int k = 0; k < D; ++k) tv[k] += tc[k];
   }
 }

@@ -42,7 +42,8 @@ enum {
   CSPH_NEED_STRENGTH_RZ = 128,   /* strength in the axisymmetric geometry (the hoop strain rate) */
   CSPH_NEED_VISC = 256,          /* the physical viscosity (the velocity gradient, METHOD 6.1) */
   CSPH_NEED_VISCCTL = 512,       /* its control (the Shepard sum of the free-surface test, METHOD 6.3) */
-  CSPH_NEED_VISC_WALLS = 1024    /* the viscosity with prescribed particles (the wall of the viscous gradient) */
+  CSPH_NEED_VISC_WALLS = 1024,   /* the viscosity with prescribed particles (the wall of the viscous gradient) */
+  CSPH_NEED_VISC_RZ = 2048       /* the viscosity in the axisymmetric geometry (the hoop rate U^r / r) */
 };
 
 /* When a field is checked for finiteness (the "check" column of fields.def). */

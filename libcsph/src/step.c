@@ -26,9 +26,21 @@ int csph_guard_field(csph_sim *sim, int64_t i, int field, int comp, const char *
   return csph_guard_error(sim, i, what, where);
 }
 
+/* r-z with viscosity: the hoop rate U^r / r of each real particle (METHOD 7.4), r = m / (2 pi rho A)
+ * the radius of its area (floored as in csph_rz_area), for the viscous stress of the pair loop;
+ * copied into the ghosts with the gradients, so that a mirror image carries its owner's (the
+ * hoop rate is a scalar of the ring: the pairs with images stay conservative). */
+static void viscous_hoop_rates(csph_sim *sim, double *hoop_v) {
+  const double *v = CSPH_R(sim, V), *m = CSPH_R(sim, M), *rho = CSPH_R(sim, RHO), *vol = CSPH_R(sim, VOL);
+#pragma omp parallel for schedule(static) num_threads(csph_team(sim->ctx, sim->n))
+  for (int64_t i = 0; i < sim->n; ++i) hoop_v[i] = v[i] * (CSPH_TWO_PI * rho[i] * vol[i] / m[i]); /* v[i]: U^r */
+}
+
 int csph_rhs(csph_sim *sim) {
   csph_halo_update(sim, CSPH_HALO_STATE); /* the EOS outputs are derived with the state (integrate.c) */
   if (sim->terms & CSPH_T_ARTSTRESS) csph_artificial_stress(sim);
+  double *hoop_v = CSPH_R(sim, HOOP_V); /* r-z with viscosity, else NULL */
+  if (hoop_v) viscous_hoop_rates(sim, hoop_v);
   if (csph_terms_gradient(sim->terms)) {
     csph_gradient_loop(sim->ctx->isa, sim->cfg.geometry, sim->terms, NULL)(sim, sim->terms);
     csph_halo_update(sim, CSPH_HALO_GRADIENTS);

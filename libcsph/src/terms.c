@@ -18,9 +18,6 @@ int csph_terms_of(csph_ctx *ctx, const csph_config *cfg, const csph_material *ma
   if (on) t |= CSPH_T_##name;
 #include "terms.def"
 #undef CSPH_TERM
-  if (cfg->geometry == CSPH_GEOM_RZ && (t & CSPH_T_RZ_MISSING)) /* issue 18 */
-    return csph_error(ctx, CSPH_ERR_UNSUPPORTED, "the axisymmetric (r-z) geometry has no %s yet",
-                      csph_term_label(lowest_bit(t & CSPH_T_RZ_MISSING)));
   const int bad = csph_terms_conflict(t);
   if (bad) {
     const int excluded = t & csph_term_excludes(bad), missing = csph_term_requires(bad) & ~t;

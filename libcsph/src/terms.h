@@ -72,19 +72,19 @@ static inline int csph_terms_compiled(int mask) {
          (!(mask & CSPH_T_VISC) || !(mask & CSPH_T_OPTIONAL & ~(CSPH_T_VISC | CSPH_T_VISCCTL)));
 }
 
-/* The axisymmetric (r-z) geometry: the term it does not have yet (viscosity needs the hoop rate
- * U^r / r in its deviator, METHOD 6.1) and the masks with a
- * compiled r-z pair loop, few to keep the build short: first-order and TKC-MUSCL gas and strength
- * (minmod, the solids' default; with or without the open interfaces of a rigid wall or a second
- * body), TKC-MUSCL gas with van Leer and the fluid shock scheme (tkc-muscl-shock: vanleer-shock
- * and heat conduction), with the cubic spline. The others run the generic loop (reported). */
-#define CSPH_T_RZ_MISSING (CSPH_T_VISC | CSPH_T_VISCCTL)
+/* The masks with a compiled pair loop of the axisymmetric (r-z) geometry, few to keep the build
+ * short: first-order and TKC-MUSCL gas and strength (minmod, the solids' default; with or without
+ * the open interfaces of a rigid wall or a second body), TKC-MUSCL gas with van Leer, the fluid
+ * shock scheme (tkc-muscl-shock: vanleer-shock and heat conduction) and the viscous fluid
+ * (TKC-MUSCL with van Leer, with and without the viscosity control), with the cubic spline. The
+ * others run the generic loop (reported). */
 static inline int csph_terms_compiled_rz(int mask) {
   const int solid = mask & (CSPH_T_STRENGTH | CSPH_T_CONTACT), rest = mask & ~solid;
   const int muscl_vanleer = CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_VANLEER;
   return csph_terms_valid(mask) &&
          (rest == 0 || rest == (CSPH_T_TKC | CSPH_T_MUSCL) ||
-          (!solid && (rest == muscl_vanleer || rest == (muscl_vanleer | CSPH_T_SHOCKLIM | CSPH_T_CONDUCT))));
+          (!solid && (rest == muscl_vanleer || rest == (muscl_vanleer | CSPH_T_SHOCKLIM | CSPH_T_CONDUCT) ||
+                      rest == (muscl_vanleer | CSPH_T_VISC) || rest == (muscl_vanleer | CSPH_T_VISC | CSPH_T_VISCCTL))));
 }
 
 /* The terms the gradient pre-pass depends on (0: it does not run): L_a with TKC, the particle

@@ -104,7 +104,9 @@ static csph_sim *two_material_box(csph_ctx *ctx, int dim, int wendland, int n, u
 /* The r-z counterpart: the random-state box of the conservation test in r-z (the axis mirror,
  * a symmetry plane at r = 1, periodic z, ring masses), an elastoplastic solid (the fields of the
  * strength variants exist; the gas variants read its pressure), under TKC + MUSCL, five steps
- * taken (a deviatoric stress with a hoop component S_tt). */
+ * taken (a deviatoric stress with a hoop component S_tt). The viscous variants read a viscosity
+ * and the control's Shepard sum, which the library has only in viscous scenes (they exclude
+ * strength): set here, with the fields reallocated for them. */
 static csph_sim *rz_box(csph_ctx *ctx, int n, uint64_t seed) {
   csph_config cfg;
   OK(ctx, csph_config_default(&cfg, CSPH_GEOM_RZ));
@@ -113,6 +115,10 @@ static csph_sim *rz_box(csph_ctx *ctx, int n, uint64_t seed) {
   const csph_material solid = test_plastic_solid();
   csph_sim *sim = test_random_box_of(ctx, &cfg, n, 0.4, seed, &solid);
   OK(ctx, csph_sim_advance(sim, 1e30, 5, 0.0));
+  sim->need |= CSPH_NEED_VISC | CSPH_NEED_VISCCTL | CSPH_NEED_VISC_RZ;
+  OK(ctx, csph_fields_reserve(sim, sim->cap + 1, sim->n));
+  sim->viscosity[0] = 0.05;
+  sim->terms |= CSPH_T_VISCCTL;
   OK(ctx, csph_rhs(sim));
   return sim;
 }

@@ -6,7 +6,8 @@
 - A uniform gas at rest next to the axis: the pair sum of a uniform pressure and the hoop force
   cancel to round-off at every particle (the axis mirror included), so the state stays at rest
   to round-off; the 1/r_a hoop force of METHOD 7.2 would push the first column at once.
-- Scene API: ring masses, the axis as the lower end of r, what r-z refuses.
+- Scene API: ring masses, the axis as the lower end of r, what r-z refuses (viscosity in r-z:
+  test_rz_viscosity.py).
 """
 
 import numpy as np
@@ -116,11 +117,7 @@ def test_ring_masses_and_the_axis():
         cs.Scene(3, geometry="rz")
 
 
-def test_rz_refuses_viscosity_and_a_particle_on_the_axis():
-    scene = cs.Scene(geometry="rz")
-    scene.add_block(cs.IdealGas(viscosity=0.01), lo=(0, 0), hi=(1, 1), rho=1.0, p=1.0, dx=0.25)
-    with pytest.raises(NotImplementedError, match="r-z.*viscosity"):
-        cs.Simulation(scene, threads=1, progress=False)
+def test_rz_refuses_a_particle_on_the_axis():
     scene = cs.Scene(geometry="rz")
     scene.add_particles(cs.IdealGas(), x=[[0.0, 0.5], [0.2, 0.5]], m=1.0, rho=1.0, p=1.0)
     with pytest.raises(cs.InputError, match="off the axis"):

@@ -202,7 +202,6 @@ def parameter_cases():
         ("IdealGas(viscosity=-1)", lambda: cs.IdealGas(viscosity=-1.0)),
         ("a solid with viscosity", lambda: _viscous(cs.LinearElastic(rho0=1.0, c0=1.0, shear_modulus=1.0,
                                                                       viscosity=1.0), "cartesian")),
-        ("r-z scene with a viscous fluid", lambda: _viscous(cs.IdealGas(viscosity=1.0), "rz")),
         ("Prescribed(Prescribed(IdealGas()))", lambda: cs.Prescribed(cs.Prescribed(cs.IdealGas()))),
         ("CSPH_ISA=avx9 in the environment", _unknown_clone),
     ]
@@ -217,7 +216,7 @@ def _unknown_clone():
 
 
 def _viscous(material, geometry):
-    """A scene of a viscous material: refused for a solid, and in r-z (issue 19: fluids first)."""
+    """A scene of a viscous material (refused for a solid: issue 19, fluids first)."""
     scene = cs.Scene(dim=2, geometry=geometry)
     scene.add_block(material, lo=(0, 0), hi=(1, 1), rho=1.0, e=1.0, dx=0.25)
     return cs.Simulation(scene, threads=1, progress=False)

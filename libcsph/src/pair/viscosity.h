@@ -21,20 +21,31 @@ static inline void csph_pair_velocity_gradient(int d, const double *ga, const do
   }
 }
 
-/* The viscous contact traction tau* . nt with tau* = eta (g + g^T - 2/3 tr(g) I) = 2 eta D'
- * (METHOD 1.5) of the contact gradient g, the in-plane block (in 2D plane strain the trace is the
- * in-plane one; tau_zz is not needed by a traction in the plane). eta is the pair's mean
- * viscosity and nt the traction normal (n, or the C2 normal with TKC): nt changes sign between
- * the two visits of the pair and nothing else does, so the traction is odd in a, b and momentum
- * and energy stay exact; its power T* . U* is the viscous heating (METHOD 6.1 step 3). */
-static inline void csph_viscous_traction(int d, double eta, const double *g, const double *nt, double *t) {
-  double div = 0.0;
+/* The viscous contact traction tau* . nt with tau* = eta (g + g^T - 2/3 div I) = 2 eta D'
+ * (METHOD 1.5) of the contact gradient g, the in-plane block (tau_zz of plane strain and the hoop
+ * tau_tt of r-z are not needed by a traction in the plane). div = tr(g) + hoop: hoop is the
+ * contact's hoop rate U^r / r in r-z (METHOD 7.4, div = du_r/dr + du_z/dz + u_r/r), 0 in the
+ * plane (plane strain: the trace is the in-plane one). eta is the pair's mean viscosity and nt
+ * the traction normal (n, or the C2 normal with TKC): nt changes sign between the two visits of
+ * the pair and nothing else does, so the traction is odd in a, b and momentum and energy stay
+ * exact; its power T* . U* is the viscous heating (METHOD 6.1 step 3). */
+static inline void csph_viscous_traction(int d, double eta, const double *g, double hoop, const double *nt,
+                                         double *t) {
+  double div = hoop;
   for (int k = 0; k < d; ++k) div += g[k * d + k];
   for (int i = 0; i < d; ++i) {
     double s = 0.0;
     for (int j = 0; j < d; ++j) s += (g[i * d + j] + g[j * d + i] - (i == j ? (2.0 / 3.0) * div : 0.0)) * nt[j];
     t[i] = eta * s;
   }
+}
+
+/* The hoop stress of a particle in r-z, tau_tt = 2 eta (D_tt - div / 3) with div = G_rr + G_zz +
+ * D_tt (METHOD 1.5, 7.4): eta the particle's viscosity, G its in-plane velocity gradient (row-major
+ * 2 x 2), d_tt = U^r / r its hoop rate. It enters the hoop force -sigma_tt / (rho r) e_r of the
+ * radial momentum with the pressure and S_tt (flux_loop.inc, hoop_sources). */
+static inline double csph_viscous_hoop_stress(double eta, const double *g, double d_tt) {
+  return 2.0 * eta * (d_tt - (g[0] + g[3] + d_tt) / 3.0);
 }
 
 /* The wall treatment of the viscous gradient (Morris, Fox & Zhu 1997 eq. (30); Takeda et al. 1994):
@@ -80,16 +91,18 @@ static inline double csph_dissipation_share(double jump_fed, double jump_raw) {
 /* The control's traction of a pair (METHOD 6.3, docs/theory/viscosity.md): minus kappa times the
  * shear part of the solver's dissipative traction Zbar/2 share (u_b - u_a) n, with the particles'
  * jump u_b - u_a replaced by its smooth estimate r n . D'(gm) n / beta from the mean particle
- * gradient gm (D' its symmetric part less a third of its trace, as in the physical stress; beta the
- * wall extrapolation, 1 off walls). First-order CSPH's shear viscosity (METHOD 6.2) is the lattice
+ * gradient gm (D' its symmetric part less a third of its trace, as in the physical stress, with the
+ * mean hoop rate hoop in the trace in r-z, 0 in the plane: an isotropic compression, u_r / r =
+ * du_r/dr = du_z/dz, is all bulk and keeps its dissipation; beta the wall extrapolation, 1 off
+ * walls). First-order CSPH's shear viscosity (METHOD 6.2) is the lattice
  * sum of exactly these tractions, so the control removes it for any lattice, kernel and flow
  * direction; the bulk part (the trace) stays for shocks. It is built from kernel-smoothed
  * gradients, so at the particle scale, where the solver acts on the pair's own jump, the
  * dissipation stays (METHOD 6.3). zbar_half = Z_a Z_b / (Z_a + Z_b). Odd in the pair: n changes
  * sign, nothing else does. */
 static inline void csph_viscosity_control_traction(int d, double kappa_share_zbar_half, double r_over_beta,
-                                                   const double *gm, const double *n, double *t) {
-  double div = 0.0, nDn = 0.0;
+                                                   const double *gm, double hoop, const double *n, double *t) {
+  double div = hoop, nDn = 0.0;
   for (int k = 0; k < d; ++k) div += gm[k * d + k];
   for (int i = 0; i < d; ++i)
     for (int j = 0; j < d; ++j) nDn += n[i] * gm[i * d + j] * n[j];

@@ -1,0 +1,23 @@
+"""The verdicts of cases/poiseuille_pipe_rz/README.md, coarse (20 particles across the radius,
+to t = 0.1125 s; the README's rows at n = 20 and 40 run to the steady state):
+
+- the start-up pipe flow with the physical viscosity and the wall of prescribed particles, control
+  off at eta_num / eta = 0.1, within VERDICT_OFF of the peak at the three times;
+- with the control at eta_num / eta = 1, within VERDICT_ON;
+- the rings nearest the axis follow the exact centre-line velocity (first column within
+  VERDICT_AXIS of the peak)."""
+
+import pytest
+
+from pycsph import cases
+
+pipe = cases.load("poiseuille_pipe_rz")
+
+
+@pytest.mark.parametrize("ratio, control, bound", [(0.1, "off", None), (1.0, "on", None)])
+def test_start_up_pipe_flow(ratio, control, bound):
+    run = pipe.run(20, "tkc-muscl", t_end=0.1125, threads=1, ratio=ratio, control=control)
+    assert [t for t, _, _ in run.samples] == [0.0225, 0.045, 0.1125]
+    assert max(e for _, e, _ in run.samples) <= bound
+    assert max(abs(a) for _, _, a in run.samples) <= bound
+    assert run.sim.core.pair_loop()["compiled"]
