@@ -84,8 +84,7 @@ class PipeRun(cases.CaseRun):
                 ", ".join(f"t = {t:.4g}: {a:+.2%}" for t, _, a in self.samples)
                 + " (the first column, r = dx / 2: mean (u - u_exact) / u_peak)",
                 f"at t = {self.t:.4g}: largest u {m['u max']:.4g} of the exact {m['u max exact']:.4g}; "
-                f"effective viscosity from the profile's curvature {m['eta eff']:.4f} eta (steady state only)",
-                self.drift_line()]
+                f"effective viscosity from the profile's curvature {m['eta eff']:.4f} eta (steady state only)"]
 
     def plot(self, path):
         """u(r) against the exact profile (PNG)."""

@@ -421,9 +421,10 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
 /* r-z: the hoop sources of particle a (METHOD 7.2, abstract (11)-(12); 7.4 with strength):
  * d eps/dt += U^r_a k_a, the hoop strain rate D_tt = U^r / r, and dU^r/dt += -sigma_tt k_a / rho_a,
  * the hoop force -sigma_tt / (rho r) e_r with sigma_tt = -p_a + S_tt,a + tau_tt,a (S_tt: the
- * out-of-plane component zz of S; tau_tt the viscous hoop stress of csph_viscous_hoop_stress, its
- * hoop rate U^r / r_a as in the contact tractions, so that a uniform viscous stress is a uniform
- * stress here too), with 1/r_a discretised in both as k_a = sum_b (w_ab - 2 A_b F_ab) n~^r_ab,
+ * out-of-plane component zz of S; tau_tt the viscous hoop stress of csph_viscous_hoop_stress, of
+ * the hoop strain rate D_tt below: its hoop force is then the adjoint of the rate, and the viscous
+ * operator dissipates next to the axis; with U^r / r_a in tau_tt the pipe flow grew unstable on the
+ * first column, docs/theory/viscosity.md), with 1/r_a discretised in both as k_a = sum_b (w_ab - 2 A_b F_ab) n~^r_ab,
  * the r_c / r_a part of the pair weights: a uniform pressure's pair sum and its hoop force
  * cancel to round-off at every particle, the axis included; a uniform stress's pair sum is
  * (sigma_rr e_r + sigma_rz e_z) k_a / rho, so the total is the discrete ((sigma_rr - sigma_tt) e_r +
@@ -438,8 +439,8 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(hoop_sources_, D)(const csph_flux
   const double d_tt = A->v[0] * k_a;
   fv->deps[a] += d_tt;
   double minus_sigma_tt = (T & CSPH_T_STRENGTH) ? A->p - fv->S[2 * fv->st + a] : A->p;
-  if (T & CSPH_T_VISC) /* the viscous hoop stress tau_tt (METHOD 7.4) with the hoop rate U^r / r_a */
-    minus_sigma_tt -= csph_viscous_hoop_stress(fv->viscosity[A->mat], A->gv, fv->hoop_v[a]);
+  if (T & CSPH_T_VISC) /* the viscous hoop stress tau_tt (METHOD 7.4) of the hoop strain rate D_tt = U^r k_a */
+    minus_sigma_tt -= csph_viscous_hoop_stress(fv->viscosity[A->mat], A->gv, d_tt);
   fv->dv[a] += minus_sigma_tt * k_a * A->inv_rho;
   if (T & CSPH_T_STRENGTH) fv->hoop[a] = d_tt;
 }

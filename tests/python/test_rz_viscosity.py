@@ -5,11 +5,14 @@ docs/theory/viscosity.md, "The r-z geometry").
   less than 1e-12 relative over 200 steps from a random state with the viscosity several times
   the scheme's own, with and without the control; the kinetic energy falls below the inviscid
   box's.
-- A uniform viscous stress is in equilibrium at every particle, the axis included: the velocity
-  u_r = a r, u_z = 0 has tau_rr = tau_tt = 2 eta a / 3, tau_zz = -4 eta a / 3 (the hoop rate
-  u_r / r = a in the trace and in the hoop stress), whose cylindrical divergence is zero. Without
-  the viscous hoop stress in the radial momentum, or with the hoop rate U^r k_a of the continuity
-  equation (0.40 a on the first lattice column), it is not.
+- A uniform viscous stress is in equilibrium: the velocity u_r = a r, u_z = 0 has tau_rr = tau_tt
+  = 2 eta a / 3, tau_zz = -4 eta a / 3, whose cylindrical divergence is zero; the viscous
+  acceleration is zero to round-off (2e-13 of one pair's term) from the fourth lattice column on
+  (without the viscous hoop stress in the radial momentum it is not, anywhere). On the first three
+  columns the hoop stress takes the hoop strain rate U^r k_a of the continuity equation (k_a r =
+  0.40, 0.90, 0.9996; docs/theory/axisymmetric.md), the form whose hoop force is its adjoint: it
+  reads 0.64, 0.082 and 2e-4 of one pair's term there (U^r / r_a in the hoop stress would be in
+  equilibrium there too, but made the pipe flow unstable at the axis at eta_num / eta = 0.1).
 - The viscous r-z scene runs a compiled pair loop.
 """
 
@@ -61,8 +64,11 @@ def test_a_uniform_viscous_stress_is_in_equilibrium_next_to_the_axis():
     r, with_eta = expansion_rate(ETA, n, a)
     _, without = expansion_rate(0.0, n, a)
     dv = with_eta - without  # the viscous part of the rate: the tractions add
-    inner = r < 1.0 - 4.0 * 1.55 / n  # away from the free outer surface (the support is cut there)
+    inner = (r > 3.0 / n) & (r < 1.0 - 4.0 * 1.55 / n)  # off the axis columns and the free outer surface
     scale = ETA * a * n  # one pair's viscous term, eta a / (rho dx)
     assert np.max(np.abs(dv[:, inner])) < 1e-10 * scale
+    near = [np.max(np.abs(dv[0, np.isclose(r, (c + 0.5) / n)])) / scale for c in range(3)]
+    assert near == pytest.approx([0.639, 0.0815, 2.03e-4], rel=0.01)  # the k_a r of the first columns
+    assert np.max(np.abs(dv[1, r < 3.0 / n])) < 1e-10 * scale  # no axial part
     # the outer surface is not in equilibrium (no traction-free condition): the test sees the term
     assert np.max(np.abs(dv[:, ~inner])) > 1e-3 * scale

@@ -42,7 +42,7 @@ static inline void csph_viscous_traction(int d, double eta, const double *g, dou
 
 /* The hoop stress of a particle in r-z, tau_tt = 2 eta (D_tt - div / 3) with div = G_rr + G_zz +
  * D_tt (METHOD 1.5, 7.4): eta the particle's viscosity, G its in-plane velocity gradient (row-major
- * 2 x 2), d_tt = U^r / r its hoop rate. It enters the hoop force -sigma_tt / (rho r) e_r of the
+ * 2 x 2), d_tt its hoop strain rate (U^r k_a, the discrete U^r / r of the hoop sources). It enters the hoop force -sigma_tt / (rho r) e_r of the
  * radial momentum with the pressure and S_tt (flux_loop.inc, hoop_sources). */
 static inline double csph_viscous_hoop_stress(double eta, const double *g, double d_tt) {
   return 2.0 * eta * (d_tt - (g[0] + g[3] + d_tt) / 3.0);
