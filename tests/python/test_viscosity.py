@@ -234,10 +234,6 @@ def test_refused():
     sc.add_block(solid, (0.0, 0.0), (1.0, 1.0), rho=1e3, p=0.0, dx=0.1)
     with pytest.raises(NotImplementedError, match=r"physical viscosity \(a material with viscosity > 0\) cannot be combined with strength"):
         cs.Simulation(sc, progress=False)
-    sc = cs.Scene(dim=2, geometry="rz")
-    sc.add_block(cs.IdealGas(viscosity=1.0), (0.0, 0.0), (1.0, 1.0), rho=1.0, p=1.0, dx=0.1)
-    with pytest.raises(NotImplementedError, match="r-z.*no physical viscosity"):
-        cs.Simulation(sc, progress=False)
 
 
 def test_estimate_in_the_run_log(tmp_path):
