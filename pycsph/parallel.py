@@ -45,20 +45,25 @@ def _install_abort(comm):
     _ABORT_INSTALLED = True
 
 
+def _attempt(comm, work):
+    """(work(), None), or (None, its exception) in a form that can be sent to the other ranks: its
+    own, or a RuntimeError naming its class when it cannot be pickled (e.g. an h5py error holding
+    a handle)."""
+    try:
+        return work(), None
+    except Exception as err:  # noqa: BLE001 - the callers raise it on every rank
+        try:
+            pickle.dumps(err)
+            return None, err
+        except Exception:  # noqa: BLE001
+            return None, RuntimeError(f"rank {comm.rank}: {type(err).__name__}: {err}")
+
+
 def _on_root(comm, work):
     """work() on rank 0 and its result there (None elsewhere); an exception that it raises is
     raised on every rank with its message (of its class, or a RuntimeError naming the class if
     it cannot be sent)."""
-    result, failure = None, None
-    if comm.rank == 0:
-        try:
-            result = work()
-        except Exception as err:  # noqa: BLE001 - re-raised below, on every rank
-            failure = err
-            try:
-                pickle.dumps(err)
-            except Exception:  # noqa: BLE001 - e.g. an h5py error holding a handle
-                failure = RuntimeError(f"rank 0: {type(err).__name__}: {err}")
+    result, failure = _attempt(comm, work) if comm.rank == 0 else (None, None)
     sent = comm.bcast(failure, root=0)
     if sent is not None:
         raise (failure if comm.rank == 0 else sent)
@@ -77,15 +82,7 @@ def _cuts(n, size, what):
 def _agreed(comm, work):
     """work() on every rank; when it raises on some rank, the exception of the lowest failing
     rank is raised on every rank (with its class, or a RuntimeError naming it)."""
-    result, failure = None, None
-    try:
-        result = work()
-    except Exception as err:  # noqa: BLE001 - re-raised below, on every rank
-        failure = err
-        try:
-            pickle.dumps(err)
-        except Exception:  # noqa: BLE001
-            failure = RuntimeError(f"rank {comm.rank}: {type(err).__name__}: {err}")
+    result, failure = _attempt(comm, work)
     failures = comm.allgather(failure)
     failed = [r for r, f in enumerate(failures) if f is not None]
     if failed:

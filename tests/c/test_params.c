@@ -228,13 +228,14 @@ static void checks_name_the_member(csph_ctx *ctx) {
   OK(ctx, csph_sim_resize(sim, 4));
   CHECK(test_field(ctx, sim, "hoop_rate", NULL) != NULL && test_field(ctx, sim, "S", NULL) != NULL);
   csph_sim_destroy(&sim);
-  cfg.conduction = 0.5; /* heat conduction is solved in r-z (the ring weights), viscosity is not */
+  cfg.conduction = 0.5; /* heat conduction and viscosity are solved in r-z (the ring weights) */
   OK(ctx, csph_sim_create(ctx, &cfg, &sim));
   csph_material viscous;
   csph_material_default(&viscous);
   viscous.viscosity = 0.01;
   OK(ctx, csph_sim_add_material(sim, &viscous, &mid));
-  EXPECT_ERR(ctx, csph_sim_resize(sim, 4), CSPH_ERR_UNSUPPORTED, "r-z", "viscosity");
+  OK(ctx, csph_sim_resize(sim, 4));
+  CHECK(test_field(ctx, sim, "hoop_v", NULL) != NULL); /* the viscous hoop rate, only with viscosity */
   csph_sim_destroy(&sim);
 
   csph_material m;

@@ -46,6 +46,6 @@ def test_info_lists_the_compiled_variants(tmp_path):
     done = subprocess.run([sys.executable, "-m", "pycsph.cli", "info"], capture_output=True, text=True, check=True,
                           cwd=tmp_path)
     counts = {g: _core.pair_variants(g) for g in (1, 2, 3, 4)}
-    assert all(n > 0 for n in counts.values()) and counts[4] == 8  # r-z: first-order and TKC-MUSCL gas and solids, the fluid shock scheme
+    assert all(n > 0 for n in counts.values()) and counts[4] == 10  # r-z: first-order and TKC-MUSCL gas and solids, the fluid shock scheme, viscous TKC-MUSCL with and without the control
     assert (f"compiled pair-loop variants: 1D {counts[1]}, 2D {counts[2]}, 3D {counts[3]}, "
             f"r-z {counts[4]}") in done.stdout
