@@ -18,17 +18,19 @@ from pycsph.viscosity import estimates, lattice_coefficient
 RHO, ETA, LY, K_H = 1e3, 1e-3, 1e-3, 1.55
 
 
-def shear_wave(ratio, scheme, ny=32, amp=1e-6, control="off"):
-    """u_x = amp sin(k y) in a periodic box (8 x ny), the sound speed set so that the first-order
-    estimate eta_num is ratio * eta, run to nu k^2 t = 0.3; returns (nu_eff / nu, simulation)."""
+def shear_wave(ratio, scheme, ny=32, amp=1e-6, control="off", dim=2):
+    """u_x = amp sin(k y) in a periodic box (8 x ny, or 8 x ny x 8 in 3D), the sound speed set
+    so that the first-order estimate eta_num is ratio * eta, run to nu k^2 t = 0.3; returns
+    (nu_eff / nu, simulation)."""
     dx, k = LY / ny, 2.0 * math.pi / LY
-    c = ratio * ETA / (lattice_coefficient(2, K_H) * RHO * K_H * dx)
+    c = ratio * ETA / (lattice_coefficient(dim, K_H) * RHO * K_H * dx)
     fluid = cs.LinearElastic(rho0=RHO, c0=c, viscosity=ETA)  # no background pressure (METHOD 6.4)
-    sc = cs.Scene(dim=2, scheme=cases.scheme(scheme, k_h=K_H, viscosity_control=control))
-    sc.set_boundary(0, "periodic", "periodic", bounds=(0.0, 8 * dx))
-    sc.set_boundary(1, "periodic", "periodic", bounds=(0.0, LY))
-    sc.add_block(fluid, (0.0, 0.0), (8 * dx, LY), rho=RHO, e=0.0, dx=dx,
-                 v=lambda x: np.c_[amp * np.sin(k * x[:, 1]), np.zeros(len(x))])
+    sc = cs.Scene(dim=dim, scheme=cases.scheme(scheme, k_h=K_H, viscosity_control=control))
+    hi = (8 * dx, LY) if dim == 2 else (8 * dx, LY, 8 * dx)
+    for axis in range(dim):
+        sc.set_boundary(axis, "periodic", "periodic", bounds=(0.0, hi[axis]))
+    sc.add_block(fluid, (0.0,) * dim, hi, rho=RHO, e=0.0, dx=dx,
+                 v=lambda x: np.c_[amp * np.sin(k * x[:, 1]), np.zeros((len(x), dim - 1))])
     sim = cs.Simulation(sc, threads=1, progress=False)
     nu = ETA / RHO
     sim.run(0.3 / (nu * k * k))
@@ -41,8 +43,11 @@ def shear_wave(ratio, scheme, ny=32, amp=1e-6, control="off"):
 # first-order CSPH adds the estimate eta_num to within 1.2 %, MUSCL removes all but about 1.5 %.
 @pytest.mark.parametrize("scheme, ratio, expected", [("csph-rk2", 0.1, 1.1), ("csph-rk2", 1.0, 2.0),
                                                      ("tkc-muscl", 0.1, 1.0), ("tkc-muscl", 1.0, 1.0)])
-def test_shear_wave_decay(scheme, ratio, expected):
-    nu_eff, sim = shear_wave(ratio, scheme)
+@pytest.mark.parametrize("dim", [2, 3])
+def test_shear_wave_decay(scheme, ratio, expected, dim):
+    # 3D (8 x 32 x 8): csph-rk2 1.0975 / 1.9924, tkc-muscl 0.9957 / 1.0078 (the 3D estimate of
+    # METHOD 6.2 read as well as in 2D)
+    nu_eff, sim = shear_wave(ratio, scheme, dim=dim)
     assert nu_eff == pytest.approx(expected, rel=0.02)
     assert sim.stats()["step"] > 10
     assert estimates(sim)[0]["ratio"] == pytest.approx(ratio, rel=1e-6)
