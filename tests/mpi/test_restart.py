@@ -22,11 +22,13 @@ import textwrap
 import numpy as np
 import pytest
 
+sys.path.insert(0, str(pathlib.Path(__file__).parent))
 MPI = pytest.importorskip("mpi4py.MPI")
 import pycsph as cs  # noqa: E402
 from pycsph import _core  # noqa: E402
 from pycsph.cases import scheme  # noqa: E402
 from pycsph.io import CheckpointError, CheckpointWarning, session  # noqa: E402
+from ranks import checked_on_rank_0  # noqa: E402
 
 COMM = MPI.COMM_WORLD
 FIELDS = ("x", "v", "rho", "e", "p", "E", "eps", "h")
@@ -37,7 +39,6 @@ try:
 except NotImplementedError:
     pytest.skip("libcsph was built without MPI", allow_module_level=True)
 
-sys.path.insert(0, str(pathlib.Path(__file__).parent))
 from test_split import shear_box  # noqa: E402
 
 
@@ -199,13 +200,14 @@ def test_a_guard_on_one_rank_stops_every_rank_with_its_message(tmp_path):
     assert failing == [COMM.size - 1]
     step = sim.step
     COMM.Barrier()
-    if COMM.rank == 0:  # the snapshots up to the last good step, readable
+
+    def check():  # the snapshots up to the last good step, readable
         import h5py
         files = sorted(directory.glob("*.h5"))
         assert len(files) == step + 1
         with h5py.File(files[-1], "r") as f:
             assert f.attrs["step"] == step and np.all(np.isfinite(f["fields/e"][:]))
-    COMM.Barrier()
+    checked_on_rank_0(COMM, check)
 
 
 def test_a_field_written_badly_on_one_rank_is_refused_on_every_rank():

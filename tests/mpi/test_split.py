@@ -23,10 +23,12 @@ import textwrap
 import numpy as np
 import pytest
 
+sys.path.insert(0, str(pathlib.Path(__file__).parent))
 MPI = pytest.importorskip("mpi4py.MPI")
 import pycsph as cs  # noqa: E402
 from pycsph import _core  # noqa: E402
 from pycsph.cases import scheme  # noqa: E402
+from ranks import checked_on_rank_0  # noqa: E402
 
 COMM = MPI.COMM_WORLD
 FIELDS = ("x", "v", "rho", "e", "p", "E", "eps", "h")
@@ -135,7 +137,8 @@ def test_snapshots_are_gathered_on_rank_0(tmp_path):
     n = sim.n
     ids = COMM.allgather(sim.id.tolist())
     COMM.Barrier()
-    if COMM.rank == 0:
+
+    def check():
         import h5py
         files = sorted(directory.glob("*.h5"))
         assert len(files) == 3  # steps 0, 5, 10
@@ -146,7 +149,7 @@ def test_snapshots_are_gathered_on_rank_0(tmp_path):
         assert sorted(k for part in ids for k in part) == list(range(n))
         index = (directory / "snapshot.xdmf").read_text()
         assert all(f"{p.name}:/fields/x" in index for p in files)
-    COMM.Barrier()
+    checked_on_rank_0(COMM, check)
 
 
 def test_fewer_particles_than_ranks_is_refused_on_every_rank():
