@@ -80,9 +80,9 @@ def _add_run_options(parser):
     group.add_argument("--flow", choices=["couette", "poiseuille"], help="the channel flow (couette_2d)")
     group.add_argument("--ratio", type=float, metavar="R",
                        help="the estimated numerical viscosity over the physical one, which sets the "
-                            "sound speed (couette_2d; default 0.1)")
+                            "sound speed (couette_2d, poiseuille_pipe_rz; default 0.1)")
     group.add_argument("--control", choices=["off", "on"],
-                       help="the scheme's numerical viscosity control, METHOD 6.3 (couette_2d; default off)")
+                       help="the scheme's numerical viscosity control, METHOD 6.3 (couette_2d, poiseuille_pipe_rz; default off)")
     cli_commands.add_run_options(parser)
 
 

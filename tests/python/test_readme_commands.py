@@ -89,6 +89,12 @@ def channel_viscosity(out):
     return number(out, r"curvature (\S+) eta")
 
 
+def pipe_errors(out):
+    """The max |u - u_exact| / u_peak of a poiseuille_pipe_rz report at each sample time."""
+    line = next(line for line in out.splitlines() if line.endswith("(max |u - u_exact| / u_peak)"))
+    return channel_errors(line)
+
+
 # row commands -> (options of a coarse run, verdict on the reports of the commands)
 VERDICTS = {
     ("pycsph run sod_1d --scheme csph --cfl 0.7",):
@@ -145,6 +151,10 @@ VERDICTS = {
         (("--n", "20"), lambda walls, control, off, first: max(channel_errors(walls)) <= 0.02
          and max(channel_errors(control)) <= 0.02 and max(channel_errors(off)) > 0.02
          and abs(channel_viscosity(first) / 2.0 - 1.0) <= 0.02),
+    # the README row's numbers at n = 20 are 0.48 % and 0.23 % at most: 2 % is issue 19's target
+    ("pycsph run poiseuille_pipe_rz", "pycsph run poiseuille_pipe_rz --ratio 1 --control on"):
+        ((), lambda plain, control: len(pipe_errors(plain)) == len(pipe_errors(control)) == 4
+         and max(pipe_errors(plain) + pipe_errors(control)) <= 0.02),
 }
 
 
