@@ -317,7 +317,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
   if (T & CSPH_T_TKC) csph_c2_normal(D, A->C, Cb, n, nt);
   else
     for (int i = 0; i < D; ++i) nt[i] = n[i];
-  double ta[D], tb[D], tan_ = 0.0, tbn = 0.0, vat[D], vbt[D], jun = 0.0, gsum = 0.0;
+  double ta[D], tb[D], tan_ = 0.0, tbn = 0.0, vat[D], vbt[D], vat0[D], vbt0[D], jun = 0.0, gsum = 0.0;
   const double pta = (T & CSPH_T_MUSCL) ? A->p : P->par, ptb = (T & CSPH_T_MUSCL) ? fv->p[b] : P->pbr;
   for (int i = 0; i < D; ++i) {
     ta[i] = -pta * nt[i];
@@ -328,8 +328,8 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
     }
     tan_ += ta[i] * n[i];
     tbn += tb[i] * n[i];
-    vat[i] = A->v[i] - P->ua * n[i];
-    vbt[i] = fv->v[i * st + b] - P->ub * n[i];
+    vat[i] = vat0[i] = A->v[i] - P->ua * n[i]; /* vat0, vbt0: the particles' own, for the shear filter */
+    vbt[i] = vbt0[i] = fv->v[i * st + b] - P->ub * n[i];
   }
   if (T & CSPH_T_MUSCL) {
     /* increments dt = [(d.grad) sigma] n~ with sigma = -p I + S */
@@ -394,13 +394,15 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
     }
   }
   /* with TKC, between two solids neither of which has yielded, the contact velocity (METHOD 3.3)
-   * takes as its normal traction jump csph_solid_traction_jump (pair/traction_jump.h): the unlimited
+   * takes as its normal traction jump csph_filtered_jump (pair/traction_jump.h): the unlimited
    * reconstructed jump jun weighted by its share of the particles' jump (jun + gsum, gsum the part
    * the two gradients explain), so that the stress's odd-even mode is damped and a smooth (bending)
    * stress is not relaxed; the tangential traction jump is dropped. Pairs with a fluid or with a
    * particle that has yielded (eps_p > 0) keep the whole jumps of METHOD 3.3, which keep a plastic
-   * shock's stress path monotone. The contact traction keeps its dissipative terms
-   * (docs/theory/bending.md, "The default"). */
+   * shock's stress path monotone. The contact traction keeps its normal dissipative term; its
+   * tangential one, Z^t_L Z^t_R (v_R - v_L) / (Z^t_L + Z^t_R), takes the same filter of the tangential
+   * velocity jump between such solids, so that a smooth shear (bending) is not damped and the
+   * velocity's odd-even mode still is (docs/theory/bending.md, "The default"). */
   const double Zt_b = fv->Zt[b];
   const double ZtL = csph_left(s, A->Zt, Zt_b), ZtR = csph_right(s, A->Zt, Zt_b);
   const double coupled = (T & CSPH_T_TKC) && ZtL > 0.0 && ZtR > 0.0 && !yielded ? 0.0 : 1.0; /* the traction jump in U* */
@@ -409,7 +411,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
   const double uL = csph_left(s, P->uar, -P->ubr), uR = csph_right(s, -P->uar, P->ubr);
   const double jump = P->ubr - P->uar;
   const double tLn = csph_left(s, tan_, tbn), tRn = csph_right(s, tan_, tbn);
-  const double jn = coupled > 0.0 ? tRn - tLn : csph_solid_traction_jump(tRn - tLn, s ? -jun : jun, gsum);
+  const double jn = coupled > 0.0 ? tRn - tLn : csph_filtered_jump(tRn - tLn, s ? -jun : jun, gsum);
   const double us = (s ? -1.0 : 1.0) * csph_contact_velocity(ZL, ZR, uL, uR, jn, inv_z);
   *tsn = csph_contact_traction(ZL, ZR, tLn, tRn, ZL * ZR * jump, inv_z);
   /* tangential part: shear impedances, or the fluid rule when both sides are fluids */
@@ -421,7 +423,12 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
     const double vLt = csph_left(s, vat[i], vbt[i]), vRt = csph_right(s, vat[i], vbt[i]);
     const double tLt = csph_left(s, tat, tbt), tRt = csph_right(s, tat, tbt);
     const double ust = csph_contact_velocity(wL, wR, vLt, vRt, jf * (tRt - tLt), inv_w);
-    const double tst = csph_contact_traction(wL, wR, tLt, tRt, jd * wL * wR * (vRt - vLt), inv_w);
+    /* the unlimited reconstructed tangential velocity jump and the part the gradients explain,
+     * canonical frame (without MUSCL half = 0: the filter returns vRt - vLt) */
+    const double dva_t = P->dva[i] - P->du_a * n[i], dvb_t = P->dvb[i] - P->du_b * n[i];
+    const double jvt = sgn * ((vbt0[i] - P->half * dvb_t) - (vat0[i] + P->half * dva_t));
+    const double dvt = coupled > 0.0 ? vRt - vLt : csph_filtered_jump(vRt - vLt, jvt, sgn * P->half * (dva_t + dvb_t));
+    const double tst = csph_contact_traction(wL, wR, tLt, tRt, jd * wL * wR * dvt, inv_w);
     Ustar[i] = us * n[i] + ust;
     Tstar[i] = *tsn * n[i] + sgn * tst;
   }
