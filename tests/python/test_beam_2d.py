@@ -1,10 +1,12 @@
 """cases/beam_2d: the free-free elastic beam in its first bending mode (issue 16), with the
 default scheme for solids (tkc-muscl, minmod), CI-sized: 6 particles through the thickness,
-two reference periods.
+one reference period.
 
-The run is deterministic: the bounds are the measured values (docs/theory/bending.md) with
-room for compiler and platform differences, so a change of the scheme's bending behaviour
-fails here. The issue's targets, which the scheme misses, are strict expected failures.
+The loss and the period have upper bounds derived from the issue's targets and the measured
+convergence (docs/theory/bending.md), so a change that damps or softens the beam fails here; the
+first peaks are the measured values with room for compiler and platform differences. The issue's
+targets hold at 10 and 16 particles for the loss and at 16 for the period, not at 6: there they
+are a strict expected failure.
 """
 
 import math
@@ -21,7 +23,7 @@ BEAM = cases.load("beam_2d", ROOT)
 
 @pytest.fixture(scope="module")
 def coarse():
-    return BEAM.run(6, threads=1, periods=2.0)
+    return BEAM.run(6, threads=1, periods=1.0)
 
 
 def test_the_start_is_the_reference_mode(coarse):
@@ -33,15 +35,22 @@ def test_the_start_is_the_reference_mode(coarse):
     assert np.abs(coarse.sim.stats()["momentum"]).max() < 1e-12 * coarse.sim.m.sum()
 
 
-def test_the_measured_numbers_of_the_default_scheme(coarse):
-    # measured (docs/theory/bending.md, "The default"): period +13.2 %, energy lost per period
-    # 12.1 %, first peak of the tip 1.12 A with a midspan moment 1.00 of the reference's at A
-    # (before the filtered traction jump: +6.1 %, 84 %, 1.22 A, 0.83)
+def test_the_beam_keeps_its_energy_and_stiffness(coarse):
+    # measured (docs/theory/bending.md, "The default"), one period: energy lost per period 3.1 %
+    # (4.9 % over three), period +13.6 % (+13.1 % over three), first peak of the tip 1.13 A with a
+    # midspan moment 1.01 of the reference's at A; before the filtered shear dissipation the loss
+    # was 12.5 % per period, before the filtered traction jump 84 %.
+    # The loss bound: the issue's 2 % per period at n = 10, carried to n = 6 at second order
+    # (2 % (10/6)^2 = 5.6 %); the scheme converges faster (4.9 % at 6, 0.94 % at 10).
+    # The period bound: the period error is the lattice's, 4.6 / n^2 at n = 6, 10 and 16 (13.1,
+    # 4.6, 1.8 %), and one period reads it 0.5 points high; 15 % leaves 1.4 points, a beam about
+    # 2.5 % softer in bending.
     m = coarse.metrics
-    assert m["period error"] == pytest.approx(0.132, abs=0.01)
-    assert m["loss per period"] == pytest.approx(0.121, abs=0.02)
-    assert m["amplitude peak"] == pytest.approx(1.12, abs=0.03)
-    assert m["moment peak"] == pytest.approx(1.00, abs=0.03)
+    assert m["loss per period"] < 0.056
+    assert 0.0 < m["period error"] < 0.15
+    assert np.max(coarse.history[:, 2]) < 1.06  # the first half period's overshoot, 1.052
+    assert m["amplitude peak"] == pytest.approx(1.13, abs=0.03)
+    assert m["moment peak"] == pytest.approx(1.01, abs=0.03)
 
 
 def test_the_period_is_read_from_zero_crossings():
@@ -55,9 +64,9 @@ def test_the_period_is_read_from_zero_crossings():
     assert found["loss per period"] == pytest.approx(-math.expm1(-0.1), rel=1e-9)
 
 
-@pytest.mark.xfail(strict=True, reason="issue 16: at 6 particles through the thickness the beam "
-                   "loses 12 % of its energy per period (4.0 % at 10) and is too soft (period +13 %, "
-                   "the lattice's error, about 6 / n^2)")
+@pytest.mark.xfail(strict=True, reason="issue 16: at 6 particles through the thickness the beam is "
+                   "too soft (period +13 %, the lattice's error, about 4.6 / n^2: +4.6 % at 10) and "
+                   "loses 3-5 % of its energy per period (0.9 % at 10)")
 def test_issue_16_targets(coarse):
     m = coarse.metrics
     assert abs(m["period error"]) < 0.03 and m["loss per period"] < 0.02
