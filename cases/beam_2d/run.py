@@ -7,7 +7,8 @@ pycsph.analytic.beam, rigid motion removed) at a tip amplitude of H/100. Exact (
 elasticity): it swings at the mode's period for ever, with its mechanical energy (kinetic +
 stored elastic) constant. n particles through the thickness, 10 n along. Usage: python run.py
 [--n 6] [--scheme tkc-muscl] [--t-end 5.71e-4 (three periods; default two)] [--limiter vanleer]
-[--artificial-stress 1] [--out FILE.png]; python run.py --table prints the README table.
+[--artificial-stress 1] [--out FILE.png]; python run.py --table prints the README table;
+python run.py --square [--n 6] runs the same beam in 3D with a square section H x H.
 """
 
 import dataclasses
@@ -37,29 +38,42 @@ def reference():
     return beam.fe_mode(LENGTH, THICKNESS, YOUNG, POISSON, RHO0, nx=FE_ELEMENTS)
 
 
-def lattice(n):
-    """Particle positions (N, 2) of a 10 n x n lattice filling the beam centred at the origin."""
-    x, spacing = cs.lattice.cell_centres((-0.5 * LENGTH, -0.5 * THICKNESS),
-                                         (0.5 * LENGTH, 0.5 * THICKNESS), THICKNESS / n)
+def lattice(n, dim=2):
+    """Particle positions (N, dim) of a 10 n x n (x n in 3D: the square section) lattice filling
+    the beam centred at the origin, and the particle's area (2D) or volume (3D)."""
+    half = (0.5 * LENGTH,) + (0.5 * THICKNESS,) * (dim - 1)
+    x, spacing = cs.lattice.cell_centres(tuple(-h for h in half), half, THICKNESS / n)
     return x, float(np.prod(spacing))
+
+
+def timoshenko_square():
+    """Timoshenko's omega of the free-free square section H x H (uniaxial stress: E, not E';
+    kappa = 10 (1 + nu) / (12 + 11 nu)), from pycsph.analytic.beam's plane-strain equation with E'
+    and kappa G rescaled to those values."""
+    kappa = 10.0 * (1.0 + POISSON) / (12.0 + 11.0 * POISSON)
+    squeeze = 1.0 - POISSON ** 2  # E' of E (1 - nu^2) is E; G of it is (1 - nu^2) G
+    return beam.timoshenko(LENGTH, THICKNESS, YOUNG * squeeze, POISSON, RHO0, kappa=kappa / squeeze)
 
 
 def mode_shape(x, m):
     """The reference mode at positions x (N, 2) with the rigid motions the particle masses m
     see in it removed (so the beam carries no momentum or angular momentum)."""
-    phi = reference().displacement(x)
+    phi = reference().displacement(x[:, :2])
     rigid = [np.c_[np.ones(len(x)), np.zeros(len(x))], np.c_[np.zeros(len(x)), np.ones(len(x))],
              np.c_[-x[:, 1], x[:, 0]]]
     for r in rigid:  # M-orthogonal on the symmetric lattice, so one pass removes all three
         phi = phi - np.sum(m[:, None] * phi * r) / np.sum(m[:, None] * r * r) * r
-    return phi
+    # 3D: the plane-strain mode, uniform through the depth (not the square beam's own mode: its
+    # Poisson contraction differs), without a z part; the rigid motions out of the plane are
+    # orthogonal to it on the symmetric lattice
+    return np.c_[phi, np.zeros((len(x), x.shape[1] - 2))]
 
 
-def scene(n, scheme="tkc-muscl", limiter=None, artificial_stress=0.0):
+def scene(n, scheme="tkc-muscl", limiter=None, artificial_stress=0.0, dim=2):
     """The beam at rest in its undeformed shape with the mode's velocity omega A phi."""
-    sc = cs.Scene(dim=2, scheme=cases.scheme(scheme, limiter=limiter,
-                                             artificial_stress=artificial_stress))
-    x, area = lattice(n)
+    sc = cs.Scene(dim=dim, scheme=cases.scheme(scheme, limiter=limiter,
+                                               artificial_stress=artificial_stress))
+    x, area = lattice(n, dim)
     m = np.full(len(x), RHO0 * area)
     v = reference().omega * AMPLITUDE * mode_shape(x, m)
     sc.add_particles(STEEL, x=x, m=m, rho=RHO0, e=0.0, v=v)
@@ -75,10 +89,12 @@ def elastic_energy(sim):
 
 def midspan_moment(sim, x0, dx):
     """Bending moment -sum sigma_xx y dy over the two particle columns nearest x = 0 (their
-    mean: the moment at the midspan section to O(dx^2))."""
+    mean: the moment at the midspan section to O(dx^2)), per unit depth (in 3D the mean over
+    the depth)."""
     centre = np.abs(x0[:, 0]) < dx
     sxx = sim.field("S")[0][centre] - sim.p[centre]
-    return float(-np.sum(sxx * sim.x[1][centre]) * dx / 2.0)
+    depth = (dx / THICKNESS) ** (x0.shape[1] - 2)
+    return float(-np.sum(sxx * sim.x[1][centre]) * dx / 2.0 * depth)
 
 
 def crossings(t, q):
@@ -146,12 +162,14 @@ def analyse(history, period_ref):
 
 
 def run(n=6, scheme="tkc-muscl", t_end=None, threads=None, progress=False, periods=2.0,
-        limiter=None, artificial_stress=0.0):
+        limiter=None, artificial_stress=0.0, dim=2):
     """Run the beam with n particles through the thickness for `periods` reference periods
-    (or to t_end); returns a :class:`BeamRun`."""
+    (or to t_end); returns a :class:`BeamRun`. dim = 3: the square section, n x n particles
+    across it, measured against the same (plane-strain) reference; :func:`square` reads its
+    period against Timoshenko's for the square section."""
     ref = reference()
     t_end = periods * ref.period if t_end is None else float(t_end)
-    sim = cs.Simulation(scene(n, scheme, limiter, artificial_stress), threads=threads,
+    sim = cs.Simulation(scene(n, scheme, limiter, artificial_stress, dim), threads=threads,
                         progress=progress)
     x0 = sim.x.T.copy()
     m = sim.m.copy()
@@ -185,6 +203,23 @@ def run(n=6, scheme="tkc-muscl", t_end=None, threads=None, progress=False, perio
     return BeamRun(n, label, sim, timing, errors, metrics, history)
 
 
+def square(n=6, t_end=None, threads=1):
+    """Run the 3D square-section beam (n x n particles across it, two periods or to t_end) and
+    print its period against Timoshenko's for the square section and its energy loss."""
+    r = run(n, t_end=t_end, threads=threads, dim=3)
+    m = r.metrics
+    period_ref = 2.0 * math.pi / timoshenko_square()
+    print(f"square-section beam in 3D, {n} x {n} particles across it, {r.sim.n} particles, "
+          f"{m['periods run']:g} plane-strain reference periods")
+    print(f"period {m['period']:.5g} s against Timoshenko's for the square section "
+          f"{period_ref:.5g} s: error {m['period'] / period_ref - 1.0:+.2%}")
+    loss = -math.expm1(period_ref / r.metrics["period ref"] * math.log1p(-m["loss per period"]))
+    print(f"mechanical energy lost per period of the square section {loss:.2%}, largest "
+          f"{np.max(r.history[:, 2]):.4f} of the initial, {m['energy end']:.2%} at the end")
+    print(r.drift_line())
+    print(f"run time {r.timing.wall:.0f} s")
+
+
 # the README table: (limiter, artificial stress) at each resolution, three periods
 VARIANTS = ((None, 0.0), ("vanleer", 0.0), (None, 1.0), ("vanleer", 1.0))
 
@@ -205,4 +240,4 @@ def table(resolutions=(6, 10, 16), periods=3.0, threads=1):
 
 if __name__ == "__main__":
     from pycsph.cli import script_main
-    sys.exit(script_main(sys.modules[__name__], commands={"table": table}))
+    sys.exit(script_main(sys.modules[__name__], commands={"table": table, "square": square}))
