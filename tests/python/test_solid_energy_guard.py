@@ -39,10 +39,17 @@ def test_bent_plate_with_van_leer_swings_without_gaining_energy():
 @pytest.mark.slow
 @pytest.mark.parametrize("limiter, artificial_stress", [(None, 0.0), (None, 1.0), ("vanleer", 1.0)])
 def test_bent_plate_with_stable_schemes_runs_three_periods(limiter, artificial_stress):
-    # the guard does not stop them; their mechanical energy after three periods stays within 1 % of
-    # its start (van Leer with artificial stress 1 measured 1.0033, the others below 1)
+    # the guard does not stop them, and their mechanical energy does not grow: its largest value in
+    # the third period stays below the first period's. With the artificial stress the mechanical
+    # energy leaves out the energy of the artificial repulsion, so it swings with the phase (van
+    # Leer with eps = 1: 1.32 at one period, 1.03 at three, 0.73 at ten, sampled every half
+    # period); without it, it is the whole stored energy, and after three periods it is below its
+    # start (0.91 measured)
     run = BEAM.run(6, threads=1, periods=3.0, limiter=limiter, artificial_stress=artificial_stress)
-    assert run.metrics["energy end"] < 1.01
+    t, energy = run.history[:, 0], run.history[:, 2]
+    assert energy[t >= 2.0].max() < energy[t <= 1.0].max()
+    if not artificial_stress:
+        assert run.metrics["energy end"] < 1.0
 
 
 def test_compressed_mie_gruneisen_solid_at_zero_pressure_runs():
