@@ -32,6 +32,7 @@ typedef struct field_desc {
 #define VISCCTL CSPH_NEED_VISCCTL
 #define VISC_WALLS CSPH_NEED_VISC_WALLS
 #define VISC_RZ CSPH_NEED_VISC_RZ
+#define TWOSHOCK_MUSCL CSPH_NEED_TWOSHOCK_MUSCL
 static const field_desc registry[CSPH_NFIELDS] = {
 #define CSPH_FIELD(id, nm, shape, type, access, need, rate, halo, check, units, doc)                                 \
   {nm, units, doc, SHAPE_##shape, POINT_##shape, CSPH_TYPE_##type, CSPH_FIELD_##access, need, CSPH_RATE_OF_##rate, \
@@ -56,6 +57,7 @@ static const field_desc registry[CSPH_NFIELDS] = {
 #undef VISCCTL
 #undef VISC_WALLS
 #undef VISC_RZ
+#undef TWOSHOCK_MUSCL
 
 int csph_field_count(void) { return CSPH_NFIELDS; }
 
@@ -68,7 +70,8 @@ int csph_fields_need(const csph_sim *sim) {
          (t & CSPH_T_VISCCTL ? CSPH_NEED_VISCCTL : 0) |
          ((t & CSPH_T_VISC) && csph_prescribed_any(sim) ? CSPH_NEED_VISC_WALLS : 0) |
          (strength && sim->cfg.geometry == CSPH_GEOM_RZ ? CSPH_NEED_STRENGTH_RZ : 0) |
-         ((t & CSPH_T_VISC) && sim->cfg.geometry == CSPH_GEOM_RZ ? CSPH_NEED_VISC_RZ : 0);
+         ((t & CSPH_T_VISC) && sim->cfg.geometry == CSPH_GEOM_RZ ? CSPH_NEED_VISC_RZ : 0) |
+         ((t & CSPH_T_TWOSHOCK) && (t & CSPH_T_MUSCL) ? CSPH_NEED_TWOSHOCK_MUSCL : 0);
 }
 
 int csph_fields_ncomp(const csph_sim *sim, int field) {

@@ -61,11 +61,12 @@
 #define CSPH_FLUX_INPUTS(F)                                                                        \
   F(x, X) F(v, V) F(m, M) F(rho, RHO) F(p, P) F(e, E_INT) F(cs, CS) F(cl, CL) F(vol, VOL) F(Z, Z) \
   F(Zt, ZT) F(h, H) F(kgc, KGC) F(gv, GRAD_V) F(gp, GRAD_P) F(gS, GRAD_S) F(S, S) F(Rart, R_ART) \
-  F(wall_n, WALL_N) F(support, SUPPORT) F(eps_p, EPS_P) F(hoop_v, HOOP_V)
+  F(wall_n, WALL_N) F(support, SUPPORT) F(eps_p, EPS_P) F(hoop_v, HOOP_V) \
+  F(p_min, P_MIN) F(p_max, P_MAX)
 #define CSPH_FLUX_OUTPUTS(F)                                                                          \
   F(deps, DEPS) F(dv, DV) F(dE, DE) F(vsig, VSIG) F(vgrad, VGRAD) F(kgc_out, KGC) F(gv_out, GRAD_V) \
   F(gp_out, GRAD_P) F(gS_out, GRAD_S) F(hoop, HOOP) F(wall_n_out, WALL_N) \
-  F(support_out, SUPPORT)
+  F(support_out, SUPPORT) F(p_min_out, P_MIN) F(p_max_out, P_MAX)
 
 /* Raw pointers of everything the pair loops read and write (DESIGN section 4: kernels see
  * only SoA arrays). Fields a scheme does not use are NULL. */

@@ -54,6 +54,7 @@ typedef struct {
   double rho, inv_rho, p, e, c, Z, Zt, h;
   double eps_p; /* strength: the equivalent plastic strain (elastic_contact) */
   double alpha, beta; /* Hugoniot coefficients of a's material (two-shock solver) */
+  double p_min, p_max; /* the range of p over a and its neighbours (two-shock solver with MUSCL) */
   double inv_r; /* r-z: 1/r_a with the floor of csph_rz_area (METHOD 7.5), else 0 */
   int64_t id;
   int32_t mat;
@@ -108,6 +109,8 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(load_particle_, D)(const csph_flu
   A->mat = fv->mat[a];
   A->alpha = (T & CSPH_T_TWOSHOCK) ? fv->shock_slopes[2 * A->mat] : 0.0;
   A->beta = (T & CSPH_T_TWOSHOCK) ? fv->shock_slopes[2 * A->mat + 1] : 0.0;
+  A->p_min = (T & CSPH_T_TWOSHOCK) && (T & CSPH_T_MUSCL) ? fv->p_min[a] : 0.0;
+  A->p_max = (T & CSPH_T_TWOSHOCK) && (T & CSPH_T_MUSCL) ? fv->p_max[a] : 0.0;
 }
 
 /* Separation, kernel gradient magnitude F_ab = -dW/dr(r_ab, h_ab) with h_ab = (h_a + h_b)/2
@@ -184,6 +187,10 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_states_, D)(const csph_flu
   const int vanleer_u = (T & CSPH_T_SHOCKLIM) ? P->ua <= P->ub : vanleer;
   csph_reconstruct(vanleer_u, P->half, P->ua, P->ub, P->du_a, P->du_b, &P->uar, &P->ubr);
   csph_reconstruct(vanleer, P->half, A->p, p_b, P->dp_a, P->dp_b, &P->par, &P->pbr);
+  if (T & CSPH_T_TWOSHOCK) { /* the face pressures in the neighbours' range (csph_bound_range) */
+    P->par = csph_bound_range(A->p, A->p_min, A->p_max, P->par);
+    P->pbr = csph_bound_range(p_b, fv->p_min[b], fv->p_max[b], P->pbr);
+  }
 }
 
 /* The two-shock impedances of a fluid pair (pair/contact.h, csph_two_shock_impedances): *ZL and *ZR

@@ -4,7 +4,8 @@
  * (METHOD 5.1, 5.4) when TKC is on, and the particle gradients of velocity and pressure
  * (METHOD 4.2), corrected by C_a, when MUSCL is on; the velocity gradient alone with the physical
  * viscosity (METHOD 6.1), with the wall of the prescribed particles (wall_normal), and the Shepard
- * sum of the viscosity control (METHOD 6.3).
+ * sum of the viscosity control (METHOD 6.3); with MUSCL and the two-shock solver the range of
+ * pressure over a and its neighbours (p_min, p_max: csph_bound_range, pair/reconstruct.h).
  */
 #include "pair/correction.h"
 #include "pair/viscosity.h"
@@ -70,6 +71,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
   {
     double xa[D], va[D], lL[D * D][CSPH_LANES] = {{0}}, lv[D * D][CSPH_LANES] = {{0}}, lp[D][CSPH_LANES] = {{0}};
     double lS[6 * D][CSPH_LANES] = {{0}}, Sa[6] = {0}, lW[CSPH_LANES] = {0};
+    double lpmin[CSPH_LANES], lpmax[CSPH_LANES];
     if ((T & CSPH_T_STRENGTH) && (T & CSPH_T_MUSCL))
       for (int c = 0; c < 6; ++c) Sa[c] = S[c * st + a];
     for (int k = 0; k < D; ++k) {
@@ -77,6 +79,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
       va[k] = v[k * st + a];
     }
     const double h_a = h[a], p_a = p[a];
+    for (int ln = 0; ln < CSPH_LANES; ++ln) lpmin[ln] = lpmax[ln] = p_a;
     /* the wall of the viscous gradient (wall_normal): a free particle's pairs with prescribed ones
      * take beta (v_w - v_a) (csph_wall_beta) */
     const int wall_pairs = (T & CSPH_T_VISC) && fv->walls && !fv->prescribed[fv->mat[a]];
@@ -121,6 +124,11 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
       if (T & CSPH_T_MUSCL) {
         const double dp = p[b] - p_a;
         for (int i = 0; i < D; ++i) lp[i][ln] += VF * dp * d[i];
+        if (T & CSPH_T_TWOSHOCK) { /* the range over the support (padding lanes are a itself) */
+          const double pb = q < CSPH_KAPPA ? p[b] : p_a;
+          lpmin[ln] = pb < lpmin[ln] ? pb : lpmin[ln];
+          lpmax[ln] = pb > lpmax[ln] ? pb : lpmax[ln];
+        }
         if (T & CSPH_T_STRENGTH)
           for (int c = 0; c < 6; ++c) {
             const double dS = S[c * st + b] - Sa[c];
@@ -158,6 +166,10 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
           gS[(c * D + l) * st + a] = g;
         }
       }
+    if ((T & CSPH_T_MUSCL) && (T & CSPH_T_TWOSHOCK)) {
+      fv->p_min_out[a] = csph_lane_min(lpmin);
+      fv->p_max_out[a] = csph_lane_max(lpmax);
+    }
     /* (grad q)_a = C_a sum_b V_b (q_b - q_a) F_ab n_ab (METHOD 4.2) */
     if (T & CSPH_T_MUSCL)
       for (int i = 0; i < D; ++i) {

@@ -28,4 +28,10 @@ static inline double csph_lane_max(const double *v) {
   return m;
 }
 
+static inline double csph_lane_min(const double *v) {
+  double m = v[0];
+  for (int l = 1; l < CSPH_LANES; ++l) m = v[l] < m ? v[l] : m;
+  return m;
+}
+
 #endif /* CSPH_LANES_H */

@@ -94,7 +94,7 @@ static inline int csph_terms_compiled_rz(int mask) {
 static inline int csph_terms_gradient(int mask) {
   if (!(mask & (CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_VISC))) return 0;
   return mask & (CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_VISC | CSPH_T_VISCCTL | CSPH_T_WENDLAND | CSPH_T_CORE |
-                 ((mask & CSPH_T_MUSCL) ? CSPH_T_STRENGTH : 0));
+                 ((mask & CSPH_T_MUSCL) ? CSPH_T_STRENGTH | CSPH_T_TWOSHOCK : 0));
 }
 
 #endif /* CSPH_TERMS_H */
