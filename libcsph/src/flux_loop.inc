@@ -187,10 +187,6 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_states_, D)(const csph_flu
   const int vanleer_u = (T & CSPH_T_SHOCKLIM) ? P->ua <= P->ub : vanleer;
   csph_reconstruct(vanleer_u, P->half, P->ua, P->ub, P->du_a, P->du_b, &P->uar, &P->ubr);
   csph_reconstruct(vanleer, P->half, A->p, p_b, P->dp_a, P->dp_b, &P->par, &P->pbr);
-  if (T & CSPH_T_TWOSHOCK) { /* the face pressures in the neighbours' range (csph_bound_range) */
-    P->par = csph_bound_range(A->p, A->p_min, A->p_max, P->par);
-    P->pbr = csph_bound_range(p_b, fv->p_min[b], fv->p_max[b], P->pbr);
-  }
 }
 
 /* The two-shock impedances of a fluid pair (pair/contact.h, csph_two_shock_impedances): *ZL and *ZR
@@ -209,6 +205,30 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(two_shock_impedances_, D)(const c
                             csph_left(s, A->alpha, alpha_b), csph_left(s, A->beta, beta_b),
                             csph_right(s, A->alpha, alpha_b), csph_right(s, A->beta, beta_b), uL, uR, coupling, ZL,
                             ZR);
+}
+
+/* Two-shock with MUSCL: each side's face pressure where it leaves the neighbours' range
+ * (csph_bound_range: the first light or cold particle beside a jump) is held between the bounded
+ * value and the pair's first-order contact pressure p*_1 (the two-shock solve of the particle
+ * values), the median of the three: a face pressure is then a state the pair's own Riemann problem
+ * reaches. The cold gas ahead of a shock keeps a face pressure near the hot side's (p*_1 is
+ * near it), the light gas beside a dense one expanding into it does not borrow the dense side's
+ * pressure (p*_1 is 1e-3 of it on LeBlanc's tube; docs/theory/strong-shocks.md). Inside the range
+ * (smooth flow) the MUSCL faces are untouched. Canonical states, so both visits agree. */
+static inline CSPH_ALWAYS_INLINE void CSPH_CAT(face_in_range_, D)(const csph_flux_view *fv, const PART *A, int32_t b,
+                                                                PAIR *P) {
+  const int s = P->swap;
+  const double p_b = fv->p[b];
+  const double tL = csph_left(s, -A->p, -p_b), tR = csph_right(s, -A->p, -p_b);
+  const double uL = csph_left(s, P->ua, -P->ub), uR = csph_right(s, -P->ua, P->ub);
+  double ZL = csph_left(s, A->Z, P->Z_b), ZR = csph_right(s, A->Z, P->Z_b);
+  CSPH_CAT(two_shock_impedances_, D)(fv, A, b, P, uL, uR, tR - tL, &ZL, &ZR);
+  const double p1 = -csph_contact_traction(ZL, ZR, tL, tR, ZL * ZR * (P->ub - P->ua), 1.0 / (ZL + ZR));
+  const double room_a = A->p - fv->p_lowest[A->mat], room_b = p_b - fv->p_lowest[fv->mat[b]];
+  const double fa = csph_bound_range(A->p, A->p_min, A->p_max, room_a, P->par);
+  const double fb = csph_bound_range(p_b, fv->p_min[b], fv->p_max[b], room_b, P->pbr);
+  P->par = csph_median(fa, P->par, p1);
+  P->pbr = csph_median(fb, P->pbr, p1);
 }
 
 /* Plain fluid: tractions -p n, so only the normal part of the solver (METHOD 3.3) matters: the
@@ -530,6 +550,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
       CSPH_CAT(pair_geometry_, D)(fv, &A, b, T, &P);
       CSPH_CAT(normal_states_, D)(fv, &A, b, T, &P);
       P.swap = fv->id[b] < A.id;
+      if ((T & CSPH_T_TWOSHOCK) && (T & CSPH_T_MUSCL)) CSPH_CAT(face_in_range_, D)(fv, &A, b, &P);
       double Ustar[D] = {0}, Tstar[D], nt[D] = {0}, us = 0.0, tsn = 0.0;
       if (T & CSPH_T_STRENGTH) CSPH_CAT(elastic_contact_, D)(fv, &A, b, &P, T, Ustar, Tstar, nt, &tsn);
       else CSPH_CAT(fluid_contact_, D)(fv, &A, b, &P, T, Ustar, Tstar, nt, &us, &tsn);

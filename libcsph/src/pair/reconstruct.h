@@ -37,17 +37,25 @@ static inline double csph_bound_face(double qa, double lowest, double qf) {
   return qa + (dq > room ? room : (dq < -room ? -room : dq));
 }
 
-/* The neighbourhood bound of a reconstructed value (two-shock solver; docs/theory/strong-shocks.md,
- * "LeBlanc: the face pressure in the neighbours' range"): the half increment q_f - q_a of side a
- * is such that the linear profile through a stays in [lo, hi], the range of q over a and its
- * neighbours, at its opposite face too: q_a - (q_f - q_a) in [lo, hi]. The particle-method form
- * of a TVD limiter's second slope: the first light or cold particle beside a jump, whose
- * neighbours beyond it are all as light as itself (lo = q_a), takes its own value at the face
- * toward the jump instead of one borrowed from the other side. Per side, from the side's own
- * values: both visits of a pair get the same face values. */
-static inline double csph_bound_range(double qa, double lo, double hi, double qf) {
-  const double dq = qf - qa, up = qa - lo, down = qa - hi; /* down <= 0 <= up */
+/* The neighbourhood bound of a reconstructed value (two-shock solver with MUSCL;
+ * docs/theory/strong-shocks.md, "LeBlanc: the face pressure of the first light particle"): the half
+ * increment q_f - q_a of side a is such that the linear profile through a stays, at its opposite
+ * face q_a - (q_f - q_a), in [lo - room, hi + room]: the range of q over a and its neighbours,
+ * widened by a's own room in its EOS range (q_a - lowest, as csph_bound_face). The particle-method
+ * form of a TVD limiter's second slope, acting only where a's value is small against the jump
+ * beside it: the first light or cold particle beside a jump, whose neighbours beyond it are as
+ * light as itself, gets at most twice its own value at the face toward the jump. Per side, from
+ * the side's own values: both visits of a pair get the same face values. */
+static inline double csph_bound_range(double qa, double lo, double hi, double room, double qf) {
+  const double dq = qf - qa, up = qa - lo + room, down = qa - hi - room; /* down <= 0 <= up */
   return qa + (dq > up ? up : (dq < down ? down : dq));
+}
+
+/* The median of three values (face_in_range in flux_loop.inc: q clamped to the interval of the
+ * other two). */
+static inline double csph_median(double x, double y, double z) {
+  const double lo = x < y ? x : y, hi = x < y ? y : x;
+  return z < lo ? lo : (z > hi ? hi : z);
 }
 
 #endif /* CSPH_PAIR_RECONSTRUCT_H */
