@@ -14,7 +14,9 @@
  * from the particle arrays and adds up what they return; per pair:
  *   pair_geometry   d_ab, r_ab, n_ab, F_ab and the weight w = 2 V_b F_ab (METHOD 2.2, 3.5), in r-z
  *                   w = 2 omega_ab F_ab with the harmonic-mean omega_ab = A_b r_c / r_a (METHOD 7.2)
- *   normal_states   the normal velocities and pressures fed to the solver, MUSCL-limited (4.3)
+ *   normal_states   the normal velocities and pressures fed to the solver, MUSCL-limited (4.3);
+ *                   with the two-shock solver face_in_range holds the face pressure of the first
+ *                   light or cold particle beside a jump at the pair's first-order p*
  *   contact         normal_contact (plain fluid), c2_pressure_contact (fluid with TKC) or
  *                   elastic_contact (strength): U*, T* by the acoustic solver (3.3, 5.2-5.3),
  *                   for fluids optionally with the two-shock impedances (pair/contact.h); a

@@ -56,7 +56,8 @@ def test_blast_waves_better_than_the_acoustic_shock_scheme(test):
 @pytest.mark.parametrize("scheme", ["tkc-muscl", "tkc-muscl-strong"])
 def test_the_100_to_1_tube_runs_through(scheme):
     # both run to the end with the shock within 2 % at n = 400 and e > 0 (measured at n = 200:
-    # -0.86 % with the two-shock scheme, -2.10 % before its conduction acted only in approaching
+    # -0.95 % with the two-shock scheme (-0.86 % before its face bound of the first light
+    # particle), -2.10 % before its conduction acted only in approaching
     # pairs, -0.74 % with the default; one particle spacing is 1.8 % of the 0.28 the shock
     # travels; at 400 +1.29 % with the default). The default's time step
     # collapsed on it (t = 0.0085 of 0.1) until its MUSCL face pressures were bounded on
@@ -65,3 +66,17 @@ def test_the_100_to_1_tube_runs_through(scheme):
     assert r.t == TUBES.TUBES[1][1].t_end
     assert abs(r.metrics["shock error"]) < 0.02
     assert r.metrics["min e"] > 0.0 and np.all(np.isfinite(r.sim.e))
+
+
+def test_leblanc_tube_runs_through():
+    # LeBlanc's tube (density 1000:1, pressure 1e9:1) stopped at the gas guard in step 0 (particle
+    # 600, e = -0.70) until the face pressure of the first light particle was held in its
+    # neighbours' range and at the pair's first-order contact pressure (csph_bound_range;
+    # docs/theory/strong-shocks.md, "LeBlanc: the face pressure of the first light particle").
+    # Measured at n = 100: e >= e0 = 1e-7, no inversion, contact -1.39 %, shock +6.37 % (+3.28 %
+    # at 200: the shock error halves with the spacing)
+    r = TUBES.run(2, 100, "tkc-muscl-strong", threads=1)
+    assert r.t == TUBES.TUBES[2][1].t_end
+    assert r.metrics["min e"] > 0.0 and r.metrics["inversions"] == 0
+    assert abs(r.metrics["contact error"]) < 0.02
+    assert 0.0 < r.metrics["shock error"] < 0.08
