@@ -74,7 +74,7 @@ def test_leblanc_tube_runs_through():
     # neighbours' range and at the pair's first-order contact pressure (csph_bound_range;
     # docs/theory/strong-shocks.md, "LeBlanc: the face pressure of the first light particle").
     # Measured at n = 100: e >= e0 = 1e-7, no inversion, contact -1.39 %, shock +6.37 % (+3.28 %
-    # at 200: the shock error halves with the spacing)
+    # at 200, +1.74 % at 400: the shock error halves with the spacing)
     r = TUBES.run(2, 100, "tkc-muscl-strong", threads=1)
     assert r.t == TUBES.TUBES[2][1].t_end
     assert r.metrics["min e"] > 0.0 and r.metrics["inversions"] == 0
