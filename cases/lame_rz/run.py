@@ -148,13 +148,15 @@ def run(n=20, scheme="tkc-muscl", t_end=None, threads=None, progress=False):
 
 
 def rates_at_rest(sim, n):
-    """The relaxed state with its velocities set to 0, one more step: per lattice column near
+    """The relaxed state with its velocities set to 0, one more step of dt 1e-9 (an RK2 step stores
+    its second stage's rates, at the predicted state: a full step would mix in its velocity dt dv,
+    README.md): per lattice column near
     r = a, (r, dv_r / P, dS_tt / P, dS_rr / P), the rates per unit time the discrete equations give
     a body at rest (README.md, "Relaxation"). Changes sim."""
     dx = (B_OUT - A_IN) / n
     p_exact, _ = fit()
     sim.v[:] = 0.0
-    sim.run(1e9, max_steps=sim.step + 1)
+    sim.run(1e9, max_steps=sim.step + 1, dt_max=1e-9)  # the stage rates of the state itself
     col = np.round(sim.x[0] / dx - 0.5).astype(int)
     dv, dS = sim.field("dv"), sim.field("dS")
     first = int(round(A_IN / dx))

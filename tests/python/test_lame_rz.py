@@ -3,10 +3,10 @@ against the exact plane-strain shrink fit.
 
 Bounds, TKC-MUSCL, n = 20 spacings across the wall, t = 20 (the case's README): the radial stress
 within the issue's 2 % of the contact pressure P at every wall particle at least 2 h from both
-surfaces (measured 1.0 %); the hoop stress there and the contact pressure at the measured values
-with 10 % headroom (measured 6.7 % and -8.6 %; they converge at first order: 3.0 % and -3.8 %
-at n = 40, 1.7 % and -2.0 % at n = 80, where the issue's 2 % is met: `python run.py --n 80` in the
-case, 33 s, too long for this suite).
+surfaces (measured 0.9 %); the hoop stress there and the contact pressure at the measured values
+of the default's filtered traction jump with 10 % headroom (measured 2.85 % and -1.80 %; 2.2 % and
+-1.3 % at n = 40, 1.9 % and -1.0 % at n = 80: `python run.py --n 80` in the case, too long for
+this suite; before the filtered jump 6.7 % and -8.6 %).
 """
 
 import pathlib
@@ -30,8 +30,8 @@ def test_radial_stress_within_two_percent(result):
 
 
 def test_hoop_stress_and_contact_pressure_at_the_measured_accuracy(result):
-    assert result.errors["sigma_tt interior, exact P"] < HEADROOM * 0.067
-    assert abs(result.metrics["P error"]) < HEADROOM * 0.086
+    assert result.errors["sigma_tt interior, exact P"] < HEADROOM * 0.0285
+    assert abs(result.metrics["P error"]) < HEADROOM * 0.0180
     assert result.metrics["P error"] < 0.0  # the plug's pressure is released, not gained
 
 
