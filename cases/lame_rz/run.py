@@ -5,7 +5,7 @@ plane strain), loaded on its inner surface by a plug r < a of the same material 
 initial stress (a shrink fit, README.md): the static state is Lame's, sigma_rr = A (1 - b^2/r^2),
 sigma_tt = A (1 + b^2/r^2), A = P a^2 / (b^2 - a^2), with the contact pressure P of the fit. The
 static state is reached by dynamic relaxation (the velocities damped with time constant TAU).
-Usage: python run.py [--n 20] [--scheme tkc-muscl] [--at-rest]; python run.py --table (README.md).
+Usage: python run.py [--n 20] [--scheme tkc-muscl] [--at-rest | --exact-at-rest]; python run.py --table (README.md).
 """
 
 import dataclasses
@@ -44,15 +44,18 @@ def lame(r, p):
     return coef * (1.0 - b2 / r**2), coef * (1.0 + b2 / r**2)
 
 
-def scene(n, scheme):
-    """n lattice columns across the wall (spacing (b - a) / n), the plug on the same lattice."""
+def scene(n, scheme, pressure=None):
+    """n lattice columns across the wall (spacing (b - a) / n), the plug on the same lattice; the
+    density that gives the pressure pressure(r) (default: the prestressed plug's, the tube's 0)."""
     dx = (B_OUT - A_IN) / n
     _, z0 = fit()
     p_plug = (2.0 * Q - z0) / 3.0  # the plug's pressure -tr(sigma)/3
+    if pressure is None:
+        pressure = lambda r: np.where(r < A_IN, p_plug, 0.0)  # noqa: E731
     solid = cs.LinearElastic(rho0=1.0, c0=np.sqrt(K), shear_modulus=G)
     sc = cs.Scene(geometry="rz", scheme=cases.scheme(scheme))
     sc.add_block(solid, lo=(0.0, 0.0), hi=(B_OUT, ROWS * dx), dx=dx, e=0.0,
-                 rho=lambda x: np.where(x[:, 0] < A_IN, 1.0 + p_plug / K, 1.0))
+                 rho=lambda x: 1.0 + pressure(x[:, 0]) / K)
     sc.set_boundary(0, hi="free", bounds=(0.0, 2.0 * B_OUT))
     sc.set_boundary(1, "periodic", "periodic", bounds=(0.0, ROWS * dx))
     return sc
@@ -164,6 +167,29 @@ def rates_at_rest(sim, n):
              dS[0][col == k].mean() / p_exact) for k in range(first - 3, first + 4)]
 
 
+def exact_state(r):
+    """The exact final stress (sigma_rr, sigma_tt, sigma_zz) and pressure at r: the plug's uniform
+    (-P, -P, lambda 2 C1), Lame's in the tube with the same axial stress."""
+    p_exact, _ = fit()
+    srr, stt = lame(np.maximum(r, A_IN), p_exact)
+    plug = r < A_IN
+    srr, stt = np.where(plug, -p_exact, srr), np.where(plug, -p_exact, stt)
+    szz = np.full_like(r, 2.0 * LAM * p_exact / (2.0 * (LAM + G) * (B_OUT**2 / A_IN**2 - 1.0)))
+    return srr, stt, szz, -(srr + stt + szz) / 3.0
+
+
+def exact_at_rest(n=20, scheme="tkc-muscl", threads=1):
+    """Print the rates at rest of the exact final state set on the lattice (positions undisplaced),
+    per column near r = a (README.md, "Relaxation")."""
+    sim = cs.Simulation(scene(n, scheme, pressure=lambda r: exact_state(r)[3]), threads=threads, progress=False)
+    srr, stt, szz, _ = exact_state(sim.x[0])
+    S = sim.field("S")
+    S[:] = 0.0
+    S[0], S[1], S[2] = srr + sim.p, szz + sim.p, stt + sim.p
+    for row in rates_at_rest(sim, n):
+        print("r = {:.4f}: at rest dv_r / P {:+.2e}, dS_tt / P {:+.2e}, dS_rr / P {:+.2e} per unit time".format(*row))
+
+
 def table(resolutions=(10, 20, 40), scheme="tkc-muscl"):
     """Print the table of README.md."""
     print("| scheme | n | rings | steps | P (error) | sigma_rr all / interior | sigma_tt all / interior | "
@@ -189,4 +215,4 @@ def at_rest(n=20, scheme="tkc-muscl", threads=1):
 
 if __name__ == "__main__":
     from pycsph.cli import script_main
-    sys.exit(script_main(sys.modules[__name__], commands={"table": table, "at_rest": at_rest}))
+    sys.exit(script_main(sys.modules[__name__], commands={"table": table, "at_rest": at_rest, "exact_at_rest": exact_at_rest}))
