@@ -245,6 +245,11 @@ class RunReport:
             self.stream.write(text + "\n")
             self.stream.flush()
 
+    def shows_setup(self):
+        """Whether notice or event lines reach anything (a log, the live line or a verbose
+        terminal): where none does, the run start does not compute them (they read fields)."""
+        return bool(self.log or self.line or self.verbose)
+
     def event(self, text):
         """Something happened (a file written): to the log, and to the terminal if verbose."""
         if self.log:

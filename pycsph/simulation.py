@@ -526,7 +526,9 @@ class Simulation:
         try:
             if log:
                 log.header(self, t_end, max_steps, series, self.restarted_from)
-            lines, viscous = viscosity_lines(self)
+            # the estimates read the fields (handing out mat marks it written: the library would
+            # check every particle before the first step), so only where a line is shown
+            lines, viscous = viscosity_lines(self) if report.shows_setup() else ([], False)
             for line in lines:  # on the terminal too in a scene with a viscous material
                 (report.notice if viscous else report.event)(line)
             for s in series:

@@ -13,7 +13,7 @@ load of other jobs hits all alike): the CPU time of a step that rebuilt minus th
 that did not is the rebuild's cost (median over rebuilds); entries and the count inside the
 support are taken at the end of the run.
 
-    python benchmarks/neighbours/run.py [--dim 3] [--side 32] [--skins 0.1,0.15,0.2,0.25,0.35]
+    python benchmarks/neighbours/run.py [--dim 3] [--side 32] [--skins 0.1,0.15,0.2,0.25,0.35] [--scheme plain]
 """
 import argparse
 import pathlib
@@ -32,8 +32,13 @@ sys.path.insert(0, str(HERE.parent))
 from common import lattice_scene, support_pairs  # noqa: E402
 
 
+#: --scheme: the default (TKC-MUSCL, RK2), or plain CSPH with explicit Euler (the ceiling's scenes)
+SCHEMES = {"default": {}, "plain": dict(integrator="euler", correction="none", reconstruction="none")}
+SCHEME = {}  # the options of --scheme (main)
+
+
 def scheme(skin):
-    return cs.Scheme(skin=skin)  # the default scheme: TKC-MUSCL, RK2
+    return cs.Scheme(skin=skin, **SCHEME)
 
 
 def disordered_state(dim, side, steps):
@@ -96,10 +101,13 @@ def main():
     ap.add_argument("--skins", default="0.1,0.15,0.2,0.25,0.35")
     ap.add_argument("--steps", type=int, default=40)
     ap.add_argument("--evolve", type=int, default=60)
+    ap.add_argument("--scheme", choices=sorted(SCHEMES), default="default",
+                    help="default: TKC-MUSCL, RK2; plain: plain CSPH, explicit Euler")
     args = ap.parse_args()
+    SCHEME.update(SCHEMES[args.scheme])
     skins = [float(s) for s in args.skins.split(",")]
     states = {"lattice": None, "disordered": disordered_state(args.dim, args.side, args.evolve)}
-    print(f"# {args.dim}D gas, {args.side ** args.dim} particles, default scheme (TKC-MUSCL, RK2), one thread, "
+    print(f"# {args.dim}D gas, {args.side ** args.dim} particles, {args.scheme} scheme, one thread, "
           f"{args.steps} steps per skin; us of CPU per particle")
     print("| state | skin | list entries | inside support | share inside | rebuilds/step | step | rebuild | "
           "mean step |")
