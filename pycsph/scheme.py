@@ -61,7 +61,8 @@ class Scheme:
         Neighbour-list skin in units of the pair's smoothing length h_ab, in
         (0, 2]: the lists hold the pairs closer than (2 + skin) h_ab and are
         rebuilt once a particle has moved skin h / 2. None (default) takes the
-        library's 1.0 in 1D (short lists, fewer rebuilds) and 0.25 in 2D and 3D.
+        library's 1.0 in 1D (short lists, fewer rebuilds), 0.25 in 2D and 0.15 in
+        3D (chosen by measurement, docs/performance.md).
         A periodic axis must be longer than twice the list reach (2 + skin) h_max.
     dt_growth : float
         Largest ratio of consecutive time steps, >= 1. Default 1.1.

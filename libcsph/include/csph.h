@@ -165,8 +165,9 @@ enum csph_viscosity_control { CSPH_VCTL_OFF = 0, CSPH_VCTL_ON = 1 };
   REAL(dt_min, 1, 0.0, INFINITY, CSPH_PARAM_HI_OPEN, CSPH_ALL(0.0), 0, \
             "run-time guard (s): the run stops with CSPH_ERR_PHYSICS when dt falls below it; 0: off") \
   /* 1D lists are short (about 6 entries at k_h 1.45, one block of CSPH_LANES): a wide skin adds no work \
-   * to the pair loops there and saves rebuilds (docs/performance.md) */ \
-  REAL(skin, 1, 0.0, 2.0, CSPH_PARAM_LO_OPEN, CSPH_BY_DIM(1.0, 0.25, 0.25), 0, \
+   * to the pair loops there and saves rebuilds; 3D: 0.15, cheaper than 0.1 and 0.25 on the lattice and \
+   * on a disordered flow, 2D: 0.25, 0.15 only gains in the flow (docs/performance.md, "Neighbour lists") */ \
+  REAL(skin, 1, 0.0, 2.0, CSPH_PARAM_LO_OPEN, CSPH_BY_DIM(1.0, 0.25, 0.15), 0, \
             "neighbour-list skin in units of the pair's h_ab: lists hold the pairs closer than (2 + skin) h_ab") \
   REAL(artificial_stress, 1, 0.0, 5.0, 0, CSPH_ALL(0.0), 0, \
             "Monaghan's artificial stress factor eps in scenes with strength (docs/theory/artificial-stress.md); 0: off") \

@@ -96,7 +96,7 @@ static void choices_are_the_enum_values(csph_ctx *ctx) {
 
 /* csph_config_default and csph_material_default give the values the header documents. */
 static void documented_defaults(csph_ctx *ctx) {
-  const double skin[3] = {1.0, 0.25, 0.25};
+  const double skin[3] = {1.0, 0.25, 0.15};
   for (int dim = 1; dim <= 4; ++dim) {
     csph_config cfg;
     double v;
