@@ -86,6 +86,7 @@ typedef struct csph_flux_view {
   const int64_t *id, *start;
   const int32_t *mat, *list;
   int32_t open_bits; /* open interfaces: a pair whose material ids differ in these bits is open */
+  int32_t body_bits; /* the bits of a material id that name the material (not the rigid-image mark) */
 #define CSPH_VIEW_OUTPUT(member, id) double *member;
   CSPH_FLUX_OUTPUTS(CSPH_VIEW_OUTPUT)
 #undef CSPH_VIEW_OUTPUT

@@ -27,6 +27,7 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
   fv->mat = CSPH_I32(sim, MAT);
   /* between bodies (materials) when interfaces are open, else only at images in rigid walls */
   fv->open_bits = sim->cfg.interfaces == CSPH_INTERFACE_OPEN ? ~(int32_t)0 : CSPH_MAT_RIGID_IMAGE;
+  fv->body_bits = ~CSPH_MAT_RIGID_IMAGE;
   fv->start = sim->nb_start;
   fv->list = sim->nb_list;
 }

@@ -151,7 +151,9 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(pair_geometry_, D)(const csph_flu
 }
 
 /* The normal velocities and pressures fed to the solver: the particle values or, with MUSCL,
- * reconstructed to the contact point (METHOD 4.3), first order across material interfaces. With
+ * reconstructed to the contact point (METHOD 4.3), first order across material interfaces (an
+ * image in a rigid wall is its owner's material here: the wall mirrors the body, so a profile
+ * that runs linearly into the wall gives no jump at it, docs/boundaries.md). With
  * the vanleer-shock limiter the normal velocity of an approaching pair (u_a > u_b, the same test
  * from either side) is limited by minmod (docs/theory/sod-oscillation.md). */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_states_, D)(const csph_flux_view *fv, const PART *A, int32_t b,
@@ -167,7 +169,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_states_, D)(const csph_flu
   P->du_a = P->du_b = P->dp_a = P->dp_b = 0.0;
   for (int i = 0; i < D; ++i) P->dva[i] = P->dvb[i] = 0.0;
   if (!(T & CSPH_T_MUSCL)) return;
-  P->half = fv->mat[b] == A->mat ? 0.5 : 0.0;
+  P->half = (fv->mat[b] & fv->body_bits) == A->mat ? 0.5 : 0.0;
   for (int i = 0; i < D; ++i) {
     double ga = 0.0, gb = 0.0;
     for (int k = 0; k < D; ++k) {
