@@ -80,12 +80,17 @@ def test_prescribed_material_wraps_a_material():
 
 @pytest.mark.parametrize("scheme", ["csph", "tkc-muscl"])
 def test_bar_rebounds_from_a_rigid_wall_as_from_its_mirror_image(scheme):
-    """The rigid wall's images are the right bar of the two-bar collision, so the numbers agree to
-    round-off; against the symmetry plane the bar sticks and swings back (rebound < 0)."""
+    """The rigid wall's images are the right bar of the two-bar collision, so at first order the
+    numbers agree to round-off; with MUSCL the wall's pairs are reconstructed (the image is its
+    owner's material, the two bars are two bodies), so the bar loses less at the wall and rebounds
+    faster; against the symmetry plane the bar sticks and swings back (rebound < 0)."""
     two = BARS.run(50, scheme, threads=1)
     rigid = BARS.run(50, scheme, threads=1, wall="rigid")
-    for key in ("rebound", "kinetic", "gap end/dx"):
-        assert rigid.metrics[key] == pytest.approx(two.metrics[key], rel=1e-12, abs=1e-12), key
+    if scheme == "csph":
+        for key in ("rebound", "kinetic", "gap end/dx"):
+            assert rigid.metrics[key] == pytest.approx(two.metrics[key], rel=1e-12, abs=1e-12), key
+    else:
+        assert rigid.metrics["rebound"] > two.metrics["rebound"] + 1e-3
     assert rigid.metrics["rebound"] > 0.8
     assert abs(rigid.errors["energy drift"]) < 1e-12
     symmetry = BARS.run(50, scheme, threads=1, wall="symmetry")
@@ -162,10 +167,15 @@ def block_collision(wall, scheme):
 
 @pytest.mark.parametrize("scheme", ["csph", "tkc-muscl"])
 def test_a_2d_block_rebounds_from_a_rigid_wall_as_from_its_mirror_image(scheme):
-    """Measured: -14.196 and -16.662 m/s, both ways, to 1e-15; against the symmetry plane the
-    block is still pressed on it (+1.7 and +6.9 m/s)."""
-    two = block_collision(None, scheme)
-    assert block_collision("rigid", scheme) == pytest.approx(two, rel=1e-12)
+    """At first order the wall and the second block give the same rebound to round-off; with
+    TKC-MUSCL the wall's pairs are reconstructed (the two blocks' are not: two bodies), so the
+    block rebounds faster from the wall (measured -16.807 against -16.718 m/s); against the
+    symmetry plane the block is still pressed on it (+1.7 and +6.9 m/s)."""
+    two, rigid = block_collision(None, scheme), block_collision("rigid", scheme)
+    if scheme == "csph":
+        assert rigid == pytest.approx(two, rel=1e-12)
+    else:
+        assert rigid < two - 0.05
     assert two < -10.0 and block_collision("symmetry", scheme) > 0.0
 
 
