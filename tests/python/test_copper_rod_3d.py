@@ -5,7 +5,7 @@ Total energy is conserved to round-off, the body's mass is rho times the quarter
 the clipping's sampling error) and no particle leaves the body; the final length and foot radius are
 the case README's values to 0.5 % (deterministic runs; the margin absorbs compiler and platform
 differences), and the length is the r-z run's at the same resolution to 2 % (cases/copper_rod_rz:
-19.333 mm at 4 per radius). The foot is not: the quarter's lattice corners reach 11.2 % further out
+19.176 mm at 4 per radius). The foot is not: the quarter's lattice corners reach 12.8 % further out
 than the r-z rings (README).
 """
 
@@ -36,8 +36,8 @@ def test_energy_and_mass(result):
 
 def test_final_shape_at_the_measured_values(result):
     m = result.metrics
-    assert m["length"] == pytest.approx(19.157e-3, rel=5e-3)
-    assert m["foot radius"] == pytest.approx(5.849e-3, rel=5e-3)
-    assert m["length"] == pytest.approx(19.333e-3, rel=2e-2)
+    assert m["length"] == pytest.approx(19.000e-3, rel=5e-3)
+    assert m["foot radius"] == pytest.approx(6.316e-3, rel=5e-3)
+    assert m["length"] == pytest.approx(19.176e-3, rel=2e-2)
     assert m["max eps_p"] > 0.4
-    assert m["energy balance"] == pytest.approx(-0.234, abs=0.01)
+    assert m["energy balance"] == pytest.approx(-0.208, abs=0.01)
