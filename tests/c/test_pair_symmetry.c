@@ -14,6 +14,7 @@
 
 #include "flux_common.h"
 #include "pair/conduction.h"
+#include "pressure_range.h"
 #include "scenes.h"
 
 static void randomise(csph_sim *sim, uint64_t *seed) {
@@ -41,6 +42,7 @@ static void randomise(csph_sim *sim, uint64_t *seed) {
     /* Shepard sums on both sides of the viscosity control's free-surface threshold 0.98 */
     CSPH_R(sim, SUPPORT)[i] = 0.9 + 0.2 * test_rand(seed);
   }
+  test_pressure_range(sim, seed);
 }
 
 /* F_ab of the two particles of sim (index 0 and 1), as the pair loop computes it (METHOD 2.2). */
@@ -92,7 +94,7 @@ int main(void) {
       OK(ctx, csph_sim_resize(sim, 2));
       /* the fields the VISC and VISCCTL variants read (grad_v, support: the library has them only
        * in viscous scenes, which exclude strength; wall_n is read only with prescribed particles) */
-      sim->need |= CSPH_NEED_VISC | CSPH_NEED_VISCCTL;
+      sim->need |= CSPH_NEED_VISC | CSPH_NEED_VISCCTL | CSPH_NEED_TWOSHOCK_MUSCL; /* and the two-shock MUSCL pressure range */
       OK(ctx, csph_parts_reset(sim, 2));
       sim->cfg.conduction = 0.7; /* read by the CONDUCT variants (refused with strength at resize) */
       sim->cfg.conduction_pairs = draw % 3 == 0 ? CSPH_COND_APPROACHING : CSPH_COND_ALL; /* its pair test is odd too */

@@ -21,6 +21,7 @@
 #include <stdlib.h>
 
 #include "flux_common.h"
+#include "pressure_range.h"
 #include "scenes.h"
 
 typedef struct {
@@ -56,8 +57,8 @@ static csph_sim *two_material_box(csph_ctx *ctx, int dim, int wendland, int n, u
   for (int k = 0; k < dim; ++k) total *= n;
   OK(ctx, csph_sim_resize(sim, total));
   /* the fields the VISC and VISCCTL variants read (wall_n, support; the library has them only in
-   * viscous scenes, which exclude strength) */
-  sim->need |= CSPH_NEED_VISC | CSPH_NEED_VISCCTL;
+   * viscous scenes, which exclude strength) and the two-shock MUSCL ones' pressure range */
+  sim->need |= CSPH_NEED_VISC | CSPH_NEED_VISCCTL | CSPH_NEED_TWOSHOCK_MUSCL;
   OK(ctx, csph_parts_reset(sim, total));
   /* the coefficient the CONDUCT variants read (set after resize: the library refuses it in a scene
    * with strength) */
@@ -98,6 +99,7 @@ static csph_sim *two_material_box(csph_ctx *ctx, int dim, int wendland, int n, u
    * put pairs on both sides of its threshold) and the view gets the control's coefficients */
   sim->terms |= CSPH_T_VISCCTL;
   OK(ctx, csph_rhs(sim));
+  test_pressure_range(sim, &seed);
   return sim;
 }
 
@@ -115,11 +117,12 @@ static csph_sim *rz_box(csph_ctx *ctx, int n, uint64_t seed) {
   const csph_material solid = test_plastic_solid();
   csph_sim *sim = test_random_box_of(ctx, &cfg, n, 0.4, seed, &solid);
   OK(ctx, csph_sim_advance(sim, 1e30, 5, 0.0));
-  sim->need |= CSPH_NEED_VISC | CSPH_NEED_VISCCTL | CSPH_NEED_VISC_RZ;
+  sim->need |= CSPH_NEED_VISC | CSPH_NEED_VISCCTL | CSPH_NEED_VISC_RZ | CSPH_NEED_TWOSHOCK_MUSCL;
   OK(ctx, csph_fields_reserve(sim, sim->cap + 1, sim->n));
   sim->viscosity[0] = 0.05;
   sim->terms |= CSPH_T_VISCCTL;
   OK(ctx, csph_rhs(sim));
+  test_pressure_range(sim, &seed);
   return sim;
 }
 
