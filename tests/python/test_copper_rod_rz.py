@@ -44,3 +44,17 @@ def test_no_particle_leaves_and_the_energy_balance_is_the_measured_one(result):
     m = result.metrics
     assert m["loose"] == 0
     assert m["energy balance"] == pytest.approx(-0.1668, abs=0.005)
+
+
+@pytest.mark.xfail(strict=True, reason="issue 16: the anvil's foot is 10 % short of the wall's at 6 per "
+                                        "radius (cases/copper_rod_rz/README.md, 'On an anvil')")
+def test_an_anvil_of_prescribed_particles_gives_the_wall_impact(result):
+    """Issue 16's target: final length and foot radius within 1 % of the rigid wall's."""
+    anvil = ROD.run(6, "tkc-muscl", threads=1, wall="anvil").metrics
+    assert anvil["length"] == pytest.approx(result.metrics["length"], rel=0.01)
+    assert anvil["foot radius"] == pytest.approx(result.metrics["foot radius"], rel=0.01)
+
+
+def test_the_anvil_is_checked():
+    with pytest.raises(ValueError, match="wall must be"):
+        ROD.scene(6, "tkc-muscl", wall="floor")
