@@ -7,6 +7,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "cbrt.h"
 #include "csph.h"
 #include "errors.h"
 
@@ -176,9 +177,10 @@ int csph_parts_remove(csph_sim *sim, const uint8_t *keep);
 #define CSPH_I64(sim, id) ((int64_t *)(sim)->field[CSPH_F_##id])
 
 /* ---- smoothing length (METHOD 2.3) */
-/* h = k_h (m/rho)^(1/d): the d-th root by sqrt and cbrt, several times cheaper than pow */
+/* h = k_h (m/rho)^(1/d): the d-th root by sqrt and csph_cbrt (cbrt.h: a quarter of libm's cbrt's
+ * instructions, to within one ulp as it), several times cheaper than pow */
 static inline double csph_smoothing_length(double k_h, double volume, int dim) {
-  return k_h * (dim == 1 ? volume : (dim == 2 ? sqrt(volume) : cbrt(volume)));
+  return k_h * (dim == 1 ? volume : (dim == 2 ? sqrt(volume) : csph_cbrt(volume)));
 }
 
 /* ---- geometry */
