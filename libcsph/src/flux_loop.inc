@@ -7,7 +7,9 @@
  * Gather form: each real particle a sums over its neighbour list and writes only itself. Each
  * pair's Riemann problem is solved in its canonical orientation (lower global id is the left
  * state, METHOD 3.7), so the two visits of a pair produce exactly opposite tractions and the
- * same contact velocity: momentum and total energy are conserved to round-off.
+ * same contact velocity: momentum and total energy are conserved to round-off. The plain fluid
+ * solve (no reconstruction, acoustic impedances) gets the same from sums and differences of the two
+ * sides instead, without the ids (normal_contact).
  *
  * The physics is in value-only pieces (the headers in pair/): the contact solver, the reconstruction, the
  * kernel correction and one function per optional term. This file gathers the values they need
@@ -240,6 +242,22 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(face_in_range_, D)(const csph_flu
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_contact_, D)(const csph_flux_view *fv, const PART *A, int32_t b,
                                                                  const PAIR *P, const int T, double *us,
                                                                  double *tsn) {
+  if (!(T & (CSPH_T_MUSCL | CSPH_T_TWOSHOCK))) {
+    /* The particle states (no reconstruction, acoustic impedances): the same solve without the
+     * canonical orientation. Written in sums and differences of the two sides, each exactly even or
+     * exactly odd under the exchange of a and b (which turns n into -n, u_a into -u_b and u_b into
+     * -u_a), so that u* comes out exactly odd and P* exactly even, fused multiply-adds included
+     * (every product of two such factors is again even or odd): Z_a u_a + Z_b u_b =
+     * ((Z_a + Z_b)(u_a + u_b) + (Z_a - Z_b)(u_a - u_b))/2 and Z_b p_a + Z_a p_b =
+     * ((Z_a + Z_b)(p_a + p_b) - (Z_a - Z_b)(p_a - p_b))/2 (METHOD 3.3). */
+    const double zs = A->Z + P->Z_b, zd = A->Z - P->Z_b, inv_z = 1.0 / zs;
+    const double dp = P->par - P->pbr;
+    const double zu = 0.5 * (zs * (P->uar + P->ubr) + zd * (P->uar - P->ubr));
+    const double zp = 0.5 * (zs * (P->par + P->pbr) - zd * dp);
+    *us = (zu + dp) * inv_z;
+    *tsn = (A->Z * P->Z_b * (P->ubr - P->uar) - zp) * inv_z;
+    return;
+  }
   const int s = P->swap;
   const double tL = csph_left(s, -P->par, -P->pbr), tR = csph_right(s, -P->par, -P->pbr);
   const double uL = csph_left(s, P->uar, -P->ubr), uR = csph_right(s, -P->uar, P->ubr);
@@ -554,13 +572,15 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
   double Ga[D * D][CSPH_LANES] = {{0}}, vmax[CSPH_LANES], acc_hoop[CSPH_LANES] = {0};
   for (int l = 0; l < CSPH_LANES; ++l) vmax[l] = A.c;
   const int64_t j_end = fv->start[a + 1];
-  for (int64_t j0 = fv->start[a]; j0 < j_end; j0 += CSPH_LANES)
+  for (int64_t j0 = fv->start[a]; j0 < j_end; j0 += CSPH_LANES) {
+    const int32_t left = (int32_t)(j_end - j0);
     for (int l = 0; l < CSPH_LANES; ++l) {
-      const int32_t b = csph_lane_neighbor(fv->list, j0 + l, j_end, a);
+      const int32_t b = csph_lane_entry(fv->list, j0, l, left, a);
       PAIR P;
       CSPH_CAT(pair_geometry_, D)(fv, &A, b, T, &P);
       CSPH_CAT(normal_states_, D)(fv, &A, b, T, &P);
-      P.swap = fv->id[b] < A.id;
+      /* the canonical orientation, where a solve needs it (the plain fluid's does not, normal_contact) */
+      P.swap = (T & (CSPH_T_STRENGTH | CSPH_T_TKC | CSPH_T_VISC | CSPH_T_MUSCL | CSPH_T_TWOSHOCK)) ? fv->id[b] < A.id : 0;
       if ((T & CSPH_T_TWOSHOCK) && (T & CSPH_T_MUSCL)) CSPH_CAT(face_in_range_, D)(fv, &A, b, &P);
       double Ustar[D] = {0}, Tstar[D], nt[D] = {0}, us = 0.0, tsn = 0.0;
       if (T & CSPH_T_STRENGTH) CSPH_CAT(elastic_contact_, D)(fv, &A, b, &P, T, Ustar, Tstar, nt, &tsn);
@@ -623,6 +643,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
       const double vs = P.q < CSPH_KAPPA ? 0.5 * (A.c + c_b) + approach : 0.0;
       vmax[l] = vs > vmax[l] ? vs : vmax[l];
     }
+  }
   if (T & CSPH_T_STRENGTH)
     for (int k = 0; k < D * D; ++k) fv->vgrad[k * fv->st + a] = csph_lane_sum(Ga[k]);
   fv->deps[a] = csph_lane_sum(acc_eps);

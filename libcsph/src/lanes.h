@@ -10,12 +10,21 @@
 
 #define CSPH_LANES 8
 
+
 /* Entry j of the list, or a itself past the end: a pair of a particle with itself has r = 0,
  * hence F = 0, and adds exactly nothing (the neighbour lists are allocated with CSPH_LANES
  * entries of slack, so the load stays inside the array). */
 static inline int32_t csph_lane_neighbor(const int32_t *list, int64_t j, int64_t end, int64_t a) {
   const int32_t b = list[j];
   return j < end ? b : (int32_t)a;
+}
+
+/* Entry j0 + l of the list, or a itself when l >= left (left = the entries from j0 to the list's end):
+ * csph_lane_neighbor with a 32-bit test (one vector compare per block instead of 64-bit ones and
+ * their packing). */
+static inline int32_t csph_lane_entry(const int32_t *list, int64_t j0, int l, int32_t left, int64_t a) {
+  const int32_t b = list[j0 + l];
+  return l < left ? b : (int32_t)a;
 }
 
 static inline double csph_lane_sum(const double *v) {

@@ -26,7 +26,8 @@ def lane_loop_line(source_root):
     path = os.path.join(source_root, "libcsph", "src", "flux_loop.inc")
     lines = open(path).read().splitlines()
     block = next(i for i, s in enumerate(lines) if re.search(r"for \(int64_t j0 = ", s))
-    return block + 2  # 1-based: the line after the block loop
+    lane = next(i for i in range(block + 1, len(lines)) if re.search(r"for \(int l = ", lines[i]))
+    return lane + 1  # 1-based
 
 
 def visc_bit(source_root):
