@@ -47,7 +47,7 @@ def test_no_particle_leaves_and_the_energy_balance_is_the_measured_one(result):
     assert m["energy balance"] == pytest.approx(-0.1213, abs=0.005)
 
 
-@pytest.mark.xfail(strict=True, reason="issue 16: the anvil's foot is 10 % short of the wall's at 6 per "
+@pytest.mark.xfail(strict=True, reason="issue 16: the anvil's foot is 12 % short of the wall's at 6 per "
                                         "radius (cases/copper_rod_rz/README.md, 'On an anvil')")
 def test_an_anvil_of_prescribed_particles_gives_the_wall_impact(result):
     """Issue 16's target: final length and foot radius within 1 % of the rigid wall's."""
