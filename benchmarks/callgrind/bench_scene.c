@@ -1,7 +1,8 @@
 /* A fixed workload for instruction counting (valgrind callgrind): a periodic random-state box
  * (tests/c/scenes.h) of gas or an elastic solid, plain CSPH, TKC, MUSCL or TKC-MUSCL, RK2, one
- * thread.
- *   bench_scene DIM elastic|gas plain|tkc|muscl|tkc-muscl SIDE STEPS */
+ * thread; tkc-muscl-strong (gas only) is pycsph.cases' scheme of that name: TKC-MUSCL with vanleer-shock,
+ * conduction 0.5 in pairs that do not separate and the two-shock solver (with its face bound).
+ *   bench_scene DIM elastic|gas plain|tkc|muscl|tkc-muscl|tkc-muscl-strong SIDE STEPS */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,15 +11,16 @@
 
 int main(int argc, char **argv) {
   if (argc != 6) {
-    fprintf(stderr, "usage: %s DIM elastic|gas plain|tkc|muscl|tkc-muscl SIDE STEPS\n", argv[0]);
+    fprintf(stderr, "usage: %s DIM elastic|gas plain|tkc|muscl|tkc-muscl|tkc-muscl-strong SIDE STEPS\n", argv[0]);
     return 2;
   }
   const int dim = atoi(argv[1]), elastic = strcmp(argv[2], "elastic") == 0;
   const char *scheme = argv[3];
-  const int tkc = strcmp(scheme, "tkc") == 0 || strcmp(scheme, "tkc-muscl") == 0;
-  const int muscl = strcmp(scheme, "muscl") == 0 || strcmp(scheme, "tkc-muscl") == 0;
+  const int strong = strcmp(scheme, "tkc-muscl-strong") == 0;
+  const int tkc = strcmp(scheme, "tkc") == 0 || strcmp(scheme, "tkc-muscl") == 0 || strong;
+  const int muscl = strcmp(scheme, "muscl") == 0 || strcmp(scheme, "tkc-muscl") == 0 || strong;
   const int side = atoi(argv[4]), steps = atoi(argv[5]);
-  if (!tkc && !muscl && strcmp(scheme, "plain") != 0) {
+  if ((!tkc && !muscl && strcmp(scheme, "plain") != 0) || (strong && elastic)) {
     fprintf(stderr, "unknown scheme %s\n", scheme);
     return 2;
   }
@@ -32,6 +34,12 @@ int main(int argc, char **argv) {
   if (muscl) {
     cfg.reconstruction = CSPH_RECON_MUSCL;
     cfg.limiter = elastic ? CSPH_LIM_MINMOD : CSPH_LIM_VANLEER;
+  }
+  if (strong) {
+    cfg.limiter = CSPH_LIM_VANLEER_SHOCK;
+    cfg.conduction = 0.5;
+    cfg.conduction_pairs = CSPH_COND_APPROACHING;
+    cfg.solver = CSPH_SOLVER_TWO_SHOCK;
   }
   csph_material solid;
   csph_material_default(&solid);

@@ -88,11 +88,13 @@ REGIONS = (("ahead", -0.5, -0.26), ("fan", -0.26, 0.0), ("plateau", 0.0, 0.1), (
            ("shock", 0.27, 0.5))
 
 
-def started(n, scheme, t0, k_h=None, threads=1):
+def started(n, scheme, t0, k_h=None, threads=1, **overrides):
     """L1(rho) at t = 0.2 by region (REGIONS, and the total) of the tube with equal spacing 1/n
     started from the exact solution at t0 (masses rho dx; t0 = 0 is the step of ``run``), so that
-    the error the first steps at the discontinuity leave is what t0 > 0 takes away."""
-    settings = named_scheme(scheme, **({} if k_h is None else {"k_h": k_h}))
+    the error the first steps at the discontinuity leave is what t0 > 0 takes away; ``overrides``
+    are Scheme settings over the named scheme's (docs/theory/strong-shocks.md, "one change at a
+    time")."""
+    settings = named_scheme(scheme, **({} if k_h is None else {"k_h": k_h}), **overrides)
     dx = (SOD.view[1] - SOD.view[0]) / n
     if t0 == 0.0:
         sim = cs.Simulation(SOD.scene(n, settings, False, SOD.t_end), threads=threads, progress=False, log=None)
