@@ -59,9 +59,8 @@ def _add_run_options(parser):
     group.add_argument("--k-h", type=float, help="smoothing length factor h = k_h dx in "
                        "[0.8, 3] (default: the library's; sod_1d)")
     group.add_argument("--limiter", choices=list(_core.LIMITERS),
-                       help="MUSCL limiter (default: the materials', minmod with strength and "
-                            "superbee on the tangential components of yielded pairs; a limiter given "
-                            "here holds in every pair; copper_impact_1d, elastic_wave, rings_2d)")
+                       help="MUSCL limiter (default: the materials', minmod with strength; "
+                            "copper_impact_1d, elastic_wave, rings_2d)")
     group.add_argument("--artificial-stress", type=float, metavar="EPS",
                        help="artificial stress factor in [0, 5] (default 0; rings_2d)")
     group.add_argument("--interfaces", choices=list(_core.INTERFACES),
