@@ -112,6 +112,17 @@ class Scheme:
     viscosity_control_kappa : float
         kappa_c of METHOD 6.3 in [0, 2]: the share of that dissipation the
         control removes. Default 1 (all of it).
+    background_pressure : float
+        A pressure p_ref >= 0 that the momentum equation takes as zero: its pair
+        tractions are T* + p_ref n (and the r-z hoop force that of sigma + p_ref I),
+        while continuity, the contact velocity and the energy keep p. A constant
+        stress has no divergence, so the equations are unchanged and momentum and
+        energy stay exact; a uniform pressure p = p_ref then exerts no force on any
+        arrangement of the particles, which removes the round-off growth of a gas
+        at rest on the lattice (its rate falls with p - p_ref). Keep it at or below
+        the lowest pressure of the flow: where p < p_ref the pair force is tensile
+        and the lattice unstable. Runs the generic pair loop. Default 0 (off;
+        docs/theory/axisymmetric.md, "Round-off growth").
     """
 
     integrator: str = "rk2"
@@ -133,6 +144,7 @@ class Scheme:
     kernel_core: str = "none"
     viscosity_control: str = "off"
     viscosity_control_kappa: float = 1.0
+    background_pressure: float = 0.0
 
     def __post_init__(self):
         self.validate()

@@ -195,6 +195,12 @@ enum csph_viscosity_control { CSPH_VCTL_OFF = 0, CSPH_VCTL_ON = 1 };
   REAL(viscosity_control_kappa, 1, 0.0, 2.0, 0, CSPH_ALL(1.0), 0, \
             "kappa_c of METHOD 6.3: the share of the pairs' estimated shear dissipation that the control removes " \
             "(1: all of it; the shear wave then decays at the physical viscosity, docs/theory/viscosity.md)") \
+  REAL(background_pressure, 1, 0.0, INFINITY, CSPH_PARAM_HI_OPEN, CSPH_ALL(0.0), 0, \
+            "background pressure p_ref that the momentum equation's pair tractions and hoop force take as zero " \
+            "(T* + p_ref n~, METHOD 3.5 and 7.2; continuity and energy keep p): a uniform p = p_ref is then at " \
+            "rest for any particle arrangement, and the lattice's round-off growth falls with p - p_ref; at most " \
+            "the lowest pressure of the flow (below it the pair force is tensile and the lattice unstable; " \
+            "docs/theory/axisymmetric.md, 'Round-off growth'); 0: off") \
   CHOICE(bc_lo, 3, CSPH_ALL(CSPH_BC_FREE), 0, "boundary at the lower end of each axis", "free", "symmetry", \
               "periodic", "rigid") \
   CHOICE(bc_hi, 3, CSPH_ALL(CSPH_BC_FREE), 0, "boundary at the upper end of each axis", "free", "symmetry", \

@@ -24,7 +24,14 @@
  *                   expanding side to its EOS range (4.3, csph_bound_face)
  *   optional terms  open interfaces, artificial stress, physical viscosity, heat conduction
  *   accumulate      continuity, momentum, energy, contact velocity gradient (3.5, 3.6, 5.3); in r-z
- *                   the hoop sources of continuity and radial momentum (7.2, hoop_sources)
+ *                   the hoop sources of continuity and radial momentum (7.2, hoop_sources); with
+ *                   a background pressure p_ref the momentum equation's traction is T* + p_ref n~
+ *                   (n~ the traction normal: n, or the C2 normal with TKC) and its hoop force
+ *                   -(sigma_tt + p_ref) k_a / rho: a constant added to the stress, exact in the
+ *                   continuum, that removes a uniform p = p_ref's force on any arrangement of the
+ *                   particles (its lattice stiffness, docs/theory/axisymmetric.md "Round-off
+ *                   growth"); the pair term stays odd in a, b (n~_ba = -n~_ab), so momentum and
+ *                   energy are kept; continuity, U* and the power T*.U* keep p
  *   signal speed    for the time step (10.3)
  */
 #ifndef CSPH_RZ
@@ -486,6 +493,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(hoop_sources_, D)(const csph_flux
   const double d_tt = A->v[0] * k_a;
   fv->deps[a] += d_tt;
   double minus_sigma_tt = (T & CSPH_T_STRENGTH) ? A->p - fv->S[2 * fv->st + a] : A->p;
+  if (T & CSPH_T_BGPRESS) minus_sigma_tt -= fv->cfg->background_pressure; /* as the pair tractions (accumulate) */
   if (T & CSPH_T_VISC) /* the viscous hoop stress tau_tt (METHOD 7.4) of the hoop strain rate D_tt = U^r k_a */
     minus_sigma_tt -= csph_viscous_hoop_stress(fv->viscosity[A->mat], A->gv, d_tt);
   fv->dv[a] += minus_sigma_tt * k_a * A->inv_rho;
@@ -609,6 +617,10 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
         acc_E[l] += w * A.inv_rho * (tsn * us);       /* abstract (8) */
       }
       for (int k = 0; k < D; ++k) acc_v[k][l] += w * A.inv_rho * Tstar[k]; /* abstract (7) */
+      if (T & CSPH_T_BGPRESS) { /* background pressure: the momentum equation's T* + p_ref n~ (below) */
+        const double pw = w * A.inv_rho * fv->cfg->background_pressure;
+        for (int k = 0; k < D; ++k) acc_v[k][l] += pw * (vector_contact ? nt[k] : P.n[k]);
+      }
       if (T & CSPH_T_CONDUCT) {
         /* r-z: m_b becomes rho_b A_b r_c / r_a, the ring weight's (METHOD 7.2), so that m_a times
          * the rate is pi rho_a rho_b A_a A_b (r_a + r_b) (...) and stays odd in a, b */

@@ -58,8 +58,8 @@ static inline int csph_terms_valid(int mask) { return mask >= 0 && mask <= CSPH_
   (CSPH_T_CONTACT | CSPH_T_ARTSTRESS | CSPH_T_SHOCKLIM | CSPH_T_CONDUCT | CSPH_T_TWOSHOCK | CSPH_T_VISC | CSPH_T_VISCCTL)
 
 /* Research options that run in the generic loop only (no compiled variant: the build stays as it
- * is, and a scene without them pays nothing): the kernel floor. */
-#define CSPH_T_GENERIC_ONLY CSPH_T_CORE
+ * is, and a scene without them pays nothing): the kernel floor, the background pressure. */
+#define CSPH_T_GENERIC_ONLY (CSPH_T_CORE | CSPH_T_BGPRESS)
 
 /* Masks with a compiled pair loop: every valid mask with the cubic spline (the default kernel);
  * with the Wendland kernel those without optional terms; none with a generic-only term; the

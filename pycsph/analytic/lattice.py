@@ -105,14 +105,18 @@ def pressure_stiffness(k, k_h, lattice="square", kernel="cubic", stretch=1.0):
 
 
 def growth_rate(k, k_h, lattice="square", kernel="cubic", correction="none", stretch=1.0, p=1.0, rho=1.0,
-                gamma=1.4):
+                gamma=1.4, background=0.0):
     """Largest real part of the eigenvalues of the linearised first-order CSPH at wavevector k
     (spacing 1); positive: the lattice at rest is unstable to that wave. correction "tkc": the C
     normal L^-1 n in continuity and the C2 normal in the tractions (METHOD 5.2-5.3), with the
     changes of L with the positions and the volumes. stretch: the lattice stretched by that factor
-    in x and compressed by it in y (a uniform strain at constant volume)."""
+    in x and compressed by it in y (a uniform strain at constant volume). background: the scheme's
+    background_pressure p_ref, which the momentum equation's pair tractions take as zero
+    (T* + p_ref n~): the uniform pressure's terms (K, the volume and h changes of its pair sum) then
+    carry p - p_ref, the sound speed stays that of p."""
     S = _sums(k, k_h, lattice, kernel, stretch)
     c = np.sqrt(gamma * p / rho)
+    p = p - background  # the uniform pressure the pair force of the momentum equation sees
     if correction not in ("none", "tkc"):
         raise ValueError(f"correction must be 'none' or 'tkc', got {correction!r}")
     C0 = np.linalg.inv(S["L"]) if correction == "tkc" else np.eye(2)

@@ -98,6 +98,7 @@ int main(void) {
       OK(ctx, csph_parts_reset(sim, 2));
       sim->cfg.conduction = 0.7; /* read by the CONDUCT variants (refused with strength at resize) */
       sim->cfg.conduction_pairs = draw % 3 == 0 ? CSPH_COND_APPROACHING : CSPH_COND_ALL; /* its pair test is odd too */
+      sim->cfg.background_pressure = 0.4; /* read by the BGPRESS variants: T* + p_ref n~ must stay odd */
       int64_t st;
       double *x = test_field(ctx, sim, "x", &st), *m = test_field(ctx, sim, "m", NULL);
       double *rho = test_field(ctx, sim, "rho", NULL), *p = test_field(ctx, sim, "p", NULL);

@@ -9,6 +9,8 @@
 - 1000 steps at rest in 2D Cartesian: the gas on the stable lattice (k_h = 1.2) and an elastic
   solid at the default k_h (its shear stiffness holds the lattice) stay at rest to round-off; the
   same in r-z is in test_rz.py and test_rz_strength.py.
+- The background pressure (Scheme.background_pressure = p): the model has no growing wave, and the
+  gas at rest at the default k_h stays at rest to round-off over 1000 steps (test_rz.py, 2D and r-z).
 """
 
 import numpy as np
@@ -37,6 +39,18 @@ def test_the_default_k_h_has_an_unstable_shear_wave_and_1_2_has_none():
     rate, k = lattice.largest_growth(1.55, m=32)
     assert rate > 0.2 and abs(k[0] - k[1]) < 1e-12  # 0.218 (c = 1.18, dx = 1) at 0.34 pi (1, 1)
     assert lattice.largest_growth(1.2, m=32)[0] < 1e-12
+
+
+def test_the_background_pressure_removes_the_growth_of_the_uniform_pressure_and_a_larger_one_is_tensile():
+    """The model with the scheme's background_pressure p_ref: the pair force's uniform part carries
+    p - p_ref, so at p_ref = p no wave grows (first order and TKC), at p_ref = 0.9 p the largest
+    rate is 0.15 of p_ref = 0's (0.033 against 0.218, m = 24), and above p the force is tensile and
+    the lattice unstable (0.12 at p_ref = 1.1 p)."""
+    base = lattice.largest_growth(1.55, m=24)[0]
+    for correction in ("none", "tkc"):
+        assert lattice.largest_growth(1.55, m=24, correction=correction, background=1.0)[0] < 1e-12
+    assert lattice.largest_growth(1.55, m=24, background=0.9)[0] < 0.2 * base
+    assert lattice.largest_growth(1.55, m=24, background=1.1)[0] > 0.1
 
 
 def test_a_strained_lattice_is_unstable_at_k_h_1_2():

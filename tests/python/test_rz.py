@@ -95,6 +95,60 @@ def test_a_perturbed_lattice_at_rest_decays_at_k_h_1_2_and_grows_at_1_55(k_h, gr
     assert (vmax > 1e-4) if grows else (vmax < 1e-9)
 
 
+def rest_box(geometry, scheme):
+    """The uniform gas box at rest (rho = p = 1) of rz_box, in 'rz' or in 2D Cartesian (symmetry
+    planes in x, periodic in y): the box of cases/sod_spherical_rz/rest.py."""
+    if geometry == "rz":
+        return rz_box(scheme, state="uniform")
+    scene = cs.Scene(2, scheme=scheme)
+    scene.add_block(cs.IdealGas(), lo=(0, 0), hi=(1, 1), dx=1 / N, rho=1.0, p=1.0)
+    scene.set_boundary(0, "symmetry", "symmetry", bounds=(0.0, 1.0))
+    scene.set_boundary(1, "periodic", "periodic", bounds=(0.0, 1.0))
+    return cs.Simulation(scene, threads=1, progress=False)
+
+
+@pytest.mark.parametrize("geometry", ["rz", "2d"])
+@pytest.mark.parametrize("scheme", ["csph", "tkc-muscl"])
+def test_a_gas_at_rest_stays_at_rest_over_1000_steps_at_the_default_k_h_with_its_background_pressure(geometry,
+                                                                                                     scheme):
+    """The issue's test at the default k_h = 1.55: with background_pressure = p the uniform
+    pressure exerts no force on any arrangement of the particles, so the lattice's shear waves do
+    not grow (measured max |v| / c 1e-16 to 1e-15 after 1000 steps; without it 1e-1 in r-z, 2e-3 in
+    2D, growing by 1e6 per 100 steps, cases/sod_spherical_rz/rest.py)."""
+    sim = rest_box(geometry, cases.scheme(scheme, background_pressure=1.0))
+    assert "bgpress" in sim.core.pair_loop()["terms"].split()
+    sim.run(1e9, max_steps=1000)
+    assert sim.step == 1000
+    assert np.abs(sim.v).max() < 1e-12 * np.sqrt(1.4)
+    assert np.abs(sim.rho - 1.0).max() < 1e-12
+
+
+def test_a_perturbed_lattice_at_rest_does_not_grow_at_the_default_k_h_with_the_background_pressure():
+    """The seeded box of the test above it (1e-8 c, first-order CSPH, 400 steps) at k_h = 1.55: 9.2e-2
+    without the background pressure, below the seed with p_ref = p (the shear waves are neutral)."""
+    c = np.sqrt(1.4)
+    rng = np.random.default_rng(1)
+    sim = rz_box(cases.scheme("csph", background_pressure=1.0), state="uniform", rho=1.0, p=1.0,
+                 v=lambda x: 1e-8 * c * (rng.random(x.shape) - 0.5))
+    sim.run(1e9, max_steps=400)
+    assert np.abs(sim.v).max() / c < 1e-8
+
+
+@pytest.mark.parametrize("scheme", ["csph", "tkc-muscl"])
+def test_axial_momentum_and_energy_are_conserved_with_a_background_pressure(scheme):
+    """T* + p_ref n~ is odd in a, b: the random box of the first test with p_ref = 0.4 (its p is 0.5
+    to 1.5) keeps sum m U^z and sum m E as tightly, and its motion differs from p_ref = 0."""
+    sim = rz_box(cases.scheme(scheme, background_pressure=0.4))
+    plain = rz_box(scheme)
+    pz0, e0, scale, _ = totals(sim)
+    sim.run(1e9, max_steps=200)
+    plain.run(1e9, max_steps=200)
+    pz, e, _, _ = totals(sim)
+    assert abs(pz - pz0) < 1e-12 * scale
+    assert abs(e - e0) < 1e-12 * abs(e0)
+    assert np.abs(sim.v - plain.v).max() > 1e-6
+
+
 def test_ring_masses_and_the_axis():
     scene = cs.Scene(geometry="rz")
     assert scene.dim == 2
