@@ -616,10 +616,12 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
         acc_eps[l] += w * (us - P.ua);                /* abstract (6) */
         acc_E[l] += w * A.inv_rho * (tsn * us);       /* abstract (8) */
       }
-      for (int k = 0; k < D; ++k) acc_v[k][l] += w * A.inv_rho * Tstar[k]; /* abstract (7) */
-      if (T & CSPH_T_BGPRESS) { /* background pressure: the momentum equation's T* + p_ref n~ (below) */
-        const double pw = w * A.inv_rho * fv->cfg->background_pressure;
-        for (int k = 0; k < D; ++k) acc_v[k][l] += pw * (vector_contact ? nt[k] : P.n[k]);
+      /* with a background pressure the momentum equation's T* + p_ref n~ (the header), summed before
+       * the weight: the canonical T* is odd bit for bit, so the sum is too */
+      const double p_ref = (T & CSPH_T_BGPRESS) ? fv->cfg->background_pressure : 0.0;
+      for (int k = 0; k < D; ++k) {
+        const double t_mom = (T & CSPH_T_BGPRESS) ? Tstar[k] + p_ref * (vector_contact ? nt[k] : P.n[k]) : Tstar[k];
+        acc_v[k][l] += w * A.inv_rho * t_mom; /* abstract (7) */
       }
       if (T & CSPH_T_CONDUCT) {
         /* r-z: m_b becomes rho_b A_b r_c / r_a, the ring weight's (METHOD 7.2), so that m_a times
