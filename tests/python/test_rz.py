@@ -113,8 +113,8 @@ def test_a_gas_at_rest_stays_at_rest_over_1000_steps_at_the_default_k_h_with_its
                                                                                                      scheme):
     """The issue's test at the default k_h = 1.55: with background_pressure = p the uniform
     pressure exerts no force on any arrangement of the particles, so the lattice's shear waves do
-    not grow (measured max |v| / c 1e-16 to 1e-15 after 1000 steps; without it 1e-1 in r-z, 2e-3 in
-    2D, growing by 1e6 per 100 steps, cases/sod_spherical_rz/rest.py)."""
+    not grow (measured max |v| = 0 after 1000 steps: T* + p n~ is 0 to the bit for equal states;
+    without it 1e-1 in r-z, 2e-3 in 2D, growing by 1e6 per 100 steps, cases/sod_spherical_rz/rest.py)."""
     sim = rest_box(geometry, cases.scheme(scheme, background_pressure=1.0))
     assert "bgpress" in sim.core.pair_loop()["terms"].split()
     sim.run(1e9, max_steps=1000)
