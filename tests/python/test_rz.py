@@ -149,6 +149,11 @@ def test_axial_momentum_and_energy_are_conserved_with_a_background_pressure(sche
     assert np.abs(sim.v - plain.v).max() > 1e-6
 
 
+def test_a_negative_background_pressure_is_refused():
+    with pytest.raises(ValueError, match="background_pressure"):
+        cases.scheme("csph", background_pressure=-0.1)
+
+
 def test_ring_masses_and_the_axis():
     scene = cs.Scene(geometry="rz")
     assert scene.dim == 2
