@@ -12,6 +12,8 @@ import uuid
 
 import numpy as np
 
+from . import integrity
+
 __all__ = ["require_h5py", "atomic_file", "hdf5_file", "remove_stale_temporaries", "put_json",
            "get_json", "attr_value", "error_text"]
 
@@ -72,7 +74,7 @@ def atomic_file(path, fsync=False):
 
 
 @contextlib.contextmanager
-def hdf5_file(path, fsync=False):
+def hdf5_file(path, fsync=False, seal=None):
     """Write an HDF5 file: built in memory, then written to disk atomically.
 
     Yields an ``h5py.File`` held in memory (HDF5's core driver); when the block
@@ -83,27 +85,36 @@ def hdf5_file(path, fsync=False):
     writing when the disk has less free space than the file's size, and no
     temporary is left. The cost is a copy of the file in memory while it is
     written.
+
+    ``seal``, a callable ``f -> (format, step, t)`` called on the finished file,
+    gives the file an integrity block (:mod:`pycsph.io.integrity`): an HDF5 user
+    block holding these values and the SHA-256 of the file's bytes.
     """
     h5py = require_h5py()
     path = pathlib.Path(path)
-    with h5py.File(f"{path}.{uuid.uuid4().hex}", "w", driver="core", backing_store=False) as f:
+    options = {} if seal is None else {"userblock_size": integrity.SIZE}
+    with h5py.File(f"{path}.{uuid.uuid4().hex}", "w", driver="core", backing_store=False,
+                   **options) as f:
         yield f
         f.flush()
-        image = f.id.get_file_image()
+        image = f.id.get_file_image()  # without the user block: its addresses start after it
+        parts = [image] if seal is None else [integrity.block(image, *seal(f)), image]
+    size = sum(len(part) for part in parts)
     path.parent.mkdir(parents=True, exist_ok=True)
     free = shutil.disk_usage(path.parent).free
-    if free < len(image):
-        raise OSError(errno.ENOSPC, f"no space left for {path}: it needs {_size(len(image))}, "
+    if free < size:
+        raise OSError(errno.ENOSPC, f"no space left for {path}: it needs {_size(size)}, "
                       f"the disk of {path.parent} has {_size(free)} free", str(path))
     try:
         with atomic_file(path, fsync=fsync) as tmp:
             with open(tmp, "wb") as out:
-                out.write(image)
+                for part in parts:
+                    out.write(part)
     except OSError as err:
         if err.errno != errno.ENOSPC:
             raise
         raise OSError(errno.ENOSPC, f"no space left for {path}: the disk filled while writing "
-                      f"its {_size(len(image))}", str(path)) from None
+                      f"its {_size(size)}", str(path)) from None
 
 
 def _size(nbytes):

@@ -1,6 +1,9 @@
 """Checkpoints: everything needed to continue a run bit for bit, validated on reading.
 
 Layout of a checkpoint file (HDF5)
+    user block (the first 512 bytes)
+        the integrity block (:mod:`pycsph.io.integrity`): the file's format,
+        size, step and t and the SHA-256 of all its bytes after the block.
     root attributes
         as in a snapshot (``format = "csph-checkpoint"``, versions, ``t``,
         ``step``, ``dim``, ``n``, JSON ``clock``, ``settings``, ``scheme``,
@@ -24,7 +27,11 @@ data. Files are built in memory, written under a temporary name, flushed to
 disk and renamed, so a crash leaves the previous checkpoint intact; a file
 damaged later (truncated copy, bad disk) is refused by
 :func:`read_checkpoint` with a :class:`CheckpointError` naming the file and
-what is wrong, including damage that HDF5 itself cannot parse.
+what is wrong. The integrity block is checked first, with plain file I/O,
+so that HDF5 never parses a damaged file (damaged HDF5 metadata can crash the
+process inside HDF5). A checkpoint written before the block existed (one that
+starts with the HDF5 signature) is read as before: HDF5 opens it and the
+digests inside it are checked after.
 """
 
 import hashlib
@@ -34,6 +41,7 @@ import pathlib
 
 import numpy as np
 
+from . import integrity
 from ._files import attr_value, error_text, hdf5_file, put_json, require_h5py
 from .metadata import run_metadata
 from .series import OutputSeries
@@ -108,7 +116,7 @@ def write_checkpoint(sim, path, python_state=None):
         fields = {name: gather_by_id(comm, sim.core.field(name), ids) for name in names}
         if comm.rank != 0:
             return path
-    with hdf5_file(path, fsync=True) as f:
+    with hdf5_file(path, fsync=True, seal=lambda f: (FORMAT, f.attrs["step"], f.attrs["t"])) as f:
         write_attributes(f.attrs, meta, FORMAT, FORMAT_VERSION)
         put_json(f.attrs, "python", python_state or {})
         put_json(f.attrs, "fields", names)
@@ -154,9 +162,15 @@ def read_checkpoint(path, rows=None):
     """
     h5py = require_h5py()
     try:
-        f = h5py.File(path, "r")
+        integrity.verify(path)  # before HDF5 parses anything
     except FileNotFoundError:
         _fail(path, "no such file")
+    except integrity.Damaged as err:
+        _fail(path, str(err))
+    except OSError as err:
+        _fail(path, f"the file cannot be read ({error_text(err)})")
+    try:
+        f = h5py.File(path, "r")
     except Exception as err:  # noqa: BLE001 - OSError mostly; any error of h5py's opening
         _fail(path, f"not a readable HDF5 file, probably truncated or corrupt ({error_text(err)})")
     try:

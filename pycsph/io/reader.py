@@ -6,7 +6,7 @@ import pathlib
 import numpy as np
 
 from ._files import attr_value, error_text, get_json, require_h5py
-from . import checkpoint, snapshots
+from . import checkpoint, integrity, snapshots
 
 __all__ = ["Snapshot", "Run", "load", "open_run"]
 
@@ -119,6 +119,12 @@ def load(path):
     if not path.is_file():
         raise FileNotFoundError(f"no snapshot file {path}")
     h5py = require_h5py()
+    leading = integrity.file_kind(path)
+    if leading == "sealed":  # a checkpoint: read_checkpoint checks it before HDF5 opens it
+        return _load_checkpoint(path)
+    if leading == "other":
+        raise ValueError(f"{path} is not a pycsph snapshot or checkpoint: it starts with neither "
+                         "the HDF5 signature nor an integrity block (another file, or damaged)")
     try:
         with h5py.File(path, "r") as f:
             kind = attr_value(f.attrs.get("format"))
@@ -140,10 +146,17 @@ def _scan(directory, wanted):
         return out
     for path in directory.glob("*.h5"):
         try:
+            leading = integrity.file_kind(path)
+            if leading == "sealed":  # listed from its integrity block, without HDF5
+                sealed = integrity.header(path)
+                if sealed["format"] == wanted:
+                    out.append((sealed["step"], sealed["t"], path))
+            if leading != "hdf5":
+                continue
             with h5py.File(path, "r") as f:
                 if attr_value(f.attrs.get("format")) == wanted:
                     out.append((int(f.attrs["step"]), float(f.attrs["t"]), path))
-        except (OSError, KeyError):
+        except (OSError, KeyError, integrity.Damaged):
             continue  # not ours, or damaged: listed by neither series
     return sorted(out)
 

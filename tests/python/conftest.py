@@ -11,6 +11,8 @@ import importlib
 import os
 import sys
 
+import pytest
+
 _ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
@@ -28,3 +30,20 @@ try:
     importlib.import_module("pycsph")  # cached in sys.modules for every test module
 except ImportError as err:
     raise ImportError(f"pycsph is not installed ({err}); run: pip install \".[test]\"") from err
+
+
+@pytest.fixture
+def unsealed(tmp_path):
+    """A copy of a checkpoint without its integrity block (pycsph.io.integrity): a file as
+    checkpoints were written before the block, with the same attributes and fields."""
+    h5py = pytest.importorskip("h5py")
+
+    def copy(path):
+        out = tmp_path / f"unsealed-{path.name}"
+        with h5py.File(path, "r") as src, h5py.File(out, "w") as dst:
+            for key, value in src.attrs.items():
+                dst.attrs[key] = value
+            src.copy("fields", dst)
+        return out
+
+    return copy

@@ -36,10 +36,11 @@ def test_the_rows_are_those_of_the_whole_read(path, monkeypatch):
         assert all(np.array_equal(read[name], part["fields"][name]) for name in read)
 
 
-def test_a_changed_value_is_refused_when_reading_rows(path, tmp_path, monkeypatch):
+def test_a_changed_value_is_refused_when_reading_rows(path, monkeypatch, unsealed):
+    """In a checkpoint without the integrity block (as written before it), so that the
+    digest of the fields read in pieces is what refuses it."""
     monkeypatch.setattr(checkpoint, "_PIECE", 7)
-    changed = tmp_path / "changed.h5"
-    changed.write_bytes(path.read_bytes())
+    changed = unsealed(path)
     with h5py.File(changed, "r+") as f:
         f["fields/m"][-1] *= 1.0 + 2.0**-40  # the checksums of HDF5 recomputed: only the digest knows
     with pytest.raises(cs.io.CheckpointError, match="field 'm' fails its SHA-256 checksum"):

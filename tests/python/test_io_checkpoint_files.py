@@ -1,7 +1,8 @@
-"""Checkpoint files under damage and accidents: byte flips, another build, a killed
-writer, a full disk. Every failure is a CheckpointError (or an OSError of the
+"""Checkpoint files under damage and accidents: byte flips, truncation, another build, a
+killed writer, a full disk. Every failure is a CheckpointError (or an OSError of the
 disk) naming the file; nothing escapes as an HDF5 internal error or crashes later."""
 
+import collections
 import re
 
 import numpy as np
@@ -46,42 +47,91 @@ def loaded(snap):
     return ({name: snap[name] for name in snap}, snap.units, snap.meta["clock"], snap.metadata)
 
 
-@pytest.mark.slow
-def test_random_byte_flips_are_refused_by_name_or_change_nothing(checkpoint, tmp_path):
-    """One bit flipped at each of 200 seeded random offsets. HDF5 leaves unused
-    space in the file (free space of the chunk indices, padding), so a flip may
-    not be seen at all: then a restart must give exactly the undamaged state, and
-    load() the undamaged fields and units (every attribute and unit is in the
-    digest and every field has its SHA-256, so a flip that reaches anything they
-    use is caught). Every other flip must be a CheckpointError naming the file
-    (load: a ValueError naming it when the file type itself is unreadable)."""
-    clean = restored(cs.Simulation.restart(checkpoint, progress=False))
-    clean_load = loaded(cs.load(checkpoint))
+def refused(path, problem="", load=True):
+    """Restart refuses path with a CheckpointError naming it and problem (returned), and
+    load with a ValueError naming it (a CheckpointError when the file's first bytes still
+    say it is a checkpoint)."""
+    with pytest.raises(cs.CheckpointError) as info:
+        cs.Simulation.restart(path, progress=False)
+    message = str(info.value)
+    message.encode("utf-8")  # printable
+    assert message.startswith(f"checkpoint {path}: ") and problem in message, message
+    if load:
+        with pytest.raises(ValueError, match=re.escape(str(path))):
+            cs.load(path)
+    return message
+
+
+def test_every_bit_flip_is_refused_by_name_before_hdf5_opens_the_file(checkpoint, tmp_path,
+                                                                       monkeypatch):
+    """One bit flipped at 600 seeded random offsets (three seeds) and in every byte of the
+    integrity block (the first 512 bytes): each is a CheckpointError naming the file from
+    restart and from load, and h5py never opens the damaged file (a flip in HDF5's metadata
+    could crash the process inside HDF5: seed 17's flip 176 did, before the block)."""
+    import h5py
+
+    from pycsph.io import integrity
+
     data = checkpoint.read_bytes()
-    rng = np.random.default_rng(17)
     damaged = tmp_path / "damaged.h5"
-    outcomes = {"refused": 0, "unchanged": 0}
-    for offset, bit in zip(rng.integers(len(data), size=200), rng.integers(8, size=200)):
+    opened = []
+    real_file = h5py.File
+    monkeypatch.setattr(h5py, "File",
+                        lambda name, *a, **k: opened.append(name) or real_file(name, *a, **k))
+    flips = [(int(offset), int(bit)) for seed in (17, 1, 2)
+             for rng in [np.random.default_rng(seed)]
+             for offset, bit in zip(rng.integers(len(data), size=200), rng.integers(8, size=200))]
+    rng = np.random.default_rng(3)
+    flips += [(offset, int(rng.integers(8))) for offset in range(integrity.SIZE)]
+    problems = collections.Counter()
+    for offset, bit in flips:
         flipped = bytearray(data)
-        flipped[offset] ^= 1 << int(bit)
+        flipped[offset] ^= 1 << bit
         damaged.write_bytes(flipped)
-        where = f"flip at byte {offset} bit {bit}"
-        try:
-            sim = cs.Simulation.restart(damaged, progress=False)
-        except cs.CheckpointError as err:
-            assert str(damaged) in str(err), (where, str(err))
-            str(err).encode("utf-8")  # printable
-            outcomes["refused"] += 1
-            with pytest.raises(ValueError, match=re.escape(str(damaged))):
-                cs.load(damaged)
-        else:
-            assert same(restored(sim), clean), f"{where} restarted a changed state"
-            snap = loaded(cs.load(damaged))
-            assert snap[0].keys() == clean_load[0].keys() and snap[1:] == clean_load[1:], where
-            assert all(np.array_equal(snap[0][k], clean_load[0][k]) for k in snap[0]), where
-            outcomes["unchanged"] += 1
-    # both kinds occur, so the test exercises both branches
-    assert outcomes["refused"] > 40 and outcomes["unchanged"] > 40, outcomes
+        message = refused(damaged)
+        problems[next(kind for kind in ("SHA-256 differs", "integrity block (the first",
+                                        "neither an HDF5", "when written", "")
+                      if kind in message)] += 1
+    assert opened == [], opened[:3]
+    # the flips after the block fail the digest; those in it break its form (one in the
+    # magic: not even a checkpoint's start), change its size or its digest
+    assert problems["SHA-256 differs"] > 600 and problems["integrity block (the first"] > 300, problems
+    assert problems[""] == 0, problems
+
+
+def test_a_truncated_or_extended_checkpoint_is_refused_by_name(checkpoint, tmp_path):
+    data = checkpoint.read_bytes()
+    damaged = tmp_path / "damaged.h5"
+    for size in (0, 10, 100, 511, 512, 513, len(data) // 2, len(data) - 1):
+        damaged.write_bytes(data[:size])
+        refused(damaged, "truncated", load=size > 0)
+    damaged.write_bytes(data + b"\0")
+    refused(damaged, f"{len(data) + 1} bytes, {len(data)} when written (its integrity block): "
+                     "bytes were added")
+    for content in (b"", b"x" + data):  # not known to be a checkpoint: load() says what it is not
+        damaged.write_bytes(content)
+        with pytest.raises(ValueError, match="is not a pycsph snapshot or checkpoint: it starts "
+                                             "with neither the HDF5 signature nor"):
+            cs.load(damaged)
+    refused(damaged, "neither an HDF5 file nor a checkpoint with an integrity block", load=False)
+
+
+def test_a_checkpoint_without_the_block_is_read_as_before(checkpoint, unsealed):
+    """A checkpoint as written before the integrity block (the HDF5 signature at byte 0) is
+    read by HDF5 as before: it restarts into the same state, and the digests inside it
+    still catch a changed value."""
+    import h5py
+
+    old = unsealed(checkpoint)
+    assert old.read_bytes()[:8] == b"\x89HDF\r\n\x1a\n"
+    clean = restored(cs.Simulation.restart(checkpoint, progress=False))
+    assert same(restored(cs.Simulation.restart(old, progress=False)), clean)
+    snap, clean_load = loaded(cs.load(old)), loaded(cs.load(checkpoint))
+    assert snap[1:] == clean_load[1:] and all(np.array_equal(snap[0][k], clean_load[0][k])
+                                              for k in clean_load[0])
+    with h5py.File(old, "r+") as f:
+        f["fields/e"][3] += 1e-9
+    refused(old, "field 'e' fails its SHA-256 checksum")
 
 
 def test_a_checkpoint_of_another_build_restarts_with_a_warning(tmp_path, monkeypatch):

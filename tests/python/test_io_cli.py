@@ -95,7 +95,7 @@ def test_inspect_lists_a_run_and_describes_a_file(tmp_path, capsys):
     assert "x_ref" in out and "axis 0: symmetry / symmetry" in out
     ckpt.write_bytes(ckpt.read_bytes()[:1000])
     assert call("inspect", ckpt) == 1
-    assert "truncated or corrupt" in capsys.readouterr().err
+    assert f"checkpoint {ckpt}: truncated: 1000 bytes of the " in capsys.readouterr().err
 
 
 def test_run_options_make_the_outputs():

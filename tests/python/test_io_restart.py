@@ -158,7 +158,7 @@ def test_truncated_checkpoint_is_refused_and_snapshots_stay_readable(tmp_path):
     with pytest.raises(cs.CheckpointError) as info:
         cs.Simulation.restart(latest)
     message = str(info.value)
-    assert str(latest) in message and "truncated or corrupt" in message
+    assert message.startswith(f"checkpoint {latest}: truncated: ")
     print(message)
     # the snapshots written before are intact
     again = cs.open_run(tmp_path)
@@ -167,19 +167,26 @@ def test_truncated_checkpoint_is_refused_and_snapshots_stay_readable(tmp_path):
         assert snap["rho"].shape == (sim.n,) and np.all(snap["rho"] > 0)
 
 
-def test_changed_checkpoint_data_fail_the_checksum(tmp_path):
+def test_changed_checkpoint_data_fail_the_checksum(tmp_path, unsealed):
+    """A valid HDF5 file with one changed value: the integrity block refuses it; without
+    the block (a checkpoint written before it) the field's own SHA-256 does."""
     h5py = pytest.importorskip("h5py")
     sim = cs.Simulation(sod_1d(SCHEMES["euler"]), threads=THREADS, progress=False)
     sim.run(0.05)
     path = sim.checkpoint(tmp_path / "c.h5")
-    with h5py.File(path, "r+") as f:  # a valid HDF5 file with one changed value
-        f["fields/e"][3] += 1e-9
-    with pytest.raises(cs.CheckpointError, match=r"field 'e' fails its SHA-256 checksum"):
+    old = unsealed(path)
+    for changed in (path, old):
+        with h5py.File(changed, "r+") as f:
+            f["fields/e"][3] += 1e-9
+    with pytest.raises(cs.CheckpointError, match=r"its SHA-256 differs from the one in its "
+                                                 "integrity block"):
         cs.Simulation.restart(path)
-    with h5py.File(path, "r+") as f:
+    with pytest.raises(cs.CheckpointError, match=r"field 'e' fails its SHA-256 checksum"):
+        cs.Simulation.restart(old)
+    with h5py.File(old, "r+") as f:
         f.attrs["format"] = "something else"
     with pytest.raises(cs.CheckpointError, match="not a pycsph checkpoint"):
-        cs.io.read_checkpoint(path)
+        cs.io.read_checkpoint(old)
     with pytest.raises(cs.CheckpointError, match="no such file"):
         cs.io.read_checkpoint(tmp_path / "missing.h5")
 
