@@ -58,9 +58,9 @@ def _parse(head):
     if len(head) < len(_MAGIC) and _MAGIC.startswith(head):
         raise Damaged(f"truncated to {len(head)} bytes")
     if not head.startswith(_MAGIC):
-        raise Damaged("neither an HDF5 file nor a checkpoint with an integrity block (its first "
-                      "bytes are neither the HDF5 signature nor 'csph-integrity'): not a checkpoint, "
-                      "or its first bytes are damaged")
+        raise Damaged("neither an HDF5 file nor a checkpoint with an integrity block: its first "
+                      "bytes are neither the HDF5 signature nor 'csph-integrity' (another file, or "
+                      "damaged)")
     if len(head) < SIZE:
         raise Damaged(f"truncated: {len(head)} bytes, shorter than its integrity block")
     match = _BLOCK.match(head)

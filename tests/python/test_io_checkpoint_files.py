@@ -3,6 +3,7 @@ killed writer, a full disk. Every failure is a CheckpointError (or an OSError of
 disk) naming the file; nothing escapes as an HDF5 internal error or crashes later."""
 
 import collections
+import json
 import re
 
 import numpy as np
@@ -132,6 +133,31 @@ def test_a_checkpoint_without_the_block_is_read_as_before(checkpoint, unsealed):
     with h5py.File(old, "r+") as f:
         f["fields/e"][3] += 1e-9
     refused(old, "field 'e' fails its SHA-256 checksum")
+
+
+def test_a_checkpoint_from_before_the_background_pressure_restarts_the_same_state(checkpoint,
+                                                                                 unsealed):
+    """Its settings and scheme lack background_pressure (with its digest as written then):
+    the setting takes its default 0 and the run continues as from the new file."""
+    import h5py
+
+    from pycsph.io import checkpoint as ckpt
+    from pycsph.io._files import attr_value
+
+    old = unsealed(checkpoint)
+    with h5py.File(old, "r+") as f:
+        for key in ("settings", "scheme"):
+            stored = json.loads(f.attrs[key])
+            assert stored.pop("background_pressure") == 0.0
+            f.attrs[key] = json.dumps(stored, sort_keys=True)
+        fields = f["fields"]
+        f.attrs["digest"] = ckpt._digest({k: attr_value(v) for k, v in f.attrs.items()},
+                                         {n: attr_value(fields[n].attrs["sha256"]) for n in fields},
+                                         {n: attr_value(fields[n].attrs["units"]) for n in fields})
+    runs = [cs.Simulation.restart(path, progress=False) for path in (old, checkpoint)]
+    for sim in runs:
+        sim.run(0.03)
+    assert runs[0].scheme.background_pressure == 0.0 and same(restored(runs[0]), restored(runs[1]))
 
 
 def test_a_checkpoint_of_another_build_restarts_with_a_warning(tmp_path, monkeypatch):

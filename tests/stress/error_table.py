@@ -246,14 +246,10 @@ def file_cases(directory):
         path.write_bytes(content)
         return lambda: cs.Simulation.restart(path, progress=False)
 
-    def flipped_metadata():  # the first of seeded random bit flips that HDF5 cannot parse
-        rng = np.random.default_rng(0)
-        for offset in rng.integers(len(data), size=1000):
-            content = bytearray(data)
-            content[offset] ^= 4
-            restart = damaged("flipped.h5", content)
-            if "HDF5 cannot read it" in message(restart)[1]:
-                return restart()
+    def flipped(name, offset):
+        content = bytearray(data)
+        content[offset] ^= 4
+        return damaged(name, content)
 
     def changed_field():
         import h5py
@@ -289,7 +285,8 @@ def file_cases(directory):
 
     return [
         ("checkpoint truncated to half its size", damaged("half.h5", data[:len(data) // 2])),
-        ("checkpoint with a bit flipped in its HDF5 metadata", flipped_metadata),
+        ("checkpoint with a bit flipped in its HDF5 superblock (byte 520)", flipped("flipped.h5", 520)),
+        ("checkpoint with a bit flipped in its integrity block (byte 200)", flipped("block.h5", 200)),
         ("checkpoint whose field e was changed by 1e-9", changed_field),
         ("restart with a scene of gamma 1.67 (checkpoint: 1.4)",
          lambda: cs.Simulation.restart(good, scene=_tube(gamma=1.67), progress=False)),
