@@ -159,7 +159,7 @@ def test_bad_restarts_are_refused_on_every_rank(tmp_path):
     COMM.Barrier()
     with pytest.raises(CheckpointError, match="no such file"):
         cs.Simulation.restart(directory / "none.h5", progress=False, comm=COMM)
-    with pytest.raises(CheckpointError, match="probably truncated or corrupt"):
+    with pytest.raises(CheckpointError, match=r"bad\.h5: truncated: \d+ bytes of the \d+ written"):
         cs.Simulation.restart(bad, progress=False, comm=COMM)
     with pytest.raises(ValueError, match="is not a state of this scene: 512 particles in the scene, 128"):
         cs.Simulation.restart(good, progress=False, comm=COMM, scene=shear_box())
