@@ -121,8 +121,14 @@ class Scheme:
         arrangement of the particles, which removes the round-off growth of a gas
         at rest on the lattice (its rate falls with p - p_ref). Keep it at or below
         the lowest pressure of the flow: where p < p_ref the pair force is tensile
-        and the lattice unstable. Runs the generic pair loop. Default 0 (off;
-        docs/theory/axisymmetric.md, "Round-off growth").
+        and the lattice unstable. For states near rest at a known ambient
+        pressure (a gas at rest, static drops and bubbles, slow flows), not for
+        shocks: where the particle volumes jump the discrete sum of the normals
+        is not zero and p_ref times it is an error (spherical Sod in r-z at
+        p_ref = 0.1, its ambient pressure: L1(rho) +17 % at dx = 1/50, +1 % at
+        1/100; the 1D Sod tube's L1(e) doubles). Runs the generic
+        pair loop. Default 0 (off; docs/theory/axisymmetric.md, "Round-off
+        growth").
     """
 
     integrator: str = "rk2"
