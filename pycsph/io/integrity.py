@@ -29,7 +29,7 @@ __all__ = ["SIZE", "HDF5_SIGNATURE", "Damaged", "block", "file_kind", "header", 
 SIZE = 512
 HDF5_SIGNATURE = b"\x89HDF\r\n\x1a\n"
 _MAGIC = b"csph-integrity 1 sha256 "
-_BLOCK = re.compile(rb"csph-integrity 1 sha256 (?P<digest>[0-9a-f]{64})\n(?P<header>\{[^\n]*\}\n)")
+_BLOCK = re.compile(re.escape(_MAGIC) + rb"(?P<digest>[0-9a-f]{64})\n(?P<header>\{[^\n]*\}\n)")
 _PIECE = 2**20  # bytes hashed at once
 
 
@@ -40,7 +40,7 @@ class Damaged(ValueError):
 def block(image, fmt, step, t):
     """The SIZE bytes of the integrity block of a file whose bytes after the block are image
     (an HDF5 file image created with ``userblock_size=SIZE``)."""
-    if not bytes(image[:len(HDF5_SIGNATURE)]) == HDF5_SIGNATURE:
+    if bytes(image[:len(HDF5_SIGNATURE)]) != HDF5_SIGNATURE:
         raise ValueError("the HDF5 file image does not start with the HDF5 signature (an image "
                          "that includes its user block?)")
     line = json.dumps({"format": fmt, "size": SIZE + len(image), "step": int(step), "t": float(t)},
