@@ -3,8 +3,9 @@
 The rod of cases/copper_rod_rz (25.4 mm long, 7.6 mm in diameter, 190 m/s, E 117 GPa, nu 0.35,
 rho 8930 kg/m^3, von Mises Y0 0.3 GPa with linear hardening 0.3 GPa) as the quarter x, y > 0 of the
 cylinder, the planes x = 0 and y = 0 symmetry planes, the wall z = 0 rigid; run to 80 us. n particles
-per radius on a cubic lattice, the masses scaled so that the body's mass is rho times the quarter
-cylinder's volume. Usage: python run.py [--n 6] [--scheme tkc-muscl]; python run.py --table (README.md).
+per radius on rings (the default: a surface without lattice corners) or cut from a cubic lattice; the
+body's mass is rho times the quarter cylinder's volume. Usage: python run.py [--n 6] [--scheme
+tkc-muscl]; python run.py --table, --table-cubic (README.md).
 """
 
 import dataclasses
@@ -20,14 +21,43 @@ ROD = cases.load("copper_rod_rz", pathlib.Path(__file__).resolve().parents[1])
 RADIUS, LENGTH, SPEED, RHO, T_END, SAMPLES = ROD.RADIUS, ROD.LENGTH, ROD.SPEED, ROD.RHO, ROD.T_END, ROD.SAMPLES
 
 
-def scene(n, scheme):
-    """The quarter rod x, y > 0, x^2 + y^2 < R^2, 0 < z < L on a lattice of spacing R / n, touching
-    the wall z = 0."""
+def rings(n):
+    """The quarter rod as rings: in each of the layers of thickness dz = L / round(L n / R), ring k of
+    the n rings [k, k + 1) R / n holds round(pi (k + 1/2) / 2) (at least one) particles at equal
+    azimuths, each of mass rho times its share of the ring's quarter-annulus sector. Returns the
+    positions (N, 3) and masses (N,); their sum is rho pi R^2 L / 4 to round-off."""
+    dr = RADIUS / n
+    layers = max(1, round(LENGTH / dr))
+    dz = LENGTH / layers
+    x, m = [], []
+    for k in range(n):
+        count = max(1, round(0.5 * np.pi * (k + 0.5)))
+        phi = (np.arange(count) + 0.5) * (0.5 * np.pi / count)
+        r = (k + 0.5) * dr
+        ring = np.column_stack([r * np.cos(phi), r * np.sin(phi)])
+        x.append(ring)
+        m.append(np.full(count, RHO * 0.25 * np.pi * (2 * k + 1) * dr ** 2 * dz / count))
+    x, m = np.concatenate(x), np.concatenate(m)
+    z = (np.arange(layers) + 0.5) * dz
+    pos = np.column_stack([np.tile(x, (layers, 1)), np.repeat(z, len(m))])
+    return pos, np.tile(m, layers)
+
+
+def scene(n, scheme, lattice="rings"):
+    """The quarter rod x, y > 0, x^2 + y^2 < R^2, 0 < z < L, touching the wall z = 0: on rings
+    (:func:`rings`, the default) or cut from a cubic lattice of spacing R / n ("cubic", its masses
+    scaled to rho times the quarter cylinder's volume)."""
     dx = RADIUS / n
     sc = cs.Scene(dim=3, scheme=cases.scheme(scheme))
-    sc.add_block(ROD.copper(), lo=(0.0, 0.0, 0.0), hi=(RADIUS, RADIUS, LENGTH), dx=dx, rho=RHO, e=0.0,
-                 v=(0.0, 0.0, -SPEED), shape=lambda x: x[:, 0] ** 2 + x[:, 1] ** 2 < RADIUS ** 2,
-                 exact_mass=True)
+    if lattice == "rings":
+        x, m = rings(n)
+        sc.add_particles(ROD.copper(), x, m, rho=RHO, e=0.0, v=(0.0, 0.0, -SPEED))
+    elif lattice == "cubic":
+        sc.add_block(ROD.copper(), lo=(0.0, 0.0, 0.0), hi=(RADIUS, RADIUS, LENGTH), dx=dx, rho=RHO, e=0.0,
+                     v=(0.0, 0.0, -SPEED), shape=lambda x: x[:, 0] ** 2 + x[:, 1] ** 2 < RADIUS ** 2,
+                     exact_mass=True)
+    else:
+        raise ValueError(f"lattice {lattice!r}: choose 'rings' or 'cubic'")
     sc.set_boundary(0, "symmetry", "free", bounds=(0.0, 4.0 * RADIUS))
     sc.set_boundary(1, "symmetry", "free", bounds=(0.0, 4.0 * RADIUS))
     sc.set_boundary(2, "rigid", "free", bounds=(0.0, 2.0 * LENGTH))
@@ -78,10 +108,11 @@ class Rod3dRun(ROD.RodRun):
         return plot.save(fig, path)
 
 
-def run(n=6, scheme="tkc-muscl", t_end=None, threads=None, progress=False):
-    """The impact with n particles per radius; returns a :class:`Rod3dRun`."""
+def run(n=6, scheme="tkc-muscl", t_end=None, threads=None, progress=False, lattice="rings"):
+    """The impact with n particles per radius on the given lattice (:func:`scene`); returns a
+    :class:`Rod3dRun`."""
     t_end = T_END if t_end is None else float(t_end)
-    sim = cs.Simulation(scene(n, scheme), threads=threads, progress=progress)
+    sim = cs.Simulation(scene(n, scheme, lattice), threads=threads, progress=progress)
     mass0 = float(sim.field("m").sum())
     history = []
     timing = cases.sampled_run(sim, t_end, SAMPLES, lambda: history.append((sim.t, *shape(sim, n))))
@@ -93,19 +124,30 @@ def run(n=6, scheme="tkc-muscl", t_end=None, threads=None, progress=False):
     return Rod3dRun(n, scheme, sim, timing, {}, metrics, history)
 
 
-def table(resolutions=(6, 10, 16), scheme="tkc-muscl"):
-    """Print the table of README.md (16 per radius: about 2e4 particles, run it in the background)."""
+def table(resolutions=(6, 10, 16), scheme="tkc-muscl", lattice="rings"):
+    """Print the table of README.md (16 per radius: about 2e4 particles, run it in the background; a run
+    the solid energy guard stops gives its row at that time)."""
     print("| n per radius | particles | steps | final length (mm) | foot radius (mm) | max eps_p | energy balance | "
           "loose | mass - rho V | run time (s) |")
     print("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for n in resolutions:
-        r = run(n, scheme, threads=1)
+        try:
+            r = run(n, scheme, threads=1, lattice=lattice)
+        except cs.PhysicsError as err:
+            print(f"| {n} | stopped: {err} |", flush=True)
+            continue
         m = r.metrics
         print(f"| {n} | {r.sim.n} | {r.sim.step} | {m['length'] * 1e3:.3f} | {m['foot radius'] * 1e3:.3f} | "
               f"{m['max eps_p']:.2f} | {m['energy balance']:+.2%} | {m['loose']} | {m['mass error']:.1e} | "
               f"{r.timing.wall:.1f} |", flush=True)
 
 
+def table_cubic(scheme="tkc-muscl"):
+    """Print README.md's table of the rod cut from a cubic lattice (at 10 per radius it stops at the
+    solid energy guard)."""
+    table((4, 6, 10), scheme, lattice="cubic")
+
+
 if __name__ == "__main__":
     from pycsph.cli import script_main
-    sys.exit(script_main(sys.modules[__name__], commands={"table": table}))
+    sys.exit(script_main(sys.modules[__name__], commands={"table": table, "table_cubic": table_cubic}))

@@ -1,16 +1,19 @@
 """The copper rod of issue 16 in 3D, a quarter with two symmetry planes (cases/copper_rod_3d), 4 particles
-per radius.
+per radius on rings.
 
 Total energy is conserved to round-off, the body's mass is rho times the quarter cylinder's volume (to
-the clipping's sampling error) and no particle leaves the body; the final length and foot radius are
-the case README's values to 0.5 % (deterministic runs; the margin absorbs compiler and platform
-differences), and the length is the r-z run's at the same resolution to 2 % (cases/copper_rod_rz:
-19.176 mm at 4 per radius). The foot is not: the quarter's lattice corners reach 12.8 % further out
-than the r-z rings (README).
+round-off: the rings' masses are the annulus sectors') and no particle leaves the body; the final length
+and foot radius are the case README's values to 0.5 % (deterministic runs; the margin absorbs compiler
+and platform differences), and the length is the r-z run's at the same resolution to 2 %
+(cases/copper_rod_rz: 19.176 mm at 4 per radius). The foot is the r-z run's (5.601 mm) to 7 %: on rings
+it is 5.5 % wider at 4 per radius (3.4 % at 10); cut from a cubic lattice, whose staircase corners at the
+rod's surface flow out as fingers at the foot's rim (at 10 per radius they are where the run stops at the
+solid energy guard, docs/theory/bending.md, "The 3D rod at 10 per radius"), it is 12.8 % wider.
 """
 
 import pathlib
 
+import numpy as np
 import pytest
 
 from pycsph import cases
@@ -18,6 +21,17 @@ from pycsph import cases
 pytestmark = pytest.mark.slow
 
 ROD = cases.load("copper_rod_3d", pathlib.Path(__file__).resolve().parents[2] / "cases")
+
+
+def test_rings_fill_the_quarter_cylinder():
+    x, m = ROD.rings(6)
+    r = np.hypot(x[:, 0], x[:, 1])
+    assert np.all((x[:, 0] > 0.0) & (x[:, 1] > 0.0) & (r < ROD.RADIUS))
+    assert np.all((x[:, 2] > 0.0) & (x[:, 2] < ROD.LENGTH))
+    assert m.sum() == pytest.approx(ROD.RHO * np.pi * ROD.RADIUS ** 2 * ROD.LENGTH / 4.0, rel=1e-13)
+    # the outermost ring lies half a spacing inside the surface at every azimuth: no lattice corners
+    outer = r > ROD.RADIUS * (1.0 - 1.0 / 6.0)
+    assert np.allclose(r[outer], ROD.RADIUS * (1.0 - 0.5 / 6.0), rtol=1e-12)
 
 
 @pytest.fixture(scope="module")
@@ -30,14 +44,15 @@ def test_energy_and_mass(result):
     assert result.sim.core.pair_loop()["compiled"]
     assert abs(result.sim.drift()["energy"]) < 1e-12
     assert m["mass change"] == 0.0
-    assert abs(m["mass error"]) < 1e-3
+    assert abs(m["mass error"]) < 1e-12
     assert m["loose"] == 0
 
 
 def test_final_shape_at_the_measured_values(result):
     m = result.metrics
-    assert m["length"] == pytest.approx(19.000e-3, rel=5e-3)
-    assert m["foot radius"] == pytest.approx(6.316e-3, rel=5e-3)
+    assert m["length"] == pytest.approx(19.028e-3, rel=5e-3)
+    assert m["foot radius"] == pytest.approx(5.909e-3, rel=5e-3)
     assert m["length"] == pytest.approx(19.176e-3, rel=2e-2)
+    assert m["foot radius"] == pytest.approx(5.601e-3, rel=7e-2)
     assert m["max eps_p"] > 0.4
-    assert m["energy balance"] == pytest.approx(-0.208, abs=0.01)
+    assert m["energy balance"] == pytest.approx(-0.210, abs=0.01)
