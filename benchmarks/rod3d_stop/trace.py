@@ -1,6 +1,8 @@
-"""Where and why the 3D quarter copper rod (cases/copper_rod_3d) stops at the solid energy guard.
+"""Where and why the 3D quarter copper rod (cases/copper_rod_3d) cut from a cubic lattice stops at the
+solid energy guard at 10 per radius.
 
-Runs the quarter rod at n per radius one step at a time, keeping the whole state (x, v, rho, p, S, e,
+Runs the quarter rod at n per radius (``--lattice cubic``, the default here, or the case's rings) one
+step at a time, keeping the whole state (x, v, rho, p, S, e,
 eps_p, h, kgc) of the last ``--keep`` steps and writing a checkpoint every ``--every`` us, so that a
 variant can be restarted shortly before the stop. When the guard stops the run the kept steps are
 written to ``--out`` (.npz), with the particle the guard names, and the particle's history is printed:
@@ -8,8 +10,8 @@ its place (radius, azimuth, height in spacings: the free top end, a symmetry pla
 two planes), its thermal energy e - e_cold - S:S/(4 G rho), p, the axial and azimuthal stresses,
 and its nearest neighbours' distances.
 
-Usage: python trace.py [--n 10] [--t-end 80] [--restart FILE] [--out stop.npz] [--checkpoints DIR]
-(docs/theory/bending.md, "The 3D quarter at 10 per radius").
+Usage: python trace.py [--n 10] [--lattice cubic] [--t-end 80] [--restart FILE] [--out stop.npz]
+[--checkpoints DIR] (docs/theory/bending.md, "The 3D rod at 10 per radius").
 """
 
 import argparse
@@ -75,6 +77,7 @@ def report(kept, pid, n, last=50):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=10)
+    ap.add_argument("--lattice", default="cubic", choices=("cubic", "rings"))
     ap.add_argument("--t-end", type=float, default=80.0, help="us")
     ap.add_argument("--keep", type=int, default=80)
     ap.add_argument("--every", type=float, default=10.0, help="checkpoint interval (us)")
@@ -84,9 +87,9 @@ def main():
     args = ap.parse_args()
     if args.restart:
         sim = cs.Simulation.restart(args.restart, threads=1, progress=False,
-                                    scene=ROD3.scene(args.n, "tkc-muscl"))
+                                    scene=ROD3.scene(args.n, "tkc-muscl", args.lattice))
     else:
-        sim = cs.Simulation(ROD3.scene(args.n, "tkc-muscl"), threads=1, progress=False)
+        sim = cs.Simulation(ROD3.scene(args.n, "tkc-muscl", args.lattice), threads=1, progress=False)
     kept = collections.deque(maxlen=args.keep)
     t_end, next_ck = args.t_end * 1e-6, (np.floor(sim.t * 1e6 / args.every) + 1) * args.every * 1e-6
     start = time.time()
