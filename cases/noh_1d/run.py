@@ -169,6 +169,55 @@ def table(schemes=("csph", "tkc", "muscl", "tkc-muscl", "tkc-muscl-shock", "tkc-
                   f"{r.errors['rho']:.3e} | {order} | {r.timing.wall:.2f} |", flush=True)
 
 
+def spacing_density(x, m):
+    """The density the particles' positions give, m_i over half the distance between the two
+    neighbours in x (one-sided at the ends), in the particles' order."""
+    order = np.argsort(x)
+    xs = x[order]
+    width = np.empty_like(xs)
+    width[1:-1] = 0.5 * (xs[2:] - xs[:-2])
+    width[0], width[-1] = xs[1] - xs[0], xs[-1] - xs[-2]
+    out = np.empty_like(xs)
+    out[order] = m[order] / width
+    return out
+
+
+def deficit(n=200, scheme="tkc-muscl-strong", k_h=None, times=(0.1, 0.2, 0.4, T_END), threads=1):
+    """Print where the plateau deficit lies (docs/theory/strong-shocks.md, "The plateau deficit"):
+    at each time the plateau's evolved rho, the spacing's rho (``spacing_density``), e, p and
+    p / rho^gamma against exact; at the end the same by the time the shock reached each particle
+    (t_s = x_0 / (u0 + D)). scheme a name of ``pycsph.cases.SCHEMES`` or a
+    :class:`pycsph.Scheme`; ``k_h`` overrides its smoothing length factor."""
+    settings = named_scheme(scheme) if isinstance(scheme, str) else scheme
+    settings = settings if k_h is None else dataclasses.replace(settings, k_h=k_h)
+    sim = Simulation(scene(n, settings), threads=threads, progress=False, log=None)
+    x0 = np.empty(sim.n)
+    x0[sim.id] = sim.x[0]
+    rho2, _, p2, e2 = NOH.plateau()
+    speed = NOH.shock_speed()
+    s2 = p2 / rho2 ** NOH.gamma
+    print("| t | evolved rho | spacing's rho | e | p | p / rho^gamma |")
+    print("|---:|---:|---:|---:|---:|---:|")
+    for t in times:
+        sim.run(t)
+        x, rho = sim.x[0], sim.rho
+        spacing = spacing_density(x, sim.m)
+        middle = (x > 0.25 * speed * t) & (x < 0.75 * speed * t)
+        print(f"| {t:g} | {rho[middle].mean() / rho2 - 1:+.3%} | {spacing[middle].mean() / rho2 - 1:+.3%} | "
+              f"{sim.e[middle].mean() / e2 - 1:+.3%} | {sim.p[middle].mean() / p2 - 1:+.3%} | "
+              f"{np.mean(sim.p[middle] / rho[middle] ** NOH.gamma) / s2 - 1:+.3%} |", flush=True)
+    shocked = x0[sim.id] / (NOH.u0 + speed)
+    behind = sim.x[0] < 0.95 * speed * sim.t
+    print("| shocked at t in | particles | evolved rho | spacing's rho | e |")
+    print("|---|---:|---:|---:|---:|")
+    edges = (0.0, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.95 * sim.t)
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        k = behind & (shocked >= lo) & (shocked < hi)
+        if k.any():
+            print(f"| {lo:g}-{hi:.3g} | {k.sum()} | {sim.rho[k].mean() / rho2 - 1:+.3%} | "
+                  f"{spacing[k].mean() / rho2 - 1:+.3%} | {sim.e[k].mean() / e2 - 1:+.3%} |", flush=True)
+
+
 if __name__ == "__main__":
     from pycsph.cli import script_main
-    sys.exit(script_main(sys.modules[__name__], commands={"table": table}))
+    sys.exit(script_main(sys.modules[__name__], commands={"table": table, "deficit": deficit}))
