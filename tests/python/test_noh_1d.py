@@ -8,6 +8,7 @@ are asserted as targets, with the measured value named next to them.
 import functools
 import pathlib
 
+import numpy as np
 import pytest
 
 from pycsph import cases
@@ -102,3 +103,21 @@ def test_two_shock_solver_raises_the_first_order_plateau():
     two_shock = NOH_CASE.run(100, cases.scheme("csph", solver="two-shock"), threads=1)
     assert acoustic < -0.35
     assert -0.20 < two_shock.metrics["plateau error"] < -0.17
+
+
+def test_spacing_density_is_mass_over_the_neighbours_half_distance():
+    # unsorted positions, spacing 0.1 then 0.05: interior m / ((x_{i+1} - x_{i-1}) / 2), ends one-sided
+    x = np.array([0.3, 0.0, 0.1, 0.2, 0.25])
+    rho = NOH_CASE.spacing_density(x, np.full(5, 0.1))
+    assert rho == pytest.approx([2.0, 1.0, 1.0, 0.1 / 0.075, 2.0])
+
+
+def test_plateau_deficit_is_the_evolved_density_not_the_spacing(capsys):
+    """docs/theory/strong-shocks.md, "The plateau deficit": behind the shock the particles'
+    positions give the exact density and e is exact, while the evolved density is about 1 %
+    low (-1.01 % measured at n = 100-800; here n = 100, t = 0.3)."""
+    NOH_CASE.deficit(100, "tkc-muscl-strong", times=(0.3,))
+    row = capsys.readouterr().out.splitlines()[2].split("|")
+    evolved, spacing, e = (float(row[k].strip(" %")) for k in (2, 3, 4))
+    assert -1.3 < evolved < -0.7
+    assert abs(spacing) < 0.1 and abs(e) < 0.1
