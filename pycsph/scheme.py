@@ -35,6 +35,17 @@ class Scheme:
         "vanleer-shock" is van Leer with minmod for the normal velocity of
         approaching pairs, the compressive side of a shock (fluid scenes only;
         docs/theory/sod-oscillation.md).
+    plastic_limiter : {None, "same", "minmod", "vanleer", "mc", "superbee"}
+        The limiter of the pairs of a scene with strength in which a particle has
+        yielded (eps_p > 0): "same" takes the limiter's; the others are minmod,
+        van Leer, the monotonized central (MC) and superbee limiters there.
+        Default None: "same" (docs/theory/bending.md, "The limiter of yielded
+        pairs").
+    plastic_limiter_parts : {None, "all", "tangential"}
+        The components of a yielded pair that take the plastic_limiter: all, or
+        only the tangential ones (shear traction and tangential velocity; the
+        normal velocity, pressure and normal traction keep the limiter's).
+        Default None: "all".
     correction : {"none", "tkc"}
         Total kernel-gradient correction (default; METHOD 5) or none. The default
         scheme, TKC-MUSCL with van Leer and RK2, is the most accurate one that runs
@@ -117,6 +128,8 @@ class Scheme:
     integrator: str = "rk2"
     reconstruction: str = "muscl"
     limiter: Optional[str] = None
+    plastic_limiter: Optional[str] = None
+    plastic_limiter_parts: Optional[str] = None
     correction: str = "tkc"
     kernel: str = "cubic"
     k_h: Optional[float] = None
@@ -168,6 +181,7 @@ class Scheme:
         self.validate()
         out = self._given()
         out.setdefault("limiter", "minmod" if has_strength else "vanleer")
+        out.setdefault("plastic_limiter", "same")
         return out
 
 

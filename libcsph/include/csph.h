@@ -107,6 +107,15 @@ enum csph_reconstruction { CSPH_RECON_NONE = 0, CSPH_RECON_MUSCL = 1 };
 /* CSPH_LIM_VANLEER_SHOCK: van Leer, but minmod for the normal velocity of approaching pairs (u_a.n > u_b.n,
  * the compressive side of a shock), fluid scenes only (docs/theory/sod-oscillation.md) */
 enum csph_limiter { CSPH_LIM_MINMOD = 0, CSPH_LIM_VANLEER = 1, CSPH_LIM_VANLEER_SHOCK = 2 };
+/* The limiter of the pairs of a scene with strength in which a particle has yielded (eps_p > 0):
+ * the limiter setting's (CSPH_PLIM_SAME), or minmod, van Leer, MC or superbee there
+ * (docs/theory/bending.md, "The limiter of yielded pairs"). */
+enum csph_plastic_limiter { CSPH_PLIM_SAME = 0, CSPH_PLIM_MINMOD = 1, CSPH_PLIM_VANLEER = 2, CSPH_PLIM_MC = 3,
+                            CSPH_PLIM_SUPERBEE = 4 };
+/* The components of a yielded pair that take the plastic_limiter: all, or only the tangential ones
+ * (the shear traction and the tangential velocity; the normal velocity, pressure and normal traction
+ * keep the limiter's). */
+enum csph_plastic_parts { CSPH_PPARTS_ALL = 0, CSPH_PPARTS_TANGENTIAL = 1 };
 enum csph_correction { CSPH_CORR_NONE = 0, CSPH_CORR_TKC = 1 };
 enum csph_hmode { CSPH_H_EVOLVE = 0, CSPH_H_CONSTANT = 1 };
 /* Pairs of particles of different materials in a scene with strength: bonded carries tension
@@ -148,6 +157,14 @@ enum csph_viscosity_control { CSPH_VCTL_OFF = 0, CSPH_VCTL_ON = 1 };
               "slope limiter of MUSCL; vanleer-shock: minmod for the normal velocity of approaching pairs, fluid " \
               "scenes only (docs/theory/sod-oscillation.md)", \
               "minmod", "vanleer", "vanleer-shock") \
+  CHOICE(plastic_limiter, 1, CSPH_ALL(CSPH_PLIM_SAME), 0, \
+              "slope limiter of MUSCL in the pairs of a scene with strength where a particle has yielded " \
+              "(eps_p > 0): the limiter's (same), or its own (docs/theory/bending.md)", \
+              "same", "minmod", "vanleer", "mc", "superbee") \
+  CHOICE(plastic_limiter_parts, 1, CSPH_ALL(CSPH_PPARTS_ALL), 0, \
+              "the components of a yielded pair that take the plastic_limiter: all, or the tangential ones " \
+              "(shear traction and tangential velocity)", \
+              "all", "tangential") \
   CHOICE(correction, 1, CSPH_ALL(CSPH_CORR_NONE), 0, "total kernel-gradient correction (METHOD 5)", "none", "tkc") \
   CHOICE(h_mode, 1, CSPH_ALL(CSPH_H_EVOLVE), 0, \
               "smoothing length: h = k_h (m/rho)^(1/d) each step, or fixed at its initial value", "evolve", "constant") \

@@ -18,6 +18,9 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
   fv->p_lowest = sim->p_lowest;
   fv->prescribed = sim->prescribed;
   fv->walls = csph_prescribed_any(sim);
+  /* CSPH_PLIM_MINMOD.. in the order of the csph_limit kinds (pair/reconstruct.h); CSPH_PLIM_SAME -> -1 */
+  fv->plastic_kind = (int)sim->cfg.plastic_limiter - CSPH_PLIM_MINMOD;
+  fv->plastic_normal = sim->cfg.plastic_limiter_parts == CSPH_PPARTS_ALL;
   fv->ctl_kappa = sim->cfg.viscosity_control_kappa;
   fv->q_core = sim->cfg.kernel_core == CSPH_CORE_PEAK
                    ? csph_kernel_peak_q(sim->cfg.kernel == CSPH_KERNEL_WENDLAND_C2, sim->dim)

@@ -71,6 +71,8 @@ typedef struct {
   double Z_b, ua, ub;           /* ua, ub: particle velocities along n */
   double uar, ubr, par, pbr;    /* the normal velocities and pressures fed to the solver */
   double half, dva[D], dvb[D], du_a, du_b, dp_a, dp_b; /* MUSCL: 1/2 or 0, increments over d */
+  int lim, lim_t;               /* MUSCL: the pair's limiters (csph_limit kinds) of the normal and the
+                                   tangential components */
   int swap;                     /* b has the lower global id: it is the solver's left side (set
                                    just before the contact: a shorter live range vectorises better) */
 } PAIR;
@@ -162,11 +164,13 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(pair_geometry_, D)(const csph_flu
  * image in a rigid wall is its owner's material here: the wall mirrors the body, so a profile
  * that runs linearly into the wall gives no jump at it, docs/boundaries.md). With
  * the vanleer-shock limiter the normal velocity of an approaching pair (u_a > u_b, the same test
- * from either side) is limited by minmod (docs/theory/sod-oscillation.md). */
+ * from either side) is limited by minmod (docs/theory/sod-oscillation.md). In a scene with strength
+ * a pair with a yielded particle takes the plastic_limiter setting's kind, unless it is "same"
+ * (docs/theory/bending.md); P->lim and P->lim_t keep the pair's kinds for elastic_contact. */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_states_, D)(const csph_flux_view *fv, const PART *A, int32_t b,
                                                                 const int T, PAIR *P) {
   const int64_t st = fv->st;
-  const int vanleer = (T & CSPH_T_VANLEER) != 0;
+  int lim = (T & CSPH_T_VANLEER) ? CSPH_LIMIT_VANLEER : CSPH_LIMIT_MINMOD;
   const double p_b = fv->p[b];
   P->uar = P->ua;
   P->ubr = P->ub;
@@ -175,7 +179,16 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_states_, D)(const csph_flu
   P->half = 0.0;
   P->du_a = P->du_b = P->dp_a = P->dp_b = 0.0;
   for (int i = 0; i < D; ++i) P->dva[i] = P->dvb[i] = 0.0;
+  P->lim = P->lim_t = lim;
   if (!(T & CSPH_T_MUSCL)) return;
+  if (T & CSPH_T_STRENGTH) {
+    /* a pair with a yielded particle takes the plastic_limiter's kind, if it has its own, in its
+     * tangential components and, with plastic_limiter_parts "all", in its normal ones */
+    const int yielded = (A->eps_p > 0.0) | (fv->eps_p[b] > 0.0); /* | not ||: no conditional load */
+    P->lim_t = yielded && fv->plastic_kind >= 0 ? fv->plastic_kind : lim;
+    lim = fv->plastic_normal ? P->lim_t : lim;
+    P->lim = lim;
+  }
   P->half = (fv->mat[b] & fv->body_bits) == A->mat ? 0.5 : 0.0;
   for (int i = 0; i < D; ++i) {
     double ga = 0.0, gb = 0.0;
@@ -190,9 +203,9 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_states_, D)(const csph_flu
     P->dp_a += A->gp[i] * P->d[i];
     P->dp_b += fv->gp[i * st + b] * P->d[i];
   }
-  const int vanleer_u = (T & CSPH_T_SHOCKLIM) ? P->ua <= P->ub : vanleer;
-  csph_reconstruct(vanleer_u, P->half, P->ua, P->ub, P->du_a, P->du_b, &P->uar, &P->ubr);
-  csph_reconstruct(vanleer, P->half, A->p, p_b, P->dp_a, P->dp_b, &P->par, &P->pbr);
+  const int lim_u = (T & CSPH_T_SHOCKLIM) ? (P->ua <= P->ub ? CSPH_LIMIT_VANLEER : CSPH_LIMIT_MINMOD) : lim;
+  csph_reconstruct(lim_u, P->half, P->ua, P->ub, P->du_a, P->du_b, &P->uar, &P->ubr);
+  csph_reconstruct(lim, P->half, A->p, p_b, P->dp_a, P->dp_b, &P->par, &P->pbr);
 }
 
 /* The two-shock impedances of a fluid pair (pair/contact.h, csph_two_shock_impedances): *ZL and *ZR
@@ -359,7 +372,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
                                                                   const PAIR *P, const int T, double *Ustar,
                                                                   double *Tstar, double *nt, double *tsn) {
   const int64_t st = fv->st;
-  const int vanleer = (T & CSPH_T_VANLEER) != 0, s = P->swap;
+  const int lim = P->lim, lim_t = P->lim_t, s = P->swap;
   const double *n = P->n;
   double Cb[D * D];
   for (int k = 0; k < D * D; ++k) Cb[k] = (T & CSPH_T_TKC) ? fv->kgc[k * st + b] : 0.0;
@@ -402,14 +415,14 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
     jun = (tbn - P->half * dtbn) - (tan_ + P->half * dtan); /* unlimited reconstructed jump along n */
     gsum = P->half * (dtan + dtbn);
     double ran, rbn;
-    csph_reconstruct(vanleer, P->half, tan_, tbn, dtan, dtbn, &ran, &rbn);
+    csph_reconstruct(lim, P->half, tan_, tbn, dtan, dtbn, &ran, &rbn);
     for (int i = 0; i < D; ++i) {
       double tat1, tbt1, vat1, vbt1;
-      csph_reconstruct(vanleer, P->half, ta[i] - tan_ * n[i], tb[i] - tbn * n[i], dta[i] - dtan * n[i],
+      csph_reconstruct(lim_t, P->half, ta[i] - tan_ * n[i], tb[i] - tbn * n[i], dta[i] - dtan * n[i],
                        dtb[i] - dtbn * n[i], &tat1, &tbt1);
       ta[i] = ran * n[i] + tat1;
       tb[i] = rbn * n[i] + tbt1;
-      csph_reconstruct(vanleer, P->half, vat[i], vbt[i], P->dva[i] - P->du_a * n[i], P->dvb[i] - P->du_b * n[i], &vat1,
+      csph_reconstruct(lim_t, P->half, vat[i], vbt[i], P->dva[i] - P->du_a * n[i], P->dvb[i] - P->du_b * n[i], &vat1,
                        &vbt1);
       vat[i] = vat1;
       vbt[i] = vbt1;

@@ -107,10 +107,24 @@ static void limiters(void) {
   CHECK(csph_limit(1, 1.0, 3.0) == 1.5);  /* van Leer: 2 * 1 * 3 / (1 + 3) */
   CHECK(csph_limit(1, 1.0, -3.0) == 0.0);
   CHECK(csph_limit(1, 0.0, 0.0) == 0.0);  /* flat: no NaN from 0/0 */
+  /* MC: minmod(2 dl, 2 dd, (dl + dd) / 2); superbee: maxmod(minmod(2 dl, dd), minmod(dl, 2 dd)) */
+  CHECK(csph_limit(CSPH_LIMIT_MC, 1.0, 3.0) == 2.0);  /* min(2, 6, 2) */
+  CHECK(csph_limit(CSPH_LIMIT_MC, 1.0, 1.5) == 1.25); /* the central slope */
+  CHECK(csph_limit(CSPH_LIMIT_MC, -1.0, -3.0) == -2.0);
+  CHECK(csph_limit(CSPH_LIMIT_SUPERBEE, 1.0, 3.0) == 2.0);  /* max(min(2, 3), min(1, 6)) */
+  CHECK(csph_limit(CSPH_LIMIT_SUPERBEE, 1.0, 1.5) == 1.5);  /* max(min(2, 1.5), min(1, 3)) */
+  CHECK(csph_limit(CSPH_LIMIT_SUPERBEE, 3.0, -1.0) == 0.0);
+  for (int v = CSPH_LIMIT_MINMOD; v <= CSPH_LIMIT_SUPERBEE; ++v) CHECK(csph_limit(v, 0.0, 0.0) == 0.0);
   uint64_t seed = 5;
   for (int k = 0; k < 1000; ++k) { /* odd in both arguments: the pair stays symmetric */
     const double a = test_rand(&seed) - 0.5, b = test_rand(&seed) - 0.5;
-    for (int v = 0; v < 2; ++v) CHECK(csph_limit(v, -a, -b) == -csph_limit(v, a, b));
+    for (int v = CSPH_LIMIT_MINMOD; v <= CSPH_LIMIT_SUPERBEE; ++v) CHECK(csph_limit(v, -a, -b) == -csph_limit(v, a, b));
+    /* each between minmod and twice it (the TVD region): the face stays between the pair's values */
+    const double mm = csph_limit(CSPH_LIMIT_MINMOD, a, b);
+    for (int v = CSPH_LIMIT_VANLEER; v <= CSPH_LIMIT_SUPERBEE; ++v) {
+      const double phi = csph_limit(v, a, b);
+      CHECK(fabs(phi) >= fabs(mm) * (1.0 - 1e-15) && fabs(phi) <= 2.0 * fabs(b) * (1.0 + 1e-15));
+    }
   }
   /* q_a = 0, q_b = 1, slopes 0.4 over the pair: minmod moves each side 0.2 toward the other */
   double ql, qr;

@@ -5,24 +5,36 @@
 
 #include <math.h>
 
-/* Slope limiter phi(delta, Delta) of METHOD 4.3: minmod, or van Leer's harmonic mean; 0 where the
- * two slopes disagree in sign. Odd: phi(-x, -y) = -phi(x, y), so the pair stays symmetric. */
-static inline double csph_limit(int vanleer, double dl, double dd) {
+/* The limiters of csph_limit, by kind: minmod, van Leer's harmonic mean, the monotonized central
+ * (MC) and superbee limiters, in the order of csph_plastic_limiter from CSPH_PLIM_MINMOD (csph.h). */
+enum { CSPH_LIMIT_MINMOD = 0, CSPH_LIMIT_VANLEER = 1, CSPH_LIMIT_MC = 2, CSPH_LIMIT_SUPERBEE = 3 };
+
+/* Slope limiter phi(delta, Delta) of METHOD 4.3 of the kind above: minmod(dl, dd); van Leer 2 dl dd /
+ * (dl + dd); MC minmod(2 dl, 2 dd, (dl + dd) / 2); superbee maxmod(minmod(2 dl, dd), minmod(dl, 2 dd));
+ * 0 where the two slopes disagree in sign. Odd: phi(-x, -y) = -phi(x, y), so the pair stays
+ * symmetric. */
+static inline double csph_limit(int kind, double dl, double dd) {
   double prod = dl * dd;
   double mm = fabs(dl) < fabs(dd) ? dl : dd;
   double vl = 2.0 * prod / (dl + dd);
-  double phi = vanleer ? vl : mm;
+  const double a = fabs(dl), b = fabs(dd), small = a < b ? a : b, big = a < b ? b : a;
+  const double central = 0.5 * (a + b), mc = 2.0 * small < central ? 2.0 * small : central;
+  const double sb = 2.0 * small < big ? 2.0 * small : big; /* max(min(2a, b), min(a, 2b)) */
+  double phi = kind == CSPH_LIMIT_MINMOD ? mm
+               : kind == CSPH_LIMIT_VANLEER ? vl
+                                            : copysign(kind == CSPH_LIMIT_MC ? mc : sb, dd);
   return prod > 0.0 ? phi : 0.0;
 }
 
 /* One scalar component q of the pair: q_L = q_a + half phi(dq_a, q_b - q_a) and
  * q_R = q_b - half phi(dq_b, q_b - q_a), where dq is the particle's increment over the pair
- * distance d_ab and half is 1/2 (0 for first order, e.g. across a material interface). */
-static inline void csph_reconstruct(int vanleer, double half, double qa, double qb, double dqa, double dqb, double *ql,
+ * distance d_ab, half is 1/2 (0 for first order, e.g. across a material interface) and kind the
+ * limiter's (csph_limit). */
+static inline void csph_reconstruct(int kind, double half, double qa, double qb, double dqa, double dqb, double *ql,
                                     double *qr) {
   const double jump = qb - qa;
-  *ql = qa + half * csph_limit(vanleer, dqa, jump);
-  *qr = qb - half * csph_limit(vanleer, dqb, jump);
+  *ql = qa + half * csph_limit(kind, dqa, jump);
+  *qr = qb - half * csph_limit(kind, dqb, jump);
 }
 
 /* The positivity bound of a reconstructed pressure (docs/theory/strong-shocks.md, "Positivity of
