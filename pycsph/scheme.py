@@ -31,7 +31,8 @@ class Scheme:
     limiter : {None, "vanleer", "minmod", "vanleer-shock"}
         Slope limiter of the MUSCL reconstruction. Default None: van Leer for
         fluid scenes, minmod when a material has strength (van Leer's plateau bias
-        in the copper impact does not converge away; docs/verification.md sec. 6).
+        in the copper impact does not converge away; docs/verification.md sec. 6),
+        with plastic_limiter's default in yielded pairs.
         "vanleer-shock" is van Leer with minmod for the normal velocity of
         approaching pairs, the compressive side of a shock (fluid scenes only;
         docs/theory/sod-oscillation.md).
@@ -39,13 +40,17 @@ class Scheme:
         The limiter of the pairs of a scene with strength in which a particle has
         yielded (eps_p > 0): "same" takes the limiter's; the others are minmod,
         van Leer, the monotonized central (MC) and superbee limiters there.
-        Default None: "same" (docs/theory/bending.md, "The limiter of yielded
-        pairs").
+        Default None: with strength and the default limiter, "superbee" (on the
+        tangential components, below: the rod of cases/copper_rod_rz loses 12 %
+        of its impact energy to the scheme at 6 per radius instead of 17 %, and
+        nothing that does not yield changes), else "same" (docs/theory/bending.md,
+        "The limiter of yielded pairs").
     plastic_limiter_parts : {None, "all", "tangential"}
         The components of a yielded pair that take the plastic_limiter: all, or
         only the tangential ones (shear traction and tangential velocity; the
         normal velocity, pressure and normal traction keep the limiter's).
-        Default None: "all".
+        Default None: with strength and the default limiter "tangential", else
+        "all".
     correction : {"none", "tkc"}
         Total kernel-gradient correction (default; METHOD 5) or none. The default
         scheme, TKC-MUSCL with van Leer and RK2, is the most accurate one that runs
@@ -177,11 +182,16 @@ class Scheme:
 
     def settings(self, has_strength=False):
         """The scheme as library settings (a dict for ``pycsph._core.Simulation``);
-        has_strength picks the default limiter."""
+        has_strength picks the default limiters."""
         self.validate()
         out = self._given()
-        out.setdefault("limiter", "minmod" if has_strength else "vanleer")
-        out.setdefault("plastic_limiter", "same")
+        if "limiter" not in out and has_strength:
+            # the solids' default: minmod, and superbee on the tangential components of the pairs
+            # with a yielded particle (docs/theory/bending.md, "The limiter of yielded pairs")
+            out["limiter"] = "minmod"
+            out.setdefault("plastic_limiter", "superbee")
+            out.setdefault("plastic_limiter_parts", "tangential")
+        out.setdefault("limiter", "vanleer")
         return out
 
 

@@ -28,8 +28,8 @@ def test_energy_is_conserved_and_the_loop_is_compiled(result):
 
 def test_final_shape_at_the_measured_values(result):
     m = result.metrics
-    assert m["length"] == pytest.approx(18.871e-3, rel=5e-3)
-    assert m["foot radius"] == pytest.approx(5.910e-3, rel=5e-3)
+    assert m["length"] == pytest.approx(18.663e-3, rel=5e-3)
+    assert m["foot radius"] == pytest.approx(6.124e-3, rel=5e-3)
     assert m["max eps_p"] > 0.5
     lengths = [length for _, length, _ in result.history]
     assert lengths[0] < ROD.LENGTH and min(lengths) < 0.75 * ROD.LENGTH
@@ -37,16 +37,17 @@ def test_final_shape_at_the_measured_values(result):
 
 def test_no_particle_leaves_and_the_energy_balance_is_the_measured_one(result):
     """Every particle keeps a neighbour within two spacings; kinetic + elastic + plastic work is
-    the README's 16.7 % short of the impact's kinetic energy at 6 per radius (the scheme's own
-    dissipation, falling with the resolution; issue 16's target is 2 %), to half a point: the
-    18.8 % of a first-order rigid wall (its pairs not reconstructed, docs/theory/bending.md, "The
-    rod's heat by source") fails it."""
+    the README's 12.1 % short of the impact's kinetic energy at 6 per radius (the scheme's own
+    dissipation, falling with the resolution; issue 16's target is 2 %), to half a point: minmod
+    in the yielded pairs too (16.7 %, plastic_limiter "same", docs/theory/bending.md, "The limiter
+    of yielded pairs") fails it, and so does superbee in all their components (+1.2 %: energy
+    made)."""
     m = result.metrics
     assert m["loose"] == 0
-    assert m["energy balance"] == pytest.approx(-0.1668, abs=0.005)
+    assert m["energy balance"] == pytest.approx(-0.1213, abs=0.005)
 
 
-@pytest.mark.xfail(strict=True, reason="issue 16: the anvil's foot is 10 % short of the wall's at 6 per "
+@pytest.mark.xfail(strict=True, reason="issue 16: the anvil's foot is 12 % short of the wall's at 6 per "
                                         "radius (cases/copper_rod_rz/README.md, 'On an anvil')")
 def test_an_anvil_of_prescribed_particles_gives_the_wall_impact(result):
     """Issue 16's target: final length and foot radius within 1 % of the rigid wall's."""

@@ -86,6 +86,22 @@ def test_scheme_messages_add_what_is_python_s():
     assert "k_h" not in Scheme().settings() and Scheme(k_h=1.2).settings()["k_h"] == 1.2
 
 
+def test_the_solids_default_limiters():
+    """With strength and the default limiter: minmod, superbee on the tangential components of
+    yielded pairs (docs/theory/bending.md, "The limiter of yielded pairs"); an explicit limiter, or
+    a fluid scene, takes the library's "same" everywhere; an explicit plastic_limiter is kept."""
+    def limiters(scheme, strength):
+        got = scheme.settings(has_strength=strength)
+        return got["limiter"], got.get("plastic_limiter", "same"), got.get("plastic_limiter_parts", "all")
+    assert limiters(Scheme(), True) == ("minmod", "superbee", "tangential")
+    assert limiters(Scheme(), False) == ("vanleer", "same", "all")
+    assert limiters(Scheme(limiter="minmod"), True) == ("minmod", "same", "all")
+    assert limiters(Scheme(plastic_limiter="vanleer", plastic_limiter_parts="all"), True) == ("minmod", "vanleer", "all")
+    assert _core.SETTINGS["plastic_limiter"]["choices"] == ("same", "minmod", "vanleer", "mc", "superbee")
+    with pytest.raises(ValueError, match="plastic_limiter"):
+        Scheme(plastic_limiter="koren")
+
+
 @pytest.mark.parametrize("make, message", [
     (lambda: cs.IdealGas(gamma=1.0), "IdealGas: gamma = 1.0 must be in (1, 100]"),
     (lambda: cs.LinearElastic(rho0=1000.0, c0=1500.0, yield_stress=-2.5),
