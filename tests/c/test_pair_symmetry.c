@@ -7,7 +7,8 @@
  * every term (TKC, MUSCL, strength, artificial stress). After init the pre-pass results and the
  * stresses are overwritten with random values (symmetric positive corrections C, random gradients,
  * deviators and artificial stresses), so every term of every variant has work to do; half the
- * draws put the particles in two materials (first order, open interface), half in one. */
+ * draws put the particles in two materials (first order, open interface), half in one; each particle
+ * has yielded or not (eps_p), and the draws go through the plastic_limiter's kinds and parts. */
 #include <float.h>
 #include <math.h>
 #include <string.h>
@@ -41,6 +42,8 @@ static void randomise(csph_sim *sim, uint64_t *seed) {
     for (int k = 0; k < 6; ++k) R[k * st + i] = 0.2 * (test_rand(seed) - 0.5);
     /* Shepard sums on both sides of the viscosity control's free-surface threshold 0.98 */
     CSPH_R(sim, SUPPORT)[i] = 0.9 + 0.2 * test_rand(seed);
+    /* yielded or not: the yielded pairs' contact and their plastic_limiter */
+    CSPH_R(sim, EPS_P)[i] = test_rand(seed) < 0.5 ? 0.0 : 0.2 * test_rand(seed);
   }
   test_pressure_range(sim, seed);
 }
@@ -98,6 +101,8 @@ int main(void) {
       OK(ctx, csph_parts_reset(sim, 2));
       sim->cfg.conduction = 0.7; /* read by the CONDUCT variants (refused with strength at resize) */
       sim->cfg.conduction_pairs = draw % 3 == 0 ? CSPH_COND_APPROACHING : CSPH_COND_ALL; /* its pair test is odd too */
+      sim->cfg.plastic_limiter = draw % 5; /* CSPH_PLIM_SAME, _MINMOD, ..., _SUPERBEE */
+      sim->cfg.plastic_limiter_parts = (draw >> 2) & 1 ? CSPH_PPARTS_TANGENTIAL : CSPH_PPARTS_ALL;
       int64_t st;
       double *x = test_field(ctx, sim, "x", &st), *m = test_field(ctx, sim, "m", NULL);
       double *rho = test_field(ctx, sim, "rho", NULL), *p = test_field(ctx, sim, "p", NULL);

@@ -1,12 +1,13 @@
 """The copper rod of issue 16 in 3D, a quarter with two symmetry planes (cases/copper_rod_3d), 4 particles
-per radius.
+per radius, with the solids' default limiters (superbee on the tangential components of yielded pairs).
 
 Total energy is conserved to round-off, the body's mass is rho times the quarter cylinder's volume (to
 the clipping's sampling error) and no particle leaves the body; the final length and foot radius are
 the case README's values to 0.5 % (deterministic runs; the margin absorbs compiler and platform
-differences), and the length is the r-z run's at the same resolution to 2 % (cases/copper_rod_rz:
-19.176 mm at 4 per radius). The foot is not: the quarter's lattice corners reach 12.8 % further out
-than the r-z rings (README).
+differences), and the length is the r-z run's at the same resolution to 2.5 % (cases/copper_rod_rz:
+18.930 mm at 4 per radius, the 3D quarter 2.0 % shorter). The foot is not: the quarter's lattice
+corners reach 17 % further out than the r-z rings (README). The energy balance is the README's
+-12.2 % to a point: minmod in the yielded pairs too (-20.8 %) fails it.
 """
 
 import pathlib
@@ -36,8 +37,8 @@ def test_energy_and_mass(result):
 
 def test_final_shape_at_the_measured_values(result):
     m = result.metrics
-    assert m["length"] == pytest.approx(19.000e-3, rel=5e-3)
-    assert m["foot radius"] == pytest.approx(6.316e-3, rel=5e-3)
-    assert m["length"] == pytest.approx(19.176e-3, rel=2e-2)
+    assert m["length"] == pytest.approx(18.553e-3, rel=5e-3)
+    assert m["foot radius"] == pytest.approx(6.762e-3, rel=5e-3)
+    assert m["length"] == pytest.approx(18.930e-3, rel=2.5e-2)
     assert m["max eps_p"] > 0.4
-    assert m["energy balance"] == pytest.approx(-0.208, abs=0.01)
+    assert m["energy balance"] == pytest.approx(-0.1222, abs=0.01)
