@@ -98,7 +98,8 @@ def test_the_solids_default_limiters():
     assert limiters(Scheme(limiter="minmod"), True) == ("minmod", "same", "all")
     assert limiters(Scheme(plastic_limiter="vanleer", plastic_limiter_parts="all"), True) == ("minmod", "vanleer", "all")
     assert _core.SETTINGS["plastic_limiter"]["choices"] == ("same", "minmod", "vanleer", "mc", "superbee")
-    with pytest.raises(ValueError, match="plastic_limiter"):
+    with pytest.raises(ValueError, match=re.escape("Scheme: plastic_limiter = 'koren' must be one of 'same', "
+                                                   "'minmod', 'vanleer', 'mc', 'superbee' (or None for the default)")):
         Scheme(plastic_limiter="koren")
 
 

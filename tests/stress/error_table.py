@@ -188,6 +188,7 @@ def parameter_cases():
         ("Scheme(dt_growth=0.9)", lambda: cs.Scheme(dt_growth=0.9)),
         ("Scheme(dt_min=-1)", lambda: cs.Scheme(dt_min=-1.0)),
         ("Scheme(integrator='leapfrog')", lambda: cs.Scheme(integrator="leapfrog")),
+        ("Scheme(plastic_limiter='koren')", lambda: cs.Scheme(plastic_limiter="koren")),
         ("Scene(dim=4)", lambda: cs.Scene(dim=4)),
         ("set_boundary(0, 'periodic', 'wall')",
          lambda: cs.Scene(dim=1).set_boundary(0, "periodic", "wall", bounds=(0, 1))),
