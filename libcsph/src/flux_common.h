@@ -9,6 +9,7 @@
 #include "kernel.h"
 #include "lanes.h"
 #include "linalg.h"
+#include "pair/reconstruct.h"
 #include "terms.h"
 
 #define CSPH_CAT_(a, b) a##b
@@ -82,8 +83,8 @@ typedef struct csph_flux_view {
   const double *p_lowest;     /* the bottom of each material's EOS range (csph_eos_p_lowest), MUSCL */
   const int32_t *prescribed;  /* 1 for a material with prescribed motion (a wall of the viscous gradient), else 0 */
   int walls;                  /* a material has prescribed motion */
-  int plastic_kind;  /* the csph_limit kind of pairs with a yielded particle (strength), -1: the limiter's */
-  int plastic_normal; /* 1: the normal components of those pairs take plastic_kind too (plastic_limiter_parts all) */
+  csph_limiter_family plastic; /* the limiter of the pairs with a yielded particle (term PLASTIC, plastic_limiter) */
+  int plastic_normal; /* 1: their normal components take it too (plastic_limiter_parts all), 0: the tangential ones only */
   double ctl_kappa;  /* the share of the pairs' shear dissipation the viscosity control removes (METHOD 6.3) */
   double q_core;     /* the pair weights take F(max(q, q_core)): 0, or the kernel's peak (kernel_core) */
   const int64_t *id, *start;

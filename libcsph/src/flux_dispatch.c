@@ -18,8 +18,12 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
   fv->p_lowest = sim->p_lowest;
   fv->prescribed = sim->prescribed;
   fv->walls = csph_prescribed_any(sim);
-  /* CSPH_PLIM_MINMOD.. in the order of the csph_limit kinds (pair/reconstruct.h); CSPH_PLIM_SAME -> -1 */
-  fv->plastic_kind = (int)sim->cfg.plastic_limiter - CSPH_PLIM_MINMOD;
+  /* CSPH_PLIM_MINMOD.. in the order of the CSPH_LIMIT kinds (pair/reconstruct.h); "same" is the
+   * limiter's (the loops have the term PLASTIC only with a limiter of its own, terms.def) */
+  const int same = sim->cfg.limiter == CSPH_LIM_MINMOD ? CSPH_LIMIT_MINMOD : CSPH_LIMIT_VANLEER;
+  fv->plastic = csph_limiter_family_of(sim->cfg.plastic_limiter == CSPH_PLIM_SAME
+                                           ? same
+                                           : (int)sim->cfg.plastic_limiter - CSPH_PLIM_MINMOD);
   fv->plastic_normal = sim->cfg.plastic_limiter_parts == CSPH_PPARTS_ALL;
   fv->ctl_kappa = sim->cfg.viscosity_control_kappa;
   fv->q_core = sim->cfg.kernel_core == CSPH_CORE_PEAK

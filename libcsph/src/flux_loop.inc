@@ -71,11 +71,34 @@ typedef struct {
   double Z_b, ua, ub;           /* ua, ub: particle velocities along n */
   double uar, ubr, par, pbr;    /* the normal velocities and pressures fed to the solver */
   double half, dva[D], dvb[D], du_a, du_b, dp_a, dp_b; /* MUSCL: 1/2 or 0, increments over d */
-  int lim, lim_t;               /* MUSCL: the pair's limiters (csph_limit kinds) of the normal and the
-                                   tangential components */
   int swap;                     /* b has the lower global id: it is the solver's left side (set
                                    just before the contact: a shorter live range vectorises better) */
 } PAIR;
+
+/* Strength: a particle of the pair has yielded (eps_p > 0), the same test from either side (| not ||:
+ * no conditional load). */
+static inline CSPH_ALWAYS_INLINE int CSPH_CAT(yielded_pair_, D)(const csph_flux_view *fv, const PART *A, int32_t b) {
+  return (A->eps_p > 0.0) | (fv->eps_p[b] > 0.0);
+}
+
+/* With the term PLASTIC (a solid that can yield and a plastic_limiter of its own), the limiter of
+ * a pair's components as a member of csph_limit_family: the plastic_limiter's where yielded (a
+ * particle of the pair has yielded, and the components take it), else the limiter's, whose bits
+ * the family gives (pair/reconstruct.h). */
+static inline CSPH_ALWAYS_INLINE csph_limiter_family CSPH_CAT(pair_limiter_, D)(const csph_flux_view *fv, const int T,
+                                                                              int yielded) {
+  const csph_limiter_family own = csph_limiter_family_of((T & CSPH_T_VANLEER) ? CSPH_LIMIT_VANLEER : CSPH_LIMIT_MINMOD);
+  return csph_limiter_pick(yielded, fv->plastic, own);
+}
+
+/* MUSCL of one component of the pair (pair/reconstruct.h): the limiter's, or with the term PLASTIC
+ * the pair's member f of the family (pair_limiter). */
+static inline CSPH_ALWAYS_INLINE void CSPH_CAT(reconstruct_, D)(const int T, int vanleer, const csph_limiter_family *f,
+                                                              double half, double qa, double qb, double dqa,
+                                                              double dqb, double *ql, double *qr) {
+  if (T & CSPH_T_PLASTIC) csph_reconstruct_family(f, half, qa, qb, dqa, dqb, ql, qr);
+  else csph_reconstruct(vanleer, half, qa, qb, dqa, dqb, ql, qr);
+}
 
 /* The wave speed of the solver: longitudinal C^l for strength scenes, else the bulk sound speed. */
 static inline const double *CSPH_CAT(wave_speed_, D)(const csph_flux_view *fv, const int T) {
@@ -164,13 +187,13 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(pair_geometry_, D)(const csph_flu
  * image in a rigid wall is its owner's material here: the wall mirrors the body, so a profile
  * that runs linearly into the wall gives no jump at it, docs/boundaries.md). With
  * the vanleer-shock limiter the normal velocity of an approaching pair (u_a > u_b, the same test
- * from either side) is limited by minmod (docs/theory/sod-oscillation.md). In a scene with strength
- * a pair with a yielded particle takes the plastic_limiter setting's kind, unless it is "same"
- * (docs/theory/bending.md); P->lim and P->lim_t keep the pair's kinds for elastic_contact. */
+ * from either side) is limited by minmod (docs/theory/sod-oscillation.md). With the limiter of
+ * yielded pairs (term PLASTIC) and plastic_limiter_parts "all", a pair with a yielded particle takes
+ * the plastic_limiter here too (docs/theory/bending.md, "The limiter of yielded pairs"). */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_states_, D)(const csph_flux_view *fv, const PART *A, int32_t b,
                                                                 const int T, PAIR *P) {
   const int64_t st = fv->st;
-  int lim = (T & CSPH_T_VANLEER) ? CSPH_LIMIT_VANLEER : CSPH_LIMIT_MINMOD;
+  const int vanleer = (T & CSPH_T_VANLEER) != 0;
   const double p_b = fv->p[b];
   P->uar = P->ua;
   P->ubr = P->ub;
@@ -179,16 +202,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_states_, D)(const csph_flu
   P->half = 0.0;
   P->du_a = P->du_b = P->dp_a = P->dp_b = 0.0;
   for (int i = 0; i < D; ++i) P->dva[i] = P->dvb[i] = 0.0;
-  P->lim = P->lim_t = lim;
   if (!(T & CSPH_T_MUSCL)) return;
-  if (T & CSPH_T_STRENGTH) {
-    /* a pair with a yielded particle takes the plastic_limiter's kind, if it has its own, in its
-     * tangential components and, with plastic_limiter_parts "all", in its normal ones */
-    const int yielded = (A->eps_p > 0.0) | (fv->eps_p[b] > 0.0); /* | not ||: no conditional load */
-    P->lim_t = yielded && fv->plastic_kind >= 0 ? fv->plastic_kind : lim;
-    lim = fv->plastic_normal ? P->lim_t : lim;
-    P->lim = lim;
-  }
   P->half = (fv->mat[b] & fv->body_bits) == A->mat ? 0.5 : 0.0;
   for (int i = 0; i < D; ++i) {
     double ga = 0.0, gb = 0.0;
@@ -203,9 +217,11 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_states_, D)(const csph_flu
     P->dp_a += A->gp[i] * P->d[i];
     P->dp_b += fv->gp[i * st + b] * P->d[i];
   }
-  const int lim_u = (T & CSPH_T_SHOCKLIM) ? (P->ua <= P->ub ? CSPH_LIMIT_VANLEER : CSPH_LIMIT_MINMOD) : lim;
-  csph_reconstruct(lim_u, P->half, P->ua, P->ub, P->du_a, P->du_b, &P->uar, &P->ubr);
-  csph_reconstruct(lim, P->half, A->p, p_b, P->dp_a, P->dp_b, &P->par, &P->pbr);
+  const int vanleer_u = (T & CSPH_T_SHOCKLIM) ? P->ua <= P->ub : vanleer;
+  const int yn = (T & CSPH_T_PLASTIC) ? CSPH_CAT(yielded_pair_, D)(fv, A, b) & fv->plastic_normal : 0;
+  const csph_limiter_family fn = CSPH_CAT(pair_limiter_, D)(fv, T, yn); /* the vanleer-shock limiter has no PLASTIC */
+  CSPH_CAT(reconstruct_, D)(T, vanleer_u, &fn, P->half, P->ua, P->ub, P->du_a, P->du_b, &P->uar, &P->ubr);
+  CSPH_CAT(reconstruct_, D)(T, vanleer, &fn, P->half, A->p, p_b, P->dp_a, P->dp_b, &P->par, &P->pbr);
 }
 
 /* The two-shock impedances of a fluid pair (pair/contact.h, csph_two_shock_impedances): *ZL and *ZR
@@ -372,7 +388,13 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
                                                                   const PAIR *P, const int T, double *Ustar,
                                                                   double *Tstar, double *nt, double *tsn) {
   const int64_t st = fv->st;
-  const int lim = P->lim, lim_t = P->lim_t, s = P->swap;
+  const int vanleer = (T & CSPH_T_VANLEER) != 0, s = P->swap;
+  /* a pair with a particle that has yielded: METHOD 3.3's contact whole (below) and, with the term
+   * PLASTIC, the plastic_limiter in its tangential components (and in its normal ones with
+   * plastic_limiter_parts "all") */
+  const int yt = (T & CSPH_T_PLASTIC) ? CSPH_CAT(yielded_pair_, D)(fv, A, b) : 0;
+  const csph_limiter_family ft = CSPH_CAT(pair_limiter_, D)(fv, T, yt);
+  const csph_limiter_family fn = CSPH_CAT(pair_limiter_, D)(fv, T, yt & fv->plastic_normal);
   const double *n = P->n;
   double Cb[D * D];
   for (int k = 0; k < D * D; ++k) Cb[k] = (T & CSPH_T_TKC) ? fv->kgc[k * st + b] : 0.0;
@@ -415,23 +437,27 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
     jun = (tbn - P->half * dtbn) - (tan_ + P->half * dtan); /* unlimited reconstructed jump along n */
     gsum = P->half * (dtan + dtbn);
     double ran, rbn;
-    csph_reconstruct(lim, P->half, tan_, tbn, dtan, dtbn, &ran, &rbn);
+    CSPH_CAT(reconstruct_, D)(T, vanleer, &fn, P->half, tan_, tbn, dtan, dtbn, &ran, &rbn);
+    /* two loops, each with few enough branches that gcc unrolls it completely in 3D too (with the
+     * family's limiters, pair/reconstruct.h) */
     for (int i = 0; i < D; ++i) {
-      double tat1, tbt1, vat1, vbt1;
-      csph_reconstruct(lim_t, P->half, ta[i] - tan_ * n[i], tb[i] - tbn * n[i], dta[i] - dtan * n[i],
-                       dtb[i] - dtbn * n[i], &tat1, &tbt1);
+      double tat1, tbt1;
+      CSPH_CAT(reconstruct_, D)(T, vanleer, &ft, P->half, ta[i] - tan_ * n[i], tb[i] - tbn * n[i],
+                               dta[i] - dtan * n[i], dtb[i] - dtbn * n[i], &tat1, &tbt1);
       ta[i] = ran * n[i] + tat1;
       tb[i] = rbn * n[i] + tbt1;
-      csph_reconstruct(lim_t, P->half, vat[i], vbt[i], P->dva[i] - P->du_a * n[i], P->dvb[i] - P->du_b * n[i], &vat1,
-                       &vbt1);
+    }
+    for (int i = 0; i < D; ++i) {
+      double vat1, vbt1;
+      CSPH_CAT(reconstruct_, D)(T, vanleer, &ft, P->half, vat[i], vbt[i], P->dva[i] - P->du_a * n[i],
+                               P->dvb[i] - P->du_b * n[i], &vat1, &vbt1);
       vat[i] = vat1;
       vbt[i] = vbt1;
     }
     tan_ = ran;
     tbn = rbn;
   }
-  /* a pair with a particle that has yielded (eps_p > 0) keeps METHOD 3.3's contact whole (below) */
-  const int yielded = (A->eps_p > 0.0) | (fv->eps_p[b] > 0.0); /* | not ||: no conditional load */
+  const int yielded = CSPH_CAT(yielded_pair_, D)(fv, A, b);
   if (T & CSPH_T_TKC) {
     /* each side's traction with its own corrected normal: sigma_a C_a n = sigma_a n~ + sigma_a (C_a -
      * C_b) n / 2, and b's likewise, so that the pair force is the adjoint of the strain rate G

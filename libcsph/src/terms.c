@@ -9,6 +9,10 @@ int csph_terms_of(csph_ctx *ctx, const csph_config *cfg, const csph_material *ma
   /* strength is on when any material is a solid (METHOD 1.3): only then do the stress fields exist */
   int strength = 0;
   for (int k = 0; k < nmat; ++k) strength |= mats[k].shear_modulus > 0.0;
+  /* a solid that can yield: its pairs with a yielded particle may take a limiter of their own (PLASTIC;
+   * a 1D pair has no tangential component for plastic_limiter_parts "tangential") */
+  int yielding = 0;
+  for (int k = 0; k < nmat; ++k) yielding |= mats[k].shear_modulus > 0.0 && mats[k].yield_stress < INFINITY;
   int viscous = 0; /* the physical viscous stress (METHOD 6.1): grad_v and the viscous pair term */
   for (int k = 0; k < nmat; ++k) viscous |= mats[k].viscosity > 0.0;
   int rigid = 0; /* a rigid wall: its images are open interfaces (boundaries.h) */

@@ -63,23 +63,28 @@ static inline int csph_terms_valid(int mask) { return mask >= 0 && mask <= CSPH_
 
 /* Masks with a compiled pair loop: every valid mask with the cubic spline (the default kernel);
  * with the Wendland kernel those without optional terms; none with a generic-only term; the
- * physical viscosity (with or without its control) only without the other optional terms (12 masks more). The others run the generic loop, which
- * the simulation reports (csph_sim_pair_loop): a slowdown is never silent. This keeps the build
- * at 80 variants per geometry (docs/architecture.md). */
+ * physical viscosity (with or without its control) only without the other optional terms (12 masks
+ * more); the limiter of yielded pairs only with the solids' default scheme it comes with
+ * (TKC-MUSCL with minmod and the cubic spline; with or without open interfaces and artificial stress:
+ * 4 masks more). The others run the generic loop, which the simulation reports
+ * (csph_sim_pair_loop): a slowdown is never silent. This keeps the build at 84 variants per
+ * geometry (docs/architecture.md). */
 static inline int csph_terms_compiled(int mask) {
   return csph_terms_valid(mask) && !(mask & CSPH_T_GENERIC_ONLY) &&
          (!(mask & CSPH_T_WENDLAND) || !(mask & CSPH_T_OPTIONAL)) &&
-         (!(mask & CSPH_T_VISC) || !(mask & CSPH_T_OPTIONAL & ~(CSPH_T_VISC | CSPH_T_VISCCTL)));
+         (!(mask & CSPH_T_VISC) || !(mask & CSPH_T_OPTIONAL & ~(CSPH_T_VISC | CSPH_T_VISCCTL))) &&
+         (!(mask & CSPH_T_PLASTIC) || (mask & (CSPH_T_TKC | CSPH_T_VANLEER | CSPH_T_WENDLAND)) == CSPH_T_TKC);
 }
 
 /* The masks with a compiled pair loop of the axisymmetric (r-z) geometry, few to keep the build
  * short: first-order and TKC-MUSCL gas and strength (minmod, the solids' default; with or without
- * the open interfaces of a rigid wall or a second body), TKC-MUSCL gas with van Leer, the fluid
+ * the open interfaces of a rigid wall or a second body; TKC-MUSCL strength with or without the
+ * limiter of yielded pairs), TKC-MUSCL gas with van Leer, the fluid
  * shock scheme (tkc-muscl-shock: vanleer-shock and heat conduction) and the viscous fluid
  * (TKC-MUSCL with van Leer, with and without the viscosity control), with the cubic spline. The
  * others run the generic loop (reported). */
 static inline int csph_terms_compiled_rz(int mask) {
-  const int solid = mask & (CSPH_T_STRENGTH | CSPH_T_CONTACT), rest = mask & ~solid;
+  const int solid = mask & (CSPH_T_STRENGTH | CSPH_T_CONTACT | CSPH_T_PLASTIC), rest = mask & ~solid;
   const int muscl_vanleer = CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_VANLEER;
   return csph_terms_valid(mask) &&
          (rest == 0 || rest == (CSPH_T_TKC | CSPH_T_MUSCL) ||

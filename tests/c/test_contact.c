@@ -107,22 +107,48 @@ static void limiters(void) {
   CHECK(csph_limit(1, 1.0, 3.0) == 1.5);  /* van Leer: 2 * 1 * 3 / (1 + 3) */
   CHECK(csph_limit(1, 1.0, -3.0) == 0.0);
   CHECK(csph_limit(1, 0.0, 0.0) == 0.0);  /* flat: no NaN from 0/0 */
-  /* MC: minmod(2 dl, 2 dd, (dl + dd) / 2); superbee: maxmod(minmod(2 dl, dd), minmod(dl, 2 dd)) */
-  CHECK(csph_limit(CSPH_LIMIT_MC, 1.0, 3.0) == 2.0);  /* min(2, 6, 2) */
-  CHECK(csph_limit(CSPH_LIMIT_MC, 1.0, 1.5) == 1.25); /* the central slope */
-  CHECK(csph_limit(CSPH_LIMIT_MC, -1.0, -3.0) == -2.0);
-  CHECK(csph_limit(CSPH_LIMIT_SUPERBEE, 1.0, 3.0) == 2.0);  /* max(min(2, 3), min(1, 6)) */
-  CHECK(csph_limit(CSPH_LIMIT_SUPERBEE, 1.0, 1.5) == 1.5);  /* max(min(2, 1.5), min(1, 3)) */
-  CHECK(csph_limit(CSPH_LIMIT_SUPERBEE, 3.0, -1.0) == 0.0);
-  for (int v = CSPH_LIMIT_MINMOD; v <= CSPH_LIMIT_SUPERBEE; ++v) CHECK(csph_limit(v, 0.0, 0.0) == 0.0);
+  /* the family of the limiters of yielded pairs (csph_limit_family): MC minmod(2 dl, 2 dd, (dl + dd) / 2),
+   * superbee maxmod(minmod(2 dl, dd), minmod(dl, 2 dd)) */
+  csph_limiter_family fam[4];
+  for (int v = CSPH_LIMIT_MINMOD; v <= CSPH_LIMIT_SUPERBEE; ++v) fam[v] = csph_limiter_family_of(v);
+  CHECK(csph_limit_family(&fam[CSPH_LIMIT_MC], 1.0, 3.0) == 2.0);  /* min(2, 6, 2) */
+  CHECK(csph_limit_family(&fam[CSPH_LIMIT_MC], 1.0, 1.5) == 1.25); /* the central slope */
+  CHECK(csph_limit_family(&fam[CSPH_LIMIT_MC], -1.0, -3.0) == -2.0);
+  CHECK(csph_limit_family(&fam[CSPH_LIMIT_SUPERBEE], 1.0, 3.0) == 2.0); /* max(min(2, 3), min(1, 6)) */
+  CHECK(csph_limit_family(&fam[CSPH_LIMIT_SUPERBEE], 1.0, 1.5) == 1.5); /* max(min(2, 1.5), min(1, 3)) */
+  CHECK(csph_limit_family(&fam[CSPH_LIMIT_SUPERBEE], 3.0, -1.0) == 0.0);
+  CHECK(csph_limit_family(&fam[CSPH_LIMIT_VANLEER], 1.0, 3.0) == 1.5);
+  CHECK(csph_limit_family(&fam[CSPH_LIMIT_MINMOD], -3.0, -2.0) == -2.0);
+  for (int v = CSPH_LIMIT_MINMOD; v <= CSPH_LIMIT_SUPERBEE; ++v) {
+    CHECK(csph_limit_family(&fam[v], 0.0, 0.0) == 0.0);
+    CHECK(csph_limit_family(&fam[v], 0.0, 1.0) == 0.0);
+  }
+  /* a pair's pick: the first family where pick is set, the second elsewhere */
+  const csph_limiter_family picked = csph_limiter_pick(1, fam[CSPH_LIMIT_SUPERBEE], fam[CSPH_LIMIT_MINMOD]);
+  const csph_limiter_family kept = csph_limiter_pick(0, fam[CSPH_LIMIT_SUPERBEE], fam[CSPH_LIMIT_MINMOD]);
+  CHECK(csph_limit_family(&picked, 1.0, 3.0) == 2.0 && csph_limit_family(&kept, 1.0, 3.0) == 1.0);
   uint64_t seed = 5;
-  for (int k = 0; k < 1000; ++k) { /* odd in both arguments: the pair stays symmetric */
-    const double a = test_rand(&seed) - 0.5, b = test_rand(&seed) - 0.5;
-    for (int v = CSPH_LIMIT_MINMOD; v <= CSPH_LIMIT_SUPERBEE; ++v) CHECK(csph_limit(v, -a, -b) == -csph_limit(v, a, b));
-    /* each between minmod and twice it (the TVD region): the face stays between the pair's values */
-    const double mm = csph_limit(CSPH_LIMIT_MINMOD, a, b);
+  for (int k = 0; k < 1000; ++k) {
+    /* slopes of many scales, both signs; an exact zero now and then */
+    const double a = (test_rand(&seed) - 0.5) * pow(10.0, 6.0 * (test_rand(&seed) - 0.5));
+    const double b = k % 50 == 0 ? 0.0 : (test_rand(&seed) - 0.5) * pow(10.0, 6.0 * (test_rand(&seed) - 0.5));
+    /* odd in both arguments: the pair stays symmetric */
+    for (int v = 0; v < 2; ++v) CHECK(csph_limit(v, -a, -b) == -csph_limit(v, a, b));
+    for (int v = CSPH_LIMIT_MINMOD; v <= CSPH_LIMIT_SUPERBEE; ++v)
+      CHECK(csph_limit_family(&fam[v], -a, -b) == -csph_limit_family(&fam[v], a, b));
+    /* the family's minmod and van Leer are csph_limit's, bit for bit: a pair that has not yielded
+     * keeps the limiter's arithmetic in a loop with the limiter of yielded pairs */
+    CHECK(csph_limit_family(&fam[CSPH_LIMIT_MINMOD], a, b) == csph_limit(0, a, b));
+    CHECK(csph_limit_family(&fam[CSPH_LIMIT_VANLEER], a, b) == csph_limit(1, a, b));
+    /* MC and superbee by their definitions, each between minmod and twice it (the TVD region): the
+     * face stays between the pair's values */
+    const double mm = csph_limit(0, a, b), mm2 = csph_limit(0, 2.0 * a, 2.0 * b);
+    const double mc = csph_limit(0, mm2, 0.5 * (a + b));
+    const double sb1 = csph_limit(0, 2.0 * a, b), sb2 = csph_limit(0, a, 2.0 * b);
+    CHECK(csph_limit_family(&fam[CSPH_LIMIT_MC], a, b) == mc);
+    CHECK(csph_limit_family(&fam[CSPH_LIMIT_SUPERBEE], a, b) == (fabs(sb1) > fabs(sb2) ? sb1 : sb2));
     for (int v = CSPH_LIMIT_VANLEER; v <= CSPH_LIMIT_SUPERBEE; ++v) {
-      const double phi = csph_limit(v, a, b);
+      const double phi = csph_limit_family(&fam[v], a, b);
       CHECK(fabs(phi) >= fabs(mm) * (1.0 - 1e-15) && fabs(phi) <= 2.0 * fabs(b) * (1.0 + 1e-15));
     }
   }

@@ -5,7 +5,8 @@
  *
  * Scene: a random-state periodic box (jittered lattice, random rho, p, v) of two materials, a
  * gas and a solid with a random deviatoric stress, so that every term has work to do: the MUSCL
- * reconstruction (and its first-order rule across the interface), TKC, the strength tractions.
+ * reconstruction (and its first-order rule across the interface), TKC, the strength tractions,
+ * the yielded pairs (half the solid with eps_p > 0) and their limiter.
  * The simulation's own scheme is TKC + MUSCL, so the pre-pass fields (kgc, grad_v, grad_p) exist
  * and are filled; one step is taken, then csph_rhs refreshes the whole state (EOS, ghosts,
  * pre-pass) and the two loops run on it in turn. Outputs: deps, dv, dE, vsig, and the contact
@@ -95,6 +96,12 @@ static csph_sim *two_material_box(csph_ctx *ctx, int dim, int wendland, int n, u
       for (int k = 0; k < 3; ++k) s[k] -= tr;
       for (int k = 0; k < 6; ++k) S[k * st + i] = s[k];
     }
+  /* half the solid yielded (eps_p > 0: the yielded pairs' contact), and the limiter of yielded pairs
+   * the PLASTIC variants read: superbee in all components (MC in the tangential ones in 2D) */
+  double *eps_p = test_field(ctx, sim, "eps_p", NULL);
+  for (int64_t i = 0; i < total; ++i) eps_p[i] = mat[i] == 1 && test_rand(&seed) < 0.5 ? 0.1 * test_rand(&seed) : 0.0;
+  sim->cfg.plastic_limiter = dim == 2 ? CSPH_PLIM_MC : CSPH_PLIM_SUPERBEE;
+  sim->cfg.plastic_limiter_parts = dim == 2 ? CSPH_PPARTS_TANGENTIAL : CSPH_PPARTS_ALL;
   /* the viscosity control's bit: the pre-pass fills support (the jittered lattice's Shepard sums
    * put pairs on both sides of its threshold) and the view gets the control's coefficients */
   sim->terms |= CSPH_T_VISCCTL;
@@ -117,6 +124,9 @@ static csph_sim *rz_box(csph_ctx *ctx, int n, uint64_t seed) {
   const csph_material solid = test_plastic_solid();
   csph_sim *sim = test_random_box_of(ctx, &cfg, n, 0.4, seed, &solid);
   OK(ctx, csph_sim_advance(sim, 1e30, 5, 0.0));
+  /* the limiter of yielded pairs the PLASTIC variants read (the solids' default) */
+  sim->cfg.plastic_limiter = CSPH_PLIM_SUPERBEE;
+  sim->cfg.plastic_limiter_parts = CSPH_PPARTS_TANGENTIAL;
   sim->need |= CSPH_NEED_VISC | CSPH_NEED_VISCCTL | CSPH_NEED_VISC_RZ | CSPH_NEED_TWOSHOCK_MUSCL;
   OK(ctx, csph_fields_reserve(sim, sim->cap + 1, sim->n));
   sim->viscosity[0] = 0.05;
@@ -133,6 +143,14 @@ static int has_artificial_stress(const csph_sim *sim) {
     for (int64_t i = 0; i < sim->n; ++i)
       if (R[c * sim->stride + i] != 0.0) return 1;
   return 0;
+}
+
+/* 1 if some particles have yielded and some not (the PLASTIC variants take both limiters). */
+static int has_yielded_and_elastic(const csph_sim *sim) {
+  const double *eps_p = sim->field[CSPH_F_EPS_P];
+  int64_t yielded = 0;
+  for (int64_t i = 0; i < sim->n; ++i) yielded += eps_p[i] > 0.0;
+  return yielded > 0 && yielded < sim->n;
 }
 
 /* Copy the outputs of the real particles into buf, then poison them so that the next loop
@@ -200,7 +218,7 @@ int main(void) {
       csph_sim *sims[2];
       for (int w = 0; w < 2; ++w) {
         sims[w] = two_material_box(ctx, dim, w, side[dim], 77u + 10u * (uint64_t)dim + w);
-        CHECK(has_artificial_stress(sims[w]));
+        CHECK(has_artificial_stress(sims[w]) && has_yielded_and_elastic(sims[w]));
       }
       for (int mask = 0; mask <= CSPH_T_ALL; ++mask) {
         /* every mask has a loop: its compiled variant where the rule of terms.h says so, else the
@@ -224,6 +242,7 @@ int main(void) {
     }
     /* r-z: its compiled variants (csph_terms_compiled_rz), the others generic */
     csph_sim *rz = rz_box(ctx, 16, 991u);
+    CHECK(has_yielded_and_elastic(rz));
     rz->cfg.conduction = 0.5; /* read by the masks with conduction only (a solid box refuses it at create) */
     for (int mask = 0; mask <= CSPH_T_ALL; ++mask) {
       int compiled = -1;

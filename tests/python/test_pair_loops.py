@@ -11,13 +11,13 @@ import pycsph as cs
 from pycsph import _core
 
 
-def periodic_box(scheme, side=12):
+def periodic_box(scheme, side=12, material=None):
     scene = cs.Scene(dim=2, scheme=scheme)
     rng = np.random.default_rng(3)
     cells = np.stack(np.meshgrid(np.arange(side), np.arange(side), indexing="ij"), axis=-1).reshape(-1, 2)
     x = (cells + 0.5 + 0.3 * (rng.random(cells.shape) - 0.5)) / side
     rho = 0.9 + 0.2 * rng.random(len(x))
-    scene.add_particles(cs.IdealGas(), x=x, m=rho / side**2, rho=rho, p=0.5 + rng.random(len(x)),
+    scene.add_particles(material or cs.IdealGas(), x=x, m=rho / side**2, rho=rho, p=0.5 + rng.random(len(x)),
                         v=0.3 * (rng.random(x.shape) - 0.5))
     for axis in range(2):
         scene.set_boundary(axis, "periodic", "periodic", bounds=(0.0, 1.0))
@@ -27,6 +27,19 @@ def periodic_box(scheme, side=12):
 def test_the_default_scheme_runs_a_compiled_variant():
     sim = cs.Simulation(periodic_box(cs.Scheme()), threads=1, progress=False)
     assert sim.core.pair_loop() == {"terms": "muscl vanleer tkc", "compiled": True}
+
+
+def test_the_limiter_of_yielded_pairs_is_a_term_of_the_solids_that_can_yield():
+    """The solids' default (superbee on the tangential components of yielded pairs) is the term
+    PLASTIC, with a compiled variant; a solid without a yield stress cannot yield and runs the
+    elastic loop, as does the library's own plastic_limiter "same" (docs/theory/bending.md)."""
+    def loop(scheme, **solid):
+        material = cs.LinearElastic(rho0=1.0, c0=1.0, shear_modulus=0.3, **solid)
+        return cs.Simulation(periodic_box(scheme, material=material), threads=1, progress=False).core.pair_loop()
+    assert loop(cs.Scheme(), yield_stress=0.05) == {"terms": "muscl tkc strength plastic", "compiled": True}
+    assert loop(cs.Scheme()) == {"terms": "muscl tkc strength", "compiled": True}
+    assert loop(cs.Scheme(plastic_limiter="same"), yield_stress=0.05) == {"terms": "muscl tkc strength",
+                                                                           "compiled": True}
 
 
 def test_a_mask_without_a_variant_runs_the_generic_loop_and_the_log_says_so(tmp_path):
@@ -46,6 +59,6 @@ def test_info_lists_the_compiled_variants(tmp_path):
     done = subprocess.run([sys.executable, "-m", "pycsph.cli", "info"], capture_output=True, text=True, check=True,
                           cwd=tmp_path)
     counts = {g: _core.pair_variants(g) for g in (1, 2, 3, 4)}
-    assert all(n > 0 for n in counts.values()) and counts[4] == 10  # r-z: first-order and TKC-MUSCL gas and solids, the fluid shock scheme, viscous TKC-MUSCL with and without the control
+    assert all(n > 0 for n in counts.values()) and counts[4] == 12  # r-z: first-order and TKC-MUSCL gas and solids (these with and without the limiter of yielded pairs), the fluid shock scheme, viscous TKC-MUSCL with and without the control
     assert (f"compiled pair-loop variants: 1D {counts[1]}, 2D {counts[2]}, 3D {counts[3]}, "
             f"r-z {counts[4]}") in done.stdout
