@@ -9,6 +9,7 @@
 #include "kernel.h"
 #include "lanes.h"
 #include "linalg.h"
+#include "pair/reconstruct.h"
 #include "terms.h"
 
 #define CSPH_CAT_(a, b) a##b
@@ -82,6 +83,8 @@ typedef struct csph_flux_view {
   const double *p_lowest;     /* the bottom of each material's EOS range (csph_eos_p_lowest), MUSCL */
   const int32_t *prescribed;  /* 1 for a material with prescribed motion (a wall of the viscous gradient), else 0 */
   int walls;                  /* a material has prescribed motion */
+  csph_limiter_family plastic; /* the limiter of the pairs with a yielded particle (term PLASTIC, plastic_limiter) */
+  int plastic_normal; /* 1: their normal components take it too (plastic_limiter_parts all), 0: the tangential ones only */
   double ctl_kappa;  /* the share of the pairs' shear dissipation the viscosity control removes (METHOD 6.3) */
   double q_core;     /* the pair weights take F(max(q, q_core)): 0, or the kernel's peak (kernel_core) */
   const int64_t *id, *start;
@@ -106,15 +109,17 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv);
 #define CSPH_ISA_SYM(name) CSPH_CAT(name, CSPH_CAT(_, CSPH_ISA))
 #endif
 
-/* The loops of each geometry and clone (flux_loop.inc, gradient_loop.inc): tables of the compiled
- * variants by term mask (NULL where a mask has none) and the generic loops with the mask as a
+/* The loops of each geometry and clone (flux_loop.inc, gradient_loop.inc): lists of the compiled
+ * variants, each with its term mask, in increasing mask order and ended by mask -1 (a list, not a
+ * table indexed by mask: with 15 term bits that would be 2^15 mostly empty entries per loop and
+ * clone), and the generic loops with the mask as a
  * run-time value; the axisymmetric geometry has its own pair loops and the 2D gradient pre-pass
  * (flux_rz.c). */
 #define CSPH_GEOMETRY_LOOPS(g, isa)                                              \
-  extern const csph_pair_loop csph_flux_table_##g##_##isa[CSPH_T_ALL + 1];       \
+  extern const csph_loop_entry csph_flux_table_##g##_##isa[];                    \
   void csph_flux_generic_##g##_##isa(csph_sim *sim, int terms);
 #define CSPH_GRADIENT_LOOPS(g, isa)                                              \
-  extern const csph_pair_loop csph_gradient_table_##g##_##isa[CSPH_T_ALL + 1];   \
+  extern const csph_loop_entry csph_gradient_table_##g##_##isa[];                \
   void csph_gradient_generic_##g##_##isa(csph_sim *sim, int terms);
 #define CSPH_CLONE_LOOPS_(isa)                                                                          \
   CSPH_GEOMETRY_LOOPS(1, isa) CSPH_GEOMETRY_LOOPS(2, isa) CSPH_GEOMETRY_LOOPS(3, isa) CSPH_GEOMETRY_LOOPS(rz, isa) \

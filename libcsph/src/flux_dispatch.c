@@ -18,6 +18,13 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
   fv->p_lowest = sim->p_lowest;
   fv->prescribed = sim->prescribed;
   fv->walls = csph_prescribed_any(sim);
+  /* CSPH_PLIM_MINMOD.. in the order of the CSPH_LIMIT kinds (pair/reconstruct.h); "same" is the
+   * limiter's (the loops have the term PLASTIC only with a limiter of its own, terms.def) */
+  const int same = sim->cfg.limiter == CSPH_LIM_MINMOD ? CSPH_LIMIT_MINMOD : CSPH_LIMIT_VANLEER;
+  fv->plastic = csph_limiter_family_of(sim->cfg.plastic_limiter == CSPH_PLIM_SAME
+                                           ? same
+                                           : (int)sim->cfg.plastic_limiter - CSPH_PLIM_MINMOD);
+  fv->plastic_normal = sim->cfg.plastic_limiter_parts == CSPH_PPARTS_ALL;
   fv->ctl_kappa = sim->cfg.viscosity_control_kappa;
   fv->q_core = sim->cfg.kernel_core == CSPH_CORE_PEAK
                    ? csph_kernel_peak_q(sim->cfg.kernel == CSPH_KERNEL_WENDLAND_C2, sim->dim)
@@ -35,7 +42,7 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv) {
 /* The loops of each geometry, by its csph_geometry value; the axisymmetric one (slot 4) has its
  * own pair loops and the 2D gradient pre-pass. One row per instruction-set clone (isa.c). */
 typedef struct {
-  const csph_pair_loop *flux, *gradient;
+  const csph_loop_entry *flux, *gradient;
   csph_pair_loop flux_generic, gradient_generic;
 } geometry_loops;
 
@@ -55,8 +62,10 @@ static const geometry_loops *loops_of(int isa, int geometry) {
   return geometry >= 0 && geometry < 5 && loops[isa][geometry].flux ? &loops[isa][geometry] : NULL;
 }
 
-static csph_pair_loop pick(const csph_pair_loop *table, csph_pair_loop generic, int terms, int *compiled) {
-  const csph_pair_loop fn = terms >= 0 && terms <= CSPH_T_ALL ? table[terms] : NULL;
+static csph_pair_loop pick(const csph_loop_entry *list, csph_pair_loop generic, int terms, int *compiled) {
+  csph_pair_loop fn = NULL;
+  for (const csph_loop_entry *e = list; e->terms >= 0 && !fn; ++e)
+    if (e->terms == terms) fn = e->fn;
   if (compiled) *compiled = fn != NULL;
   return fn ? fn : generic;
 }
@@ -80,7 +89,7 @@ int csph_pair_variants(int geometry, int *count) {
   if (!count) return CSPH_ERR_ARG;
   const geometry_loops *g = loops_of(0, geometry); /* every clone has the same variants */
   *count = 0;
-  for (int m = 0; g && m <= CSPH_T_ALL; ++m) *count += g->flux[m] != NULL;
+  for (const csph_loop_entry *e = g ? g->flux : NULL; e && e->terms >= 0; ++e) ++*count;
   return CSPH_OK;
 }
 

@@ -82,6 +82,31 @@ typedef struct {
                                    just before the contact: a shorter live range vectorises better) */
 } PAIR;
 
+/* Strength: a particle of the pair has yielded (eps_p > 0), the same test from either side (| not ||:
+ * no conditional load). */
+static inline CSPH_ALWAYS_INLINE int CSPH_CAT(yielded_pair_, D)(const csph_flux_view *fv, const PART *A, int32_t b) {
+  return (A->eps_p > 0.0) | (fv->eps_p[b] > 0.0);
+}
+
+/* With the term PLASTIC (a solid that can yield and a plastic_limiter of its own), the limiter of
+ * a pair's components as a member of csph_limit_family: the plastic_limiter's where yielded (a
+ * particle of the pair has yielded, and the components take it), else the limiter's, whose bits
+ * the family gives (pair/reconstruct.h). */
+static inline CSPH_ALWAYS_INLINE csph_limiter_family CSPH_CAT(pair_limiter_, D)(const csph_flux_view *fv, const int T,
+                                                                              int yielded) {
+  const csph_limiter_family own = csph_limiter_family_of((T & CSPH_T_VANLEER) ? CSPH_LIMIT_VANLEER : CSPH_LIMIT_MINMOD);
+  return csph_limiter_pick(yielded, fv->plastic, own);
+}
+
+/* MUSCL of one component of the pair (pair/reconstruct.h): the limiter's, or with the term PLASTIC
+ * the pair's member f of the family (pair_limiter). */
+static inline CSPH_ALWAYS_INLINE void CSPH_CAT(reconstruct_, D)(const int T, int vanleer, const csph_limiter_family *f,
+                                                              double half, double qa, double qb, double dqa,
+                                                              double dqb, double *ql, double *qr) {
+  if (T & CSPH_T_PLASTIC) csph_reconstruct_family(f, half, qa, qb, dqa, dqb, ql, qr);
+  else csph_reconstruct(vanleer, half, qa, qb, dqa, dqb, ql, qr);
+}
+
 /* The wave speed of the solver: longitudinal C^l for strength scenes, else the bulk sound speed. */
 static inline const double *CSPH_CAT(wave_speed_, D)(const csph_flux_view *fv, const int T) {
   return (T & CSPH_T_STRENGTH) ? fv->cl : fv->cs;
@@ -169,7 +194,9 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(pair_geometry_, D)(const csph_flu
  * image in a rigid wall is its owner's material here: the wall mirrors the body, so a profile
  * that runs linearly into the wall gives no jump at it, docs/boundaries.md). With
  * the vanleer-shock limiter the normal velocity of an approaching pair (u_a > u_b, the same test
- * from either side) is limited by minmod (docs/theory/sod-oscillation.md). */
+ * from either side) is limited by minmod (docs/theory/sod-oscillation.md). With the limiter of
+ * yielded pairs (term PLASTIC) and plastic_limiter_parts "all", a pair with a yielded particle takes
+ * the plastic_limiter here too (docs/theory/bending.md, "The limiter of yielded pairs"). */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_states_, D)(const csph_flux_view *fv, const PART *A, int32_t b,
                                                                 const int T, PAIR *P) {
   const int64_t st = fv->st;
@@ -198,8 +225,10 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_states_, D)(const csph_flu
     P->dp_b += fv->gp[i * st + b] * P->d[i];
   }
   const int vanleer_u = (T & CSPH_T_SHOCKLIM) ? P->ua <= P->ub : vanleer;
-  csph_reconstruct(vanleer_u, P->half, P->ua, P->ub, P->du_a, P->du_b, &P->uar, &P->ubr);
-  csph_reconstruct(vanleer, P->half, A->p, p_b, P->dp_a, P->dp_b, &P->par, &P->pbr);
+  const int yn = (T & CSPH_T_PLASTIC) ? CSPH_CAT(yielded_pair_, D)(fv, A, b) & fv->plastic_normal : 0;
+  const csph_limiter_family fn = CSPH_CAT(pair_limiter_, D)(fv, T, yn); /* the vanleer-shock limiter has no PLASTIC */
+  CSPH_CAT(reconstruct_, D)(T, vanleer_u, &fn, P->half, P->ua, P->ub, P->du_a, P->du_b, &P->uar, &P->ubr);
+  CSPH_CAT(reconstruct_, D)(T, vanleer, &fn, P->half, A->p, p_b, P->dp_a, P->dp_b, &P->par, &P->pbr);
 }
 
 /* The two-shock impedances of a fluid pair (pair/contact.h, csph_two_shock_impedances): *ZL and *ZR
@@ -367,6 +396,12 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
                                                                   double *Tstar, double *nt, double *tsn) {
   const int64_t st = fv->st;
   const int vanleer = (T & CSPH_T_VANLEER) != 0, s = P->swap;
+  /* a pair with a particle that has yielded: METHOD 3.3's contact whole (below) and, with the term
+   * PLASTIC, the plastic_limiter in its tangential components (and in its normal ones with
+   * plastic_limiter_parts "all") */
+  const int yt = (T & CSPH_T_PLASTIC) ? CSPH_CAT(yielded_pair_, D)(fv, A, b) : 0;
+  const csph_limiter_family ft = CSPH_CAT(pair_limiter_, D)(fv, T, yt);
+  const csph_limiter_family fn = CSPH_CAT(pair_limiter_, D)(fv, T, yt & fv->plastic_normal);
   const double *n = P->n;
   double Cb[D * D];
   for (int k = 0; k < D * D; ++k) Cb[k] = (T & CSPH_T_TKC) ? fv->kgc[k * st + b] : 0.0;
@@ -409,23 +444,27 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
     jun = (tbn - P->half * dtbn) - (tan_ + P->half * dtan); /* unlimited reconstructed jump along n */
     gsum = P->half * (dtan + dtbn);
     double ran, rbn;
-    csph_reconstruct(vanleer, P->half, tan_, tbn, dtan, dtbn, &ran, &rbn);
+    CSPH_CAT(reconstruct_, D)(T, vanleer, &fn, P->half, tan_, tbn, dtan, dtbn, &ran, &rbn);
+    /* two loops, each with few enough branches that gcc unrolls it completely in 3D too (with the
+     * family's limiters, pair/reconstruct.h) */
     for (int i = 0; i < D; ++i) {
-      double tat1, tbt1, vat1, vbt1;
-      csph_reconstruct(vanleer, P->half, ta[i] - tan_ * n[i], tb[i] - tbn * n[i], dta[i] - dtan * n[i],
-                       dtb[i] - dtbn * n[i], &tat1, &tbt1);
+      double tat1, tbt1;
+      CSPH_CAT(reconstruct_, D)(T, vanleer, &ft, P->half, ta[i] - tan_ * n[i], tb[i] - tbn * n[i],
+                               dta[i] - dtan * n[i], dtb[i] - dtbn * n[i], &tat1, &tbt1);
       ta[i] = ran * n[i] + tat1;
       tb[i] = rbn * n[i] + tbt1;
-      csph_reconstruct(vanleer, P->half, vat[i], vbt[i], P->dva[i] - P->du_a * n[i], P->dvb[i] - P->du_b * n[i], &vat1,
-                       &vbt1);
+    }
+    for (int i = 0; i < D; ++i) {
+      double vat1, vbt1;
+      CSPH_CAT(reconstruct_, D)(T, vanleer, &ft, P->half, vat[i], vbt[i], P->dva[i] - P->du_a * n[i],
+                               P->dvb[i] - P->du_b * n[i], &vat1, &vbt1);
       vat[i] = vat1;
       vbt[i] = vbt1;
     }
     tan_ = ran;
     tbn = rbn;
   }
-  /* a pair with a particle that has yielded (eps_p > 0) keeps METHOD 3.3's contact whole (below) */
-  const int yielded = (A->eps_p > 0.0) | (fv->eps_p[b] > 0.0); /* | not ||: no conditional load */
+  const int yielded = CSPH_CAT(yielded_pair_, D)(fv, A, b);
   if (T & CSPH_T_TKC) {
     /* each side's traction with its own corrected normal: sigma_a C_a n = sigma_a n~ + sigma_a (C_a -
      * C_b) n / 2, and b's likewise, so that the pair force is the adjoint of the strain rate G
@@ -682,8 +721,8 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
 CSPH_LOOP_VARIANTS(CSPH_VARIANT)
 #undef CSPH_VARIANT
 
-#define CSPH_V(t) [t] = CSPH_CAT(flux_variant_##t##_, D),
-const csph_pair_loop CSPH_ISA_SYM(CSPH_CAT(csph_flux_table_, G))[CSPH_T_ALL + 1] = {CSPH_LOOP_VARIANTS(CSPH_V)};
+#define CSPH_V(t) {t, CSPH_CAT(flux_variant_##t##_, D)},
+const csph_loop_entry CSPH_ISA_SYM(CSPH_CAT(csph_flux_table_, G))[] = {CSPH_LOOP_VARIANTS(CSPH_V){-1, NULL}};
 #undef CSPH_V
 
 /* The same body with the mask as a run-time value: the reference every variant must match, and

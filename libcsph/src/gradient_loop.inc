@@ -204,8 +204,8 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
 CSPH_GRADIENT_VARIANTS(CSPH_GRADIENT_VARIANT)
 #undef CSPH_GRADIENT_VARIANT
 
-#define CSPH_V(t) [t] = CSPH_CAT(gradient_variant_##t##_, D),
-const csph_pair_loop CSPH_ISA_SYM(CSPH_CAT(csph_gradient_table_, D))[CSPH_T_ALL + 1] = {CSPH_GRADIENT_VARIANTS(CSPH_V)};
+#define CSPH_V(t) {t, CSPH_CAT(gradient_variant_##t##_, D)},
+const csph_loop_entry CSPH_ISA_SYM(CSPH_CAT(csph_gradient_table_, D))[] = {CSPH_GRADIENT_VARIANTS(CSPH_V){-1, NULL}};
 #undef CSPH_V
 
 /* The pre-pass with its mask as a run-time value (for masks without a compiled variant). */

@@ -278,6 +278,7 @@ int csph_guard_field(csph_sim *sim, int64_t i, int field, int comp, const char *
 int csph_terms_of(csph_ctx *ctx, const csph_config *cfg, const csph_material *mats, int nmat, int *terms);
 /* A pair loop or gradient pre-pass; a compiled variant ignores terms, the generic loop reads it. */
 typedef void (*csph_pair_loop)(csph_sim *sim, int terms);
+typedef struct { int terms; csph_pair_loop fn; } csph_loop_entry; /* a compiled variant and its mask */
 /* The loop of an instruction-set clone (isa.c: 0 the first, csph_isa_count), geometry and term
  * mask: the compiled variant (*compiled = 1), else the generic loop (*compiled = 0); NULL for a
  * clone or geometry without loops (flux_dispatch.c). compiled may be NULL. */

@@ -4,11 +4,13 @@ per radius on rings.
 Total energy is conserved to round-off, the body's mass is rho times the quarter cylinder's volume (to
 round-off: the rings' masses are the annulus sectors') and no particle leaves the body; the final length
 and foot radius are the case README's values to 0.5 % (deterministic runs; the margin absorbs compiler
-and platform differences), and the length is the r-z run's at the same resolution to 2 %
-(cases/copper_rod_rz: 19.176 mm at 4 per radius). The foot is the r-z run's (5.601 mm) to 7 %: on rings
-it is 5.5 % wider at 4 per radius (3.4 % at 10); cut from a cubic lattice, whose staircase corners at the
-rod's surface flow out as fingers at the foot's rim (at 10 per radius they are where the run stops at the
-solid energy guard, docs/theory/bending.md, "The 3D rod at 10 per radius"), it is 12.8 % wider.
+and platform differences), and the length is the r-z run's at the same resolution to 2.5 %
+(cases/copper_rod_rz: 18.930 mm at 4 per radius, the 3D quarter 2.0 % shorter). The foot is the r-z
+run's (5.768 mm) to 13 %: on rings it is 9.7 % wider at 4 per radius (4.6 % at 10); cut from a cubic
+lattice, whose staircase corners at the rod's surface flow out as fingers at the foot's rim (at 10 per
+radius they are where the run stops at the solid energy guard, docs/theory/bending.md, "The 3D rod at
+10 per radius"), it is 17.2 % wider. The solids' default limiters (superbee on the tangential
+components of yielded pairs) give the balance -12.2 %; minmod there too gives -21.0 %.
 """
 
 import pathlib
@@ -50,9 +52,9 @@ def test_energy_and_mass(result):
 
 def test_final_shape_at_the_measured_values(result):
     m = result.metrics
-    assert m["length"] == pytest.approx(19.028e-3, rel=5e-3)
-    assert m["foot radius"] == pytest.approx(5.909e-3, rel=5e-3)
-    assert m["length"] == pytest.approx(19.176e-3, rel=2e-2)
-    assert m["foot radius"] == pytest.approx(5.601e-3, rel=7e-2)
+    assert m["length"] == pytest.approx(18.549e-3, rel=5e-3)
+    assert m["foot radius"] == pytest.approx(6.325e-3, rel=5e-3)
+    assert m["length"] == pytest.approx(18.930e-3, rel=2.5e-2)
+    assert m["foot radius"] == pytest.approx(5.768e-3, rel=0.13)
     assert m["max eps_p"] > 0.4
-    assert m["energy balance"] == pytest.approx(-0.210, abs=0.01)
+    assert m["energy balance"] == pytest.approx(-0.1223, abs=0.01)
