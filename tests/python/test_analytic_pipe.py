@@ -20,7 +20,11 @@ def test_start_up_pipe_flow():
     R, G, nu = 0.5e-3, 1.6e-4, 1e-6
     peak = G * R * R / (4 * nu)
     r = np.linspace(0.0, R, 41)
-    assert np.max(np.abs(pipe.poiseuille(r, 0.0, R, G, nu, n_terms=2000))) < 1e-7 * peak  # at rest at t = 0
+    # at rest at t = 0, up to the series' truncation: the coefficients fall as lambda_n^-2.5 and
+    # the J0 terms alternate, so the rest after N terms falls about as N^-2.5 (measured 2.8e-6 and
+    # 5.1e-7 of the peak at 100 and 200 terms): faster than N^-2 and below 1e-6 at 200
+    rest = [np.max(np.abs(pipe.poiseuille(r, 0.0, R, G, nu, n_terms=n))) / peak for n in (100, 200)]
+    assert rest[1] < 1e-6 and rest[1] < rest[0] / 4
     assert abs(pipe.poiseuille(R, 0.02, R, G, nu)) < 1e-15 * peak  # the wall
     assert pipe.poiseuille(r, 10.0, R, G, nu) == pytest.approx(pipe.poiseuille_steady(r, R, G, nu), abs=1e-14 * peak)
     # u_t = nu (u_rr + u_r / r) + G, by central differences (h^2 of the fourth derivatives)
