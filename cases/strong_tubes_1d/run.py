@@ -59,7 +59,8 @@ def wave_errors(tube, x, rho, t):
     densities agree within 1 %). A shock's crossing is the outermost one, a contact's the last one
     between the points half-way from the exact contact to its neighbours (the left wave's tail or
     its shock's crossing, the right shock's crossing or the right fan's tail), so that the
-    shocks' own profiles are not searched."""
+    shocks' own profiles are not searched; where it has none there (a contact smeared that far),
+    the last one between the neighbours themselves."""
     ex = tube.exact([tube.x0], t)
     head_l, tail_l, contact, tail_r, head_r = ex.wave_speeds
     out = {}
@@ -74,9 +75,12 @@ def wave_errors(tube, x, rho, t):
         out["left shock"] = (lo - tube.x0) / (head_l * t) - 1.0
     if abs(ex.rho_star_l - ex.rho_star_r) > 0.01 * max(ex.rho_star_l, ex.rho_star_r):
         exact = tube.x0 + contact * t  # half-way to either neighbour: not a shock's own profile
+        level, falling = 0.5 * (ex.rho_star_l + ex.rho_star_r), ex.rho_star_l > ex.rho_star_r
         shell = (x > 0.5 * (lo + exact)) & (x < 0.5 * (exact + hi))
-        xc = crossing(x[shell], rho[shell], 0.5 * (ex.rho_star_l + ex.rho_star_r),
-                      falling=ex.rho_star_l > ex.rho_star_r)
+        xc = crossing(x[shell], rho[shell], level, falling)
+        if math.isnan(xc):  # a contact smeared beyond that: the whole shell between the waves
+            shell = (x > lo) & (x < hi)
+            xc = crossing(x[shell], rho[shell], level, falling)
         out["contact"] = (xc - tube.x0) / (contact * t) - 1.0
     return out
 
