@@ -80,3 +80,22 @@ def test_leblanc_tube_runs_through():
     assert r.metrics["min e"] > 0.0 and r.metrics["inversions"] == 0
     assert abs(r.metrics["contact error"]) < 0.02
     assert 0.0 < r.metrics["shock error"] < 0.08
+
+
+@pytest.mark.parametrize("tube, waves", [
+    (TUBES.TUBES[1][1], {"right shock", "contact"}),      # the 100:1 tube
+    (TUBES.TUBES[4][1], {"right shock", "contact"}),      # 1000:1
+    (TORO.TESTS[2], set()),                               # two fans, no contact to read
+    (TORO.TESTS[4], {"left shock", "contact"}),
+    (TORO.TESTS[5], {"left shock", "right shock", "contact"}),
+])
+def test_wave_errors_read_the_exact_profile(tube, waves):
+    # wave_errors (cases/strong_tubes_1d) on the exact solution sampled every 1e-5: each wave
+    # where the exact one is, to a sampling interval against the distance it travelled (Toro 5's
+    # left shock travels 0.028, its 1e-5 is 4e-4 of that); a shock on the wrong side, a mirror
+    # image read the wrong way or a contact read on a shock's ramp are off by 10 % or more
+    x = np.linspace(*tube.view, 100001)
+    errors = TUBES.wave_errors(tube, x, tube.exact(x).rho, tube.t_end)
+    assert set(errors) == waves
+    for name, error in errors.items():
+        assert abs(error) < 1e-3, f"{name}: {error:+.2e}"
