@@ -110,6 +110,20 @@ class Scheme:
         rho (a w + sqrt(a^2 w^2 + c^2)), a = (gamma + 1)/4 for a gas, w the side's
         compression), which keeps the contact pressure right where the gas ahead is
         cold (docs/theory/strong-shocks.md). Fluid scenes only.
+    continuity_blend : float
+        Share theta in [0, 1] of the step from a pair's contact velocity u* to
+        the mean of its face velocities, (u_L + u_R)/2 + (p_L - p_R)/(W_L + W_R),
+        that the continuity equation takes instead of u* (the momentum and energy
+        equations keep u*, so conservation is untouched). The impedance-weighted
+        u* of a strong shock leaves the evolved density behind the shock below
+        what the particles' spacing gives (Noh's plateau -2.7 % at k_h 1.2); a
+        share of the mean removes it. Needs solver="two-shock". Default 0 (off;
+        docs/theory/strong-shocks.md, "The continuity blend").
+    continuity_blend_mach : float
+        The approach Mach number (u_a - u_b).n / ((c_a + c_b)/2) of a pair at
+        which the blend reaches continuity_blend; below it the share falls
+        linearly to 0, so smooth flow, contacts and expanding pairs keep u*.
+        Default 0: the blend in every pair.
     kernel_core : {"none", "peak"}
         The pair weight F(q) as r -> 0: the kernel's (default), which vanishes,
         so two particles that come close feel no force and can pass each other,
@@ -165,6 +179,8 @@ class Scheme:
     conduction: float = 0.0
     conduction_pairs: str = "all"
     solver: str = "acoustic"
+    continuity_blend: float = 0.0
+    continuity_blend_mach: float = 0.0
     kernel_core: str = "none"
     viscosity_control: str = "off"
     viscosity_control_kappa: float = 1.0

@@ -199,6 +199,13 @@ enum csph_viscosity_control { CSPH_VCTL_OFF = 0, CSPH_VCTL_ON = 1 };
               "contact solver: the acoustic one (impedance rho c, METHOD 3.3) or two-shock (Hugoniot impedances, " \
               "fluid scenes only, docs/theory/strong-shocks.md)", \
               "acoustic", "two-shock") \
+  REAL(continuity_blend, 1, 0.0, 1.0, 0, CSPH_ALL(0.0), 0, \
+            "share theta of the step from the pair's contact velocity u* to the mean of its face velocities (with " \
+            "u*'s pressure term) that the continuity equation takes, at shocks (continuity_blend_mach); needs the " \
+            "two-shock solver (docs/theory/strong-shocks.md, the plateau deficit); 0: off") \
+  REAL(continuity_blend_mach, 1, 0.0, INFINITY, CSPH_PARAM_HI_OPEN, CSPH_ALL(0.0), 0, \
+            "approach Mach number (u_a - u_b).n / ((c_a + c_b)/2) of a pair at which the continuity blend reaches " \
+            "continuity_blend; it falls linearly to 0 below (0 in expanding pairs); 0: the blend in every pair") \
   CHOICE(kernel_core, 1, CSPH_ALL(CSPH_CORE_NONE), 0, \
               "pair weight near r -> 0: the kernel's F(q), or F at its maximum inside the q of the maximum (2/3 " \
               "for the cubic spline), so close particles repel (docs/theory/strong-shocks.md)", \

@@ -273,11 +273,20 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(face_in_range_, D)(const csph_flu
   P->pbr = csph_median(fb, P->pbr, p1);
 }
 
+/* The step from a pair's contact velocity u* to the mean of its face velocities with u*'s pressure
+ * term, (u_L + u_R)/2 + (t_R - t_L)/(Z_L + Z_R) (METHOD 3.3): (Z_R - Z_L)(u_L - u_R) / (2 (Z_L + Z_R)),
+ * the same number in a's frame (Z_b - Z_a)(u_a - u_b) / (2 (Z_a + Z_b)) from either visit. The
+ * continuity blend takes a share of it (CBLEND, flux_particle). */
+static inline CSPH_ALWAYS_INLINE double csph_step_to_mean(double ZL, double ZR, double uL, double uR, double inv_z) {
+  return 0.5 * (ZR - ZL) * (uL - uR) * inv_z;
+}
+
 /* Plain fluid: tractions -p n, so only the normal part of the solver (METHOD 3.3) matters: the
- * contact velocity along n in a's frame (*us) and the normal traction -P* (*tsn). */
+ * contact velocity along n in a's frame (*us), the normal traction -P* (*tsn) and, for the
+ * continuity blend, *to_mean (csph_step_to_mean, along n in a's frame). */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_contact_, D)(const csph_flux_view *fv, const PART *A, int32_t b,
                                                                  const PAIR *P, const int T, double *us,
-                                                                 double *tsn) {
+                                                                 double *tsn, double *to_mean) {
   if (!(T & (CSPH_T_MUSCL | CSPH_T_TWOSHOCK))) {
     /* The particle states (no reconstruction, acoustic impedances): the same solve without the
      * canonical orientation. Written in sums and differences of the two sides, each exactly even or
@@ -292,6 +301,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_contact_, D)(const csph_fl
     const double zp = 0.5 * (zs * (P->par + P->pbr) - zd * dp);
     *us = (zu + dp) * inv_z;
     *tsn = (A->Z * P->Z_b * (P->ubr - P->uar) - zp) * inv_z;
+    *to_mean = 0.0; /* the blend needs the two-shock solver */
     return;
   }
   const int s = P->swap;
@@ -303,6 +313,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_contact_, D)(const csph_fl
   const double jump = P->ubr - P->uar; /* u_R - u_L in either orientation */
   *us = (s ? -1.0 : 1.0) * csph_contact_velocity(ZL, ZR, uL, uR, tR - tL, inv_z);
   *tsn = csph_contact_traction(ZL, ZR, tL, tR, ZL * ZR * jump, inv_z);
+  *to_mean = (s ? -1.0 : 1.0) * csph_step_to_mean(ZL, ZR, uL, uR, inv_z);
 }
 
 /* Fluid with TKC, or with the physical viscosity (whose traction has a tangential part, so that
@@ -311,11 +322,11 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_contact_, D)(const csph_fl
  * The solver is linear in the tractions, so T* = s* n~ + Z_L Z_R (u_R - u_L)/(Z_L + Z_R) n, with s*
  * the contact traction of the amplitudes: the dissipative term is not corrected (abstract (15)).
  * The tangential contact velocity is the fluid-fluid rule (METHOD 3.3), as is s*, the mean of the
- * amplitudes. U* and T* in a's frame, *un the normal contact velocity. */
+ * amplitudes. U* and T* in a's frame, *un the normal contact velocity, *to_mean as in normal_contact. */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(c2_pressure_contact_, D)(const csph_flux_view *fv, const PART *A,
                                                                       int32_t b, const PAIR *P, const int T,
                                                                       double *Ustar, double *Tstar, double *nt,
-                                                                      double *un) {
+                                                                      double *un, double *to_mean) {
   const int64_t st = fv->st;
   const int s = P->swap;
   double Cb[D * D], mu = (T & CSPH_T_TKC) ? 0.0 : 1.0;
@@ -334,6 +345,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(c2_pressure_contact_, D)(const cs
   const double jump = P->ubr - P->uar;
   const double us = (s ? -1.0 : 1.0) * csph_contact_velocity(ZL, ZR, uL, uR, mu * (sR - sL), inv_z);
   *un = us;
+  *to_mean = (s ? -1.0 : 1.0) * csph_step_to_mean(ZL, ZR, uL, uR, inv_z);
   const double sstar = csph_contact_mean(ZR, ZL, sL, sR, inv_z);
   const double diss = ZL * ZR * jump * inv_z;
   for (int k = 0; k < D; ++k) {
@@ -348,16 +360,18 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(c2_pressure_contact_, D)(const cs
  * normal_contact. */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(fluid_solve_, D)(const csph_flux_view *fv, const PART *A, int32_t b,
                                                               const PAIR *P, const int T, double *Ustar,
-                                                              double *Tstar, double *nt, double *us, double *tsn) {
-  if (T & (CSPH_T_TKC | CSPH_T_VISC)) CSPH_CAT(c2_pressure_contact_, D)(fv, A, b, P, T, Ustar, Tstar, nt, us);
+                                                              double *Tstar, double *nt, double *us, double *tsn,
+                                                              double *to_mean) {
+  if (T & (CSPH_T_TKC | CSPH_T_VISC)) CSPH_CAT(c2_pressure_contact_, D)(fv, A, b, P, T, Ustar, Tstar, nt, us, to_mean);
   else {
-    CSPH_CAT(normal_contact_, D)(fv, A, b, P, T, us, tsn);
+    CSPH_CAT(normal_contact_, D)(fv, A, b, P, T, us, tsn, to_mean);
     for (int k = 0; k < D; ++k) Tstar[k] = *tsn * P->n[k];
   }
 }
 
 /* A fluid pair's contact (c2_pressure_contact with TKC, else normal_contact): U* and T* in a's
- * frame, *us the normal contact velocity, *tsn the normal traction (without TKC). With MUSCL the
+ * frame, *us the normal contact velocity, *tsn the normal traction (without TKC), *to_mean the step
+ * of the continuity blend (normal_contact). With MUSCL the
  * face pressure of a side that is expanding (its velocity divergence, the trace of its MUSCL
  * gradient, > 0) and that the pair expands (u* - u_a > 0 along n for a, u* - u_b < 0 for b) is
  * bounded to its EOS range (csph_bound_face) and the contact solved again: the work P* (u* - u_a)
@@ -367,8 +381,8 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(fluid_solve_, D)(const csph_flux_
  * values and the canonical u*, the same on both visits of a pair, so it stays conservative. */
 static inline CSPH_ALWAYS_INLINE void CSPH_CAT(fluid_contact_, D)(const csph_flux_view *fv, const PART *A, int32_t b,
                                                                 PAIR *P, const int T, double *Ustar, double *Tstar,
-                                                                double *nt, double *us, double *tsn) {
-  CSPH_CAT(fluid_solve_, D)(fv, A, b, P, T, Ustar, Tstar, nt, us, tsn);
+                                                                double *nt, double *us, double *tsn, double *to_mean) {
+  CSPH_CAT(fluid_solve_, D)(fv, A, b, P, T, Ustar, Tstar, nt, us, tsn, to_mean);
   if (!(T & CSPH_T_MUSCL)) return;
   double div_a = 0.0, div_b = 0.0;
   for (int k = 0; k < D; ++k) {
@@ -382,7 +396,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(fluid_contact_, D)(const csph_flu
   P->pbr = bound_b ? fb : P->pbr;
   /* solved again whether or not a bound applied: the same inputs give the same bits, and a lane
    * loop without a data-dependent branch vectorises */
-  CSPH_CAT(fluid_solve_, D)(fv, A, b, P, T, Ustar, Tstar, nt, us, tsn);
+  CSPH_CAT(fluid_solve_, D)(fv, A, b, P, T, Ustar, Tstar, nt, us, tsn, to_mean);
 }
 
 /* Strength: elastic tractions t = (-p I + S) n~ of both sides, n~ = n or the C2 normal (METHOD 3.2,
@@ -629,9 +643,23 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
       /* the canonical orientation, where a solve needs it (the plain fluid's does not, normal_contact) */
       P.swap = (T & (CSPH_T_STRENGTH | CSPH_T_TKC | CSPH_T_VISC | CSPH_T_MUSCL | CSPH_T_TWOSHOCK)) ? fv->id[b] < A.id : 0;
       if ((T & CSPH_T_TWOSHOCK) && (T & CSPH_T_MUSCL)) CSPH_CAT(face_in_range_, D)(fv, &A, b, &P);
-      double Ustar[D] = {0}, Tstar[D], nt[D] = {0}, us = 0.0, tsn = 0.0;
+      double Ustar[D] = {0}, Tstar[D], nt[D] = {0}, us = 0.0, tsn = 0.0, to_mean = 0.0;
       if (T & CSPH_T_STRENGTH) CSPH_CAT(elastic_contact_, D)(fv, &A, b, &P, T, Ustar, Tstar, nt, &tsn);
-      else CSPH_CAT(fluid_contact_, D)(fv, &A, b, &P, T, Ustar, Tstar, nt, &us, &tsn);
+      else CSPH_CAT(fluid_contact_, D)(fv, &A, b, &P, T, Ustar, Tstar, nt, &us, &tsn, &to_mean);
+      /* the continuity blend (CBLEND): the continuity equation's (METHOD 3.5, 5.3: abstract (6), (14))
+       * normal contact velocity moves from u*
+       * by theta of the step to the mean of the face velocities (csph_step_to_mean), theta =
+       * continuity_blend times the pair's approach Mach number (u_a - u_b)/c-bar over
+       * continuity_blend_mach, at most 1 (always 1 with continuity_blend_mach 0): 0 in smooth flow,
+       * at contacts and in expanding pairs; the momentum and energy equations keep u*, so
+       * conservation is untouched (docs/theory/strong-shocks.md, "The continuity blend") */
+      double blend_un = 0.0;
+      if (T & CSPH_T_CBLEND) {
+        const double closing = P.ua - P.ub > 0.0 ? P.ua - P.ub : 0.0;
+        const double full = fv->cfg->continuity_blend_mach * 0.5 * (A.c + cw[b]);
+        const double theta = closing < full ? fv->cfg->continuity_blend * closing / full : fv->cfg->continuity_blend;
+        blend_un = theta * to_mean;
+      }
       /* r-z: the radial direction of a unit pressure's traction (n, or the C2 normal with TKC),
        * weighted by the r_c / r_a part of the pair weight (hoop_sources) */
       if (CSPH_RZ) acc_hoop[l] += P.w_geo * ((T & CSPH_T_TKC) ? nt[0] : P.n[0]);
@@ -661,6 +689,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
           for (int k = 0; k < D; ++k) c[k] = P.n[k];
         for (int i = 0; i < D; ++i) {
           power += Tstar[i] * Ustar[i];
+          if (T & CSPH_T_CBLEND) dot_c += blend_un * P.n[i] * c[i];
           if (T & CSPH_T_STRENGTH) { /* the weighted velocity jump serves G as well */
             const double du = w * (Ustar[i] - A.v[i]);
             dot_c += du * c[i];
@@ -672,7 +701,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
         acc_eps[l] += (T & CSPH_T_STRENGTH) ? dot_c : w * dot_c;
         acc_E[l] += w * A.inv_rho * power;
       } else {
-        acc_eps[l] += w * (us - P.ua);                /* abstract (6) */
+        acc_eps[l] += w * (((T & CSPH_T_CBLEND) ? us + blend_un : us) - P.ua); /* abstract (6) */
         acc_E[l] += w * A.inv_rho * (tsn * us);       /* abstract (8) */
       }
       /* with a background pressure the momentum equation's T* + p_ref n~ (the header), summed before

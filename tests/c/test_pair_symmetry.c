@@ -101,6 +101,8 @@ int main(void) {
       OK(ctx, csph_parts_reset(sim, 2));
       sim->cfg.conduction = 0.7; /* read by the CONDUCT variants (refused with strength at resize) */
       sim->cfg.conduction_pairs = draw % 3 == 0 ? CSPH_COND_APPROACHING : CSPH_COND_ALL; /* its pair test is odd too */
+      sim->cfg.continuity_blend = 0.3; /* read by the CBLEND variants (continuity only: dv and dE keep u*) */
+      sim->cfg.continuity_blend_mach = draw % 2 ? 0.0 : 0.5;
       sim->cfg.background_pressure = 0.4; /* read by the BGPRESS variants: T* + p_ref n~ must stay odd */
       sim->cfg.plastic_limiter = draw % 5; /* CSPH_PLIM_SAME, _MINMOD, ..., _SUPERBEE */
       sim->cfg.plastic_limiter_parts = (draw >> 2) & 1 ? CSPH_PPARTS_TANGENTIAL : CSPH_PPARTS_ALL;

@@ -64,6 +64,8 @@ static csph_sim *two_material_box(csph_ctx *ctx, int dim, int wendland, int n, u
   /* the coefficient the CONDUCT variants read (set after resize: the library refuses it in a scene
    * with strength) */
   sim->cfg.conduction = 0.3;
+  sim->cfg.continuity_blend = 0.3; /* read by the CBLEND variants; below the Mach number 0.5 some pairs */
+  sim->cfg.continuity_blend_mach = 0.5; /* take a share of it, the faster ones all of it */
   /* and the viscosities the VISC variants read (the library refuses them with strength too) */
   sim->viscosity[0] = 0.3;
   sim->viscosity[1] = 0.2;
