@@ -647,12 +647,12 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
       if (T & CSPH_T_STRENGTH) CSPH_CAT(elastic_contact_, D)(fv, &A, b, &P, T, Ustar, Tstar, nt, &tsn);
       else CSPH_CAT(fluid_contact_, D)(fv, &A, b, &P, T, Ustar, Tstar, nt, &us, &tsn, &to_mean);
       /* the continuity blend (CBLEND): the continuity equation's (METHOD 3.5, 5.3: abstract (6), (14))
-       * normal contact velocity moves from u*
-       * by theta of the step to the mean of the face velocities (csph_step_to_mean), theta =
-       * continuity_blend times the pair's approach Mach number (u_a - u_b)/c-bar over
-       * continuity_blend_mach, at most 1 (always 1 with continuity_blend_mach 0): 0 in smooth flow,
-       * at contacts and in expanding pairs; the momentum and energy equations keep u*, so
-       * conservation is untouched (docs/theory/strong-shocks.md, "The continuity blend") */
+       * normal contact velocity moves from u* by theta of the step to the mean of the face
+       * velocities (csph_step_to_mean), theta = continuity_blend min(1, M / continuity_blend_mach),
+       * M = (u_a - u_b).n / c-bar the pair's approach Mach number (0 in separating pairs; theta =
+       * continuity_blend in every pair with continuity_blend_mach 0); the step itself vanishes in
+       * smooth flow and at contacts. The momentum and energy equations keep u*, so conservation is
+       * untouched (docs/theory/strong-shocks.md, "The continuity blend") */
       double blend_un = 0.0;
       if (T & CSPH_T_CBLEND) {
         const double closing = P.ua - P.ub > 0.0 ? P.ua - P.ub : 0.0;
