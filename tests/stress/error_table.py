@@ -203,6 +203,7 @@ def parameter_cases():
         ("IdealGas(viscosity=-1)", lambda: cs.IdealGas(viscosity=-1.0)),
         ("a solid with viscosity", lambda: _viscous(cs.LinearElastic(rho0=1.0, c0=1.0, shear_modulus=1.0,
                                                                       viscosity=1.0), "cartesian")),
+        ("Scheme(continuity_blend=0.1) with the acoustic solver", _blend_acoustic),
         ("Prescribed(Prescribed(IdealGas()))", lambda: cs.Prescribed(cs.Prescribed(cs.IdealGas()))),
         ("CSPH_ISA=avx9 in the environment", _unknown_clone),
     ]
@@ -220,6 +221,13 @@ def _viscous(material, geometry):
     """A scene of a viscous material (refused for a solid: issue 19, fluids first)."""
     scene = cs.Scene(dim=2, geometry=geometry)
     scene.add_block(material, lo=(0, 0), hi=(1, 1), rho=1.0, e=1.0, dx=0.25)
+    return cs.Simulation(scene, threads=1, progress=False)
+
+
+def _blend_acoustic():
+    """The continuity blend without the two-shock solver it needs (its impedances)."""
+    scene = cs.Scene(dim=1, scheme=cs.Scheme(continuity_blend=0.1))
+    scene.add_block(cs.IdealGas(), lo=(0.0,), hi=(1.0,), rho=1.0, p=1.0, dx=0.25)
     return cs.Simulation(scene, threads=1, progress=False)
 
 
