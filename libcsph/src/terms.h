@@ -55,27 +55,26 @@ static inline int csph_terms_valid(int mask) { return mask >= 0 && mask <= CSPH_
 /* The terms that only add physics to a scheme (not the reconstruction, the correction, the kernel
  * or strength): compiled variants carry them with the cubic spline only (csph_terms_compiled). */
 #define CSPH_T_OPTIONAL \
-  (CSPH_T_CONTACT | CSPH_T_ARTSTRESS | CSPH_T_SHOCKLIM | CSPH_T_CONDUCT | CSPH_T_TWOSHOCK | CSPH_T_VISC | CSPH_T_VISCCTL | \
-   CSPH_T_CBLEND)
+  (CSPH_T_CONTACT | CSPH_T_ARTSTRESS | CSPH_T_SHOCKLIM | CSPH_T_CONDUCT | CSPH_T_TWOSHOCK | CSPH_T_VISC | CSPH_T_VISCCTL)
 
 /* Research options that run in the generic loop only (no compiled variant: the build stays as it
- * is, and a scene without them pays nothing): the kernel floor, the background pressure. */
-#define CSPH_T_GENERIC_ONLY (CSPH_T_CORE | CSPH_T_BGPRESS)
+ * is, and a scene without them pays nothing): the kernel floor, the background pressure, the
+ * continuity blend (no preset uses it: docs/theory/strong-shocks.md, "The continuity blend"). */
+#define CSPH_T_GENERIC_ONLY (CSPH_T_CORE | CSPH_T_BGPRESS | CSPH_T_CBLEND)
 
 /* Masks with a compiled pair loop: every valid mask with the cubic spline (the default kernel);
  * with the Wendland kernel those without optional terms; none with a generic-only term; the
  * physical viscosity (with or without its control) only without the other optional terms (12 masks
  * more); the limiter of yielded pairs only with the solids' default scheme it comes with
  * (TKC-MUSCL with minmod and the cubic spline; with or without open interfaces and artificial stress:
- * 4 masks more); the continuity blend only with TKC-MUSCL (the strong scheme's family: 6 masks more).
- * The others run the generic loop, which the simulation reports (csph_sim_pair_loop): a slowdown
- * is never silent. This keeps the build at 90 variants per geometry (docs/architecture.md). */
+ * 4 masks more). The others run the generic loop, which the simulation reports
+ * (csph_sim_pair_loop): a slowdown is never silent. This keeps the build at 84 variants per
+ * geometry (docs/architecture.md). */
 static inline int csph_terms_compiled(int mask) {
   return csph_terms_valid(mask) && !(mask & CSPH_T_GENERIC_ONLY) &&
          (!(mask & CSPH_T_WENDLAND) || !(mask & CSPH_T_OPTIONAL)) &&
          (!(mask & CSPH_T_VISC) || !(mask & CSPH_T_OPTIONAL & ~(CSPH_T_VISC | CSPH_T_VISCCTL))) &&
-         (!(mask & CSPH_T_PLASTIC) || (mask & (CSPH_T_TKC | CSPH_T_VANLEER | CSPH_T_WENDLAND)) == CSPH_T_TKC) &&
-         (!(mask & CSPH_T_CBLEND) || (mask & (CSPH_T_TKC | CSPH_T_MUSCL)) == (CSPH_T_TKC | CSPH_T_MUSCL));
+         (!(mask & CSPH_T_PLASTIC) || (mask & (CSPH_T_TKC | CSPH_T_VANLEER | CSPH_T_WENDLAND)) == CSPH_T_TKC);
 }
 
 /* The masks with a compiled pair loop of the axisymmetric (r-z) geometry, few to keep the build

@@ -1,9 +1,9 @@
 """The continuity blend (Scheme(continuity_blend=..., continuity_blend_mach=...),
-docs/theory/strong-shocks.md, "The continuity blend"): its setting, its compiled loops, and
+docs/theory/strong-shocks.md, "The continuity blend"): its setting, the loop it runs in, and
 what it changes on the plateau behind a strong shock.
 
-Off (the default) the pair loops are the ones without it, bit for bit (test_checksums.py); the
-compiled variants equal the generic loop (tests/c/test_variants.c).
+Off (the default) the pair loops are the ones without it, bit for bit (test_checksums.py); on, it
+runs the generic loop (a research option: CSPH_T_GENERIC_ONLY, no compiled variant).
 """
 
 import pathlib
@@ -39,10 +39,10 @@ def test_needs_the_two_shock_solver():
         cs.Simulation(scene, threads=1, progress=False)
 
 
-def test_runs_a_compiled_loop():
+def test_runs_the_generic_loop_and_says_so():
     r = NOH.run(20, strong(continuity_blend=0.1, continuity_blend_mach=1.0), t_end=0.05, threads=1)
     info = r.sim.core.pair_loop()
-    assert info["compiled"] and "cblend" in info["terms"]
+    assert not info["compiled"] and "cblend" in info["terms"]
 
 
 def test_noh_plateau_deficit_removed():
