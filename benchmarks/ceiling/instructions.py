@@ -10,7 +10,10 @@ collects inside csph_sim_advance only: 2 warm-up steps and --steps more; the lis
 before); the ceiling: its -s steps plus its warm-up step. Per neighbour divides by the pairs
 inside the support (csph: the brute-force count; the ceiling's lists hold exactly those).
 
-    python benchmarks/ceiling/instructions.py [--limit ../shared/limit] [--side2 120] [--side3 24] [--steps 4]
+    python benchmarks/ceiling/instructions.py [--limit ../shared/limit] [--side2 120] [--side3 24] [--steps 4] [--passes]
+
+--passes adds, below each row, csph's passes per particle-step by function (those above 1 instruction
+per particle; the OpenMP outlined bodies, `._omp_fn.N`, under their function).
 """
 import argparse
 import os
@@ -29,14 +32,16 @@ K_H = {2: 1.55, 3: 1.3}
 
 
 def callgrind(cmd, out, extra=(), rest_only=None):
-    """(pair-loop instructions, the rest's, stdout) of cmd under callgrind; rest_only: a pattern
-    the functions of the rest must match (the ceiling: its update, not its setup)."""
+    """(pair-loop instructions, the rest's, stdout, the rest by function) of cmd under callgrind;
+    rest_only: a pattern the functions of the rest must match (the ceiling: its update, not its
+    setup)."""
     env = dict(os.environ, OMP_NUM_THREADS="1", CSPH_ISA="v3")
     res = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", "--trace-children=yes",
                           *extra, *cmd], check=True, capture_output=True, text=True, env=env)
     listing = subprocess.run(["callgrind_annotate", "--threshold=100", str(out)], check=True, capture_output=True,
                              text=True).stdout
     pair = rest = 0.0
+    by_function = {}
     for line in listing.splitlines():
         m = LINE.match(line)
         if not m or "PROGRAM" in m.group(2):
@@ -46,14 +51,16 @@ def callgrind(cmd, out, extra=(), rest_only=None):
             pair += ir
         elif rest_only is None or rest_only in m.group(2):
             rest += ir
-    return pair, rest, res.stdout
+            name = m.group(2).split(":")[-1].split("._omp_fn")[0]
+            by_function[name] = by_function.get(name, 0.0) + ir
+    return pair, rest, res.stdout, by_function
 
 
 def ceiling(binary, dim, side, solid, steps, work):
     """(pair, rest) instructions per particle-step and the neighbours per particle of the ceiling."""
     cmd = [str(binary), "-d", str(dim), "-n", str(side), "-v", "b" if solid else "a", "-T", "0", "-b", "1",
            "-s", str(steps), "-p", "0.1", "-hf", str(K_H[dim]), "-V", "0"]
-    pair, rest, out = callgrind(cmd, work / "ceiling.out", rest_only="update")
+    pair, rest, out, _ = callgrind(cmd, work / "ceiling.out", rest_only="update")
     kv = dict(item.split("=", 1) for item in next(l for l in out.splitlines() if l.startswith("RESULT")).split()[1:])
     calls = int(kv["N"]) * (steps + 1)  # -s steps and the warm-up; minsteps (5) > steps runs them all
     return pair / calls, rest / calls, float(kv["nbr"])
@@ -61,10 +68,11 @@ def ceiling(binary, dim, side, solid, steps, work):
 
 def csph(dim, side, solid, steps, work):
     cmd = [sys.executable, __file__, "--child", str(dim), str(side), "elastic" if solid else "gas", str(steps)]
-    pair, rest, out = callgrind(cmd, work / "csph.out", ["--collect-atstart=no", "--toggle-collect=csph_sim_advance"])
+    pair, rest, out, by_function = callgrind(cmd, work / "csph.out",
+                                             ["--collect-atstart=no", "--toggle-collect=csph_sim_advance"])
     n, entries, inside = (float(v) for v in out.split()[-3:])
     calls = n * (steps + 2)
-    return pair / calls, rest / calls, entries, inside
+    return pair / calls, rest / calls, entries, inside, {k: v / calls for k, v in by_function.items()}
 
 
 def child(dim, side, material, steps):
@@ -89,6 +97,7 @@ def main():
     ap.add_argument("--side2", type=int, default=120)
     ap.add_argument("--side3", type=int, default=24)
     ap.add_argument("--steps", type=int, default=4)
+    ap.add_argument("--passes", action="store_true", help="csph's passes by function below each row")
     ap.add_argument("--child", nargs=4, help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.child:
@@ -109,11 +118,14 @@ def main():
     for dim, side in ((3, args.side3), (2, args.side2)):
         for solid in (False, True):
             lp, lr, lnbr = ceiling(binary, dim, side, solid, args.steps, work)
-            cp, cr, entries, inside = csph(dim, side, solid, args.steps, work)
+            cp, cr, entries, inside, passes = csph(dim, side, solid, args.steps, work)
             step_c, step_l = (cp + cr) / inside, (lp + lr) / lnbr
             print(f"| {dim}D {'elastic' if solid else 'gas'} | {entries:.1f} / {inside:.1f} | "
                   f"{cp / inside:.1f} / {lp / lnbr:.1f} | {cp / inside / (lp / lnbr):.2f} | {cr:.0f} / {lr:.0f} | "
                   f"{step_c:.1f} / {step_l:.1f} | {step_c / step_l:.2f} |", flush=True)
+            if args.passes:
+                print("    passes: " + ", ".join(f"{name} {ir:.0f}" for name, ir in
+                                             sorted(passes.items(), key=lambda item: -item[1]) if ir >= 1.0))
     print("\ninstructions (valgrind callgrind, csph's v3 clone, the ceiling built for x86-64-v3); one thread, Euler")
     shutil.rmtree(work, ignore_errors=True)
 
