@@ -17,7 +17,8 @@ endif
 
 # Instruction-set clones (x86-64, not with -Dnative): the pair loops and the gradient pre-pass are
 # compiled once per clone, generic (the x86-64 baseline, SSE2, no FMA), v3 (x86-64-v3: AVX2, FMA)
-# and v4 (x86-64-v4: AVX-512, FMA, 512-bit vectors: one vector per CSPH_LANES lane block), and
+# and v4 (x86-64-v4: AVX-512, FMA, 512-bit vectors preferred; gcc 12 runs the lane loops at 256
+# bits, sized by their 32-bit list entries: docs/performance.md), and
 # src/isa.c picks the widest one the CPU has at run time (CSPH_ISA or csph_ctx_set_isa override).
 # The generic clone is the reference arithmetic (no contraction); v3 and v4 contract a*b+c into
 # FMA, which rounds once instead of twice (docs/architecture.md, "Instruction-set clones").
