@@ -68,7 +68,7 @@ int csph_fields_need(const csph_sim *sim) {
          (strength ? CSPH_NEED_STRENGTH : 0) | (strength && (t & CSPH_T_MUSCL) ? CSPH_NEED_STRENGTH_MUSCL : 0) |
          (t & CSPH_T_ARTSTRESS ? CSPH_NEED_ARTSTRESS : 0) | (t & CSPH_T_VISC ? CSPH_NEED_VISC : 0) |
          (t & CSPH_T_VISCCTL ? CSPH_NEED_VISCCTL : 0) |
-         ((t & CSPH_T_VISC) && csph_prescribed_any(sim) ? CSPH_NEED_VISC_WALLS : 0) |
+         ((t & (CSPH_T_VISC | CSPH_T_FREESLIP)) && csph_prescribed_any(sim) ? CSPH_NEED_VISC_WALLS : 0) |
          (strength && sim->cfg.geometry == CSPH_GEOM_RZ ? CSPH_NEED_STRENGTH_RZ : 0) |
          ((t & CSPH_T_VISC) && sim->cfg.geometry == CSPH_GEOM_RZ ? CSPH_NEED_VISC_RZ : 0) |
          ((t & CSPH_T_TWOSHOCK) && (t & CSPH_T_MUSCL) ? CSPH_NEED_TWOSHOCK_MUSCL : 0);

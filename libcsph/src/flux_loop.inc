@@ -78,6 +78,8 @@ typedef struct {
   double Z_b, ua, ub;           /* ua, ub: particle velocities along n */
   double uar, ubr, par, pbr;    /* the normal velocities and pressures fed to the solver */
   double half, dva[D], dvb[D], du_a, du_b, dp_a, dp_b; /* MUSCL: 1/2 or 0, increments over d */
+  double va[D], vb[D];          /* FREESLIP: the velocities of a and b in the contact (slip_velocities) */
+  int slip;                     /* FREESLIP: 1 if a, 2 if b is a frictionless prescribed particle facing a free one */
   int swap;                     /* b has the lower global id: it is the solver's left side (set
                                    just before the contact: a shorter live range vectorises better) */
 } PAIR;
@@ -149,6 +151,42 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(load_particle_, D)(const csph_flu
   A->p_max = (T & CSPH_T_TWOSHOCK) && (T & CSPH_T_MUSCL) ? fv->p_max[a] : 0.0;
 }
 
+/* FREESLIP: a rigid frictionless body of prescribed particles (a prescribed material without
+ * strength) takes no tangential part in its pairs with a free particle f: the prescribed particle w
+ * enters the contact with its own velocity along the face normal m and f's along the face,
+ * v_w + (I - m m)(v_f - v_w), m the unit normal of f's prescribed neighbours (wall_n, the gradient
+ * pre-pass; wall_normal in gradient_loop.inc). The face a free particle slides along then resists
+ * only its motion into it: with w's own velocity every oblique pair of f with the body at rest sees
+ * f's sliding as an approach along n, and their sum is a drag against it (a friction of the particle
+ * lattice: a rod's foot on an anvil of particles 12 % short of the rigid wall's,
+ * cases/copper_rod_rz/README.md). Such a pair is reconstructed on f's side as a pair of one body
+ * (normal_states), w's side at first order. The same numbers from either visit (m is f's), so the
+ * pair stays conservative and the body's work on w is counted (prescribed.c). */
+static inline CSPH_ALWAYS_INLINE void CSPH_CAT(slip_velocities_, D)(const csph_flux_view *fv, int64_t a, const PART *A,
+                                                                  int32_t b, PAIR *P) {
+  const int64_t st = fv->st;
+  const int32_t mb = fv->mat[b] & fv->body_bits;
+  const int pa = fv->prescribed[A->mat] != 0, pb = fv->prescribed[mb] != 0;
+  const int slip_a = pa && !pb && A->Zt == 0.0, slip_b = pb && !pa && fv->Zt[b] == 0.0;
+  P->slip = slip_a ? 1 : slip_b ? 2 : 0;
+  for (int k = 0; k < D; ++k) {
+    P->va[k] = A->v[k];
+    P->vb[k] = fv->v[k * st + b];
+  }
+  if (!P->slip) return;
+  const int64_t f = slip_b ? a : b; /* the free particle */
+  double m[D], m2 = 0.0, dm = 0.0;
+  for (int k = 0; k < D; ++k) {
+    m[k] = fv->wall_n[k * st + f];
+    m2 += m[k] * m[k];
+  }
+  const double *vf = slip_b ? P->va : P->vb;
+  double *vw = slip_b ? P->vb : P->va;
+  for (int k = 0; k < D; ++k) dm += (vw[k] - vf[k]) * m[k];
+  const double s = m2 > 0.0 ? dm / m2 : 0.0; /* (v_w - v_f).m / |m|^2: wall_n is m over a distance */
+  for (int k = 0; k < D; ++k) vw[k] = m2 > 0.0 ? vf[k] + s * m[k] : vw[k];
+}
+
 /* Separation, kernel gradient magnitude F_ab = -dW/dr(r_ab, h_ab) with h_ab = (h_a + h_b)/2
  * (METHOD 2.2; with kernel_core taken at max(q, q_core), the same in the gradient pre-pass), the pair weight 2 V_b F_ab (METHOD 3.5) and the normal velocities; V_b and the
  * impedances are per-particle fields (integrate.c, store_outputs). */
@@ -172,8 +210,8 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(pair_geometry_, D)(const csph_flu
   P->ua = P->ub = 0.0;
   for (int k = 0; k < D; ++k) {
     P->n[k] = P->d[k] * inv_r;
-    P->ua += A->v[k] * P->n[k];
-    P->ub += fv->v[k * st + b] * P->n[k];
+    P->ua += ((T & CSPH_T_FREESLIP) ? P->va[k] : A->v[k]) * P->n[k];
+    P->ub += ((T & CSPH_T_FREESLIP) ? P->vb[k] : fv->v[k * st + b]) * P->n[k];
   }
   P->Z_b = fv->Z[b];
   P->w = 2.0 * fv->vol[b] * P->F;
@@ -210,7 +248,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_states_, D)(const csph_flu
   P->du_a = P->du_b = P->dp_a = P->dp_b = 0.0;
   for (int i = 0; i < D; ++i) P->dva[i] = P->dvb[i] = 0.0;
   if (!(T & CSPH_T_MUSCL)) return;
-  P->half = (fv->mat[b] & fv->body_bits) == A->mat ? 0.5 : 0.0;
+  P->half = (fv->mat[b] & fv->body_bits) == A->mat || ((T & CSPH_T_FREESLIP) && P->slip) ? 0.5 : 0.0;
   for (int i = 0; i < D; ++i) {
     double ga = 0.0, gb = 0.0;
     for (int k = 0; k < D; ++k) {
@@ -223,6 +261,17 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(normal_states_, D)(const csph_flu
     P->du_b += P->n[i] * gb;
     P->dp_a += A->gp[i] * P->d[i];
     P->dp_b += fv->gp[i * st + b] * P->d[i];
+  }
+  if (T & CSPH_T_FREESLIP) { /* the frictionless prescribed side stays first order (slip_velocities) */
+    const double ka = P->slip == 1 ? 0.0 : 1.0, kb = P->slip == 2 ? 0.0 : 1.0;
+    for (int i = 0; i < D; ++i) {
+      P->dva[i] *= ka;
+      P->dvb[i] *= kb;
+    }
+    P->du_a *= ka;
+    P->dp_a *= ka;
+    P->du_b *= kb;
+    P->dp_b *= kb;
   }
   const int vanleer_u = (T & CSPH_T_SHOCKLIM) ? P->ua <= P->ub : vanleer;
   const int yn = (T & CSPH_T_PLASTIC) ? CSPH_CAT(yielded_pair_, D)(fv, A, b) & fv->plastic_normal : 0;
@@ -419,8 +468,9 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
     }
     tan_ += ta[i] * n[i];
     tbn += tb[i] * n[i];
-    vat[i] = vat0[i] = A->v[i] - P->ua * n[i]; /* vat0, vbt0: the particles' own, for the shear filter */
-    vbt[i] = vbt0[i] = fv->v[i * st + b] - P->ub * n[i];
+    const double va_i = (T & CSPH_T_FREESLIP) ? P->va[i] : A->v[i], vb_i = (T & CSPH_T_FREESLIP) ? P->vb[i] : fv->v[i * st + b];
+    vat[i] = vat0[i] = va_i - P->ua * n[i]; /* vat0, vbt0: the particles' own, for the shear filter */
+    vbt[i] = vbt0[i] = vb_i - P->ub * n[i];
   }
   if (T & CSPH_T_MUSCL) {
     /* increments dt = [(d.grad) sigma] n~ with sigma = -p I + S */
@@ -437,6 +487,10 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(elastic_contact_, D)(const csph_f
         }
         dta[i] += sa_ * nt[j];
         dtb[i] += sb_ * nt[j];
+      }
+      if (T & CSPH_T_FREESLIP) { /* the frictionless prescribed side stays first order */
+        dta[i] = P->slip == 1 ? 0.0 : dta[i];
+        dtb[i] = P->slip == 2 ? 0.0 : dtb[i];
       }
       dtan += dta[i] * n[i];
       dtbn += dtb[i] * n[i];
@@ -624,6 +678,7 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(flux_particle_, D)(const csph_flu
     for (int l = 0; l < CSPH_LANES; ++l) {
       const int32_t b = csph_lane_entry(fv->list, j0, l, left, a);
       PAIR P;
+      if (T & CSPH_T_FREESLIP) CSPH_CAT(slip_velocities_, D)(fv, a, &A, b, &P);
       CSPH_CAT(pair_geometry_, D)(fv, &A, b, T, &P);
       CSPH_CAT(normal_states_, D)(fv, &A, b, T, &P);
       /* the canonical orientation, where a solve needs it (the plain fluid's does not, normal_contact) */

@@ -3,7 +3,8 @@
  * geometry like flux_loop.inc: the renormalisation matrix L_a and its blended inverse C_a
  * (METHOD 5.1, 5.4) when TKC is on, and the particle gradients of velocity and pressure
  * (METHOD 4.2), corrected by C_a, when MUSCL is on; the velocity gradient alone with the physical
- * viscosity (METHOD 6.1), with the wall of the prescribed particles (wall_normal), and the Shepard
+ * viscosity (METHOD 6.1), with the wall of the prescribed particles (wall_normal; also the face of a
+ * frictionless prescribed body, FREESLIP), and the Shepard
  * sum of the viscosity control (METHOD 6.3); with MUSCL and the two-shock solver the range of
  * pressure over a and its neighbours (p_min, p_max: csph_bound_range, pair/reconstruct.h).
  */
@@ -28,7 +29,7 @@ static inline void CSPH_CAT(wall_normal_, D)(const csph_flux_view *fv, int64_t a
   for (int k = 0; k < D; ++k) wn[k] = 0.0;
   for (int64_t j = fv->start[a]; j < j_end; ++j) {
     const int32_t b = fv->list[j];
-    if (!fv->prescribed[fv->mat[b]]) continue;
+    if (!fv->prescribed[fv->mat[b] & fv->body_bits]) continue; /* (an image in a rigid wall: its owner's) */
     double d[D], r2 = 0.0;
     for (int k = 0; k < D; ++k) {
       d[k] = xa[k] - fv->x[k * st + b];
@@ -47,7 +48,7 @@ static inline void CSPH_CAT(wall_normal_, D)(const csph_flux_view *fv, int64_t a
   double dist = INFINITY;
   for (int64_t j = fv->start[a]; j < j_end; ++j) {
     const int32_t b = fv->list[j];
-    if (!fv->prescribed[fv->mat[b]]) continue;
+    if (!fv->prescribed[fv->mat[b] & fv->body_bits]) continue;
     double s = -0.5 * CSPH_CAT(spacing_, D)(fv->vol[b]);
     for (int k = 0; k < D; ++k) s += (xa[k] - fv->x[k * st + b]) * m[k] * inv_m;
     dist = s < dist ? s : dist;
@@ -83,9 +84,12 @@ static inline CSPH_ALWAYS_INLINE void CSPH_CAT(gradient_particle_, D)(const csph
     /* the wall of the viscous gradient (wall_normal): a free particle's pairs with prescribed ones
      * take beta (v_w - v_a) (csph_wall_beta) */
     const int wall_pairs = (T & CSPH_T_VISC) && fv->walls && !fv->prescribed[fv->mat[a]];
+    /* with FREESLIP the same normal is the face of a frictionless prescribed body (flux_loop.inc,
+     * slip_velocities) */
+    const int face = (T & CSPH_T_FREESLIP) && !fv->prescribed[fv->mat[a]];
     double wn[D] = {0};
-    if (wall_pairs) CSPH_CAT(wall_normal_, D)(fv, a, wendland, xa, wn);
-    if ((T & CSPH_T_VISC) && fv->walls) /* wall_n exists only then (CSPH_NEED_VISC_WALLS) */
+    if (wall_pairs || face) CSPH_CAT(wall_normal_, D)(fv, a, wendland, xa, wn);
+    if (((T & CSPH_T_VISC) && fv->walls) || (T & CSPH_T_FREESLIP)) /* wall_n exists only then (CSPH_NEED_VISC_WALLS) */
       for (int k = 0; k < D; ++k) fv->wall_n_out[k * st + a] = wn[k];
     int64_t count = 0;
     const int64_t j_end = start[a + 1];

@@ -47,7 +47,7 @@ enum {
   CSPH_NEED_STRENGTH_RZ = 128,   /* strength in the axisymmetric geometry (the hoop strain rate) */
   CSPH_NEED_VISC = 256,          /* the physical viscosity (the velocity gradient, METHOD 6.1) */
   CSPH_NEED_VISCCTL = 512,       /* its control (the Shepard sum of the free-surface test, METHOD 6.3) */
-  CSPH_NEED_VISC_WALLS = 1024,   /* the viscosity with prescribed particles (the wall of the viscous gradient) */
+  CSPH_NEED_VISC_WALLS = 1024,   /* prescribed particles with the viscosity or a frictionless body (wall_n) */
   CSPH_NEED_VISC_RZ = 2048,      /* the viscosity in the axisymmetric geometry (the hoop rate U^r / r) */
   CSPH_NEED_TWOSHOCK_MUSCL = 4096 /* the two-shock solver with MUSCL (the neighbours' pressure range) */
 };

@@ -76,6 +76,11 @@ int csph_sim_add_material(csph_sim *sim, const csph_material *mat, int *id) {
       !(sim->need & CSPH_NEED_VISC_WALLS))
     return csph_error(sim->ctx, CSPH_ERR_STATE,
                       "material %d is prescribed in a viscous scene: add it before csph_sim_resize (wall_n)", sim->nmat);
+  if (sim->n > 0 && mat->motion == CSPH_MOTION_PRESCRIBED && !(mat->shear_modulus > 0.0) &&
+      (sim->need & CSPH_NEED_STRENGTH) && sim->cfg.geometry != CSPH_GEOM_1D && !(sim->need & CSPH_NEED_VISC_WALLS))
+    return csph_error(sim->ctx, CSPH_ERR_STATE,
+                      "material %d is a frictionless prescribed body in a scene with strength: add it before "
+                      "csph_sim_resize (wall_n)", sim->nmat);
   if (csph_material_check(sim->ctx, mat, NULL) != CSPH_OK) {
     char why[sizeof(sim->ctx->msg)];
     strcpy(why, sim->ctx->msg);

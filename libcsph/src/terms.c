@@ -17,6 +17,8 @@ int csph_terms_of(csph_ctx *ctx, const csph_config *cfg, const csph_material *ma
   for (int k = 0; k < nmat; ++k) viscous |= mats[k].viscosity > 0.0;
   int rigid = 0; /* a rigid wall: its images are open interfaces (boundaries.h) */
   for (int k = 0; k < 3; ++k) rigid |= cfg->bc_lo[k] == CSPH_BC_RIGID || cfg->bc_hi[k] == CSPH_BC_RIGID;
+  int slip = 0; /* a prescribed body without strength: frictionless (FREESLIP, flux_loop.inc slip_velocities) */
+  for (int k = 0; k < nmat; ++k) slip |= mats[k].motion == CSPH_MOTION_PRESCRIBED && !(mats[k].shear_modulus > 0.0);
   int t = 0;
 #define CSPH_TERM(name, bit, requires, excludes, on, label) \
   if (on) t |= CSPH_T_##name;

@@ -68,12 +68,14 @@ static inline int csph_terms_valid(int mask) { return mask >= 0 && mask <= CSPH_
  * (TKC-MUSCL with minmod and the cubic spline; with or without open interfaces and artificial stress:
  * 4 masks more). The others run the generic loop, which the simulation reports
  * (csph_sim_pair_loop): a slowdown is never silent. This keeps the build at 84 variants per
- * geometry (docs/architecture.md). */
+ * geometry (docs/architecture.md). The frictionless prescribed bodies (FREESLIP) have compiled loops
+ * in r-z only (csph_terms_compiled_rz). */
 static inline int csph_terms_compiled(int mask) {
   return csph_terms_valid(mask) && !(mask & CSPH_T_GENERIC_ONLY) &&
          (!(mask & CSPH_T_WENDLAND) || !(mask & CSPH_T_OPTIONAL)) &&
          (!(mask & CSPH_T_VISC) || !(mask & CSPH_T_OPTIONAL & ~(CSPH_T_VISC | CSPH_T_VISCCTL))) &&
-         (!(mask & CSPH_T_PLASTIC) || (mask & (CSPH_T_TKC | CSPH_T_VANLEER | CSPH_T_WENDLAND)) == CSPH_T_TKC);
+         (!(mask & CSPH_T_PLASTIC) || (mask & (CSPH_T_TKC | CSPH_T_VANLEER | CSPH_T_WENDLAND)) == CSPH_T_TKC) &&
+         !(mask & CSPH_T_FREESLIP);
 }
 
 /* The masks with a compiled pair loop of the axisymmetric (r-z) geometry, few to keep the build
@@ -81,12 +83,15 @@ static inline int csph_terms_compiled(int mask) {
  * the open interfaces of a rigid wall or a second body; TKC-MUSCL strength with or without the
  * limiter of yielded pairs), TKC-MUSCL gas with van Leer, the fluid
  * shock scheme (tkc-muscl-shock: vanleer-shock and heat conduction) and the viscous fluid
- * (TKC-MUSCL with van Leer, with and without the viscosity control), with the cubic spline. The
- * others run the generic loop (reported). */
+ * (TKC-MUSCL with van Leer, with and without the viscosity control), with the cubic spline; and
+ * TKC-MUSCL strength against a frictionless prescribed body (FREESLIP, with open interfaces, with and
+ * without the limiter of yielded pairs: the rod on an anvil). The others run the generic loop
+ * (reported). */
 static inline int csph_terms_compiled_rz(int mask) {
-  const int solid = mask & (CSPH_T_STRENGTH | CSPH_T_CONTACT | CSPH_T_PLASTIC), rest = mask & ~solid;
+  const int solid = mask & (CSPH_T_STRENGTH | CSPH_T_CONTACT | CSPH_T_PLASTIC | CSPH_T_FREESLIP), rest = mask & ~solid;
   const int muscl_vanleer = CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_VANLEER;
   return csph_terms_valid(mask) &&
+         (!(mask & CSPH_T_FREESLIP) || (rest == (CSPH_T_TKC | CSPH_T_MUSCL) && (mask & CSPH_T_CONTACT))) &&
          (rest == 0 || rest == (CSPH_T_TKC | CSPH_T_MUSCL) ||
           (!solid && (rest == muscl_vanleer || rest == (muscl_vanleer | CSPH_T_SHOCKLIM | CSPH_T_CONDUCT) ||
                       rest == (muscl_vanleer | CSPH_T_VISC) || rest == (muscl_vanleer | CSPH_T_VISC | CSPH_T_VISCCTL))));
@@ -94,11 +99,12 @@ static inline int csph_terms_compiled_rz(int mask) {
 
 /* The terms the gradient pre-pass depends on (0: it does not run): L_a with TKC, the particle
  * gradients with MUSCL, the velocity gradient with the physical viscosity (METHOD 6.1), the
- * Shepard sum of the viscosity control (its free-surface test), the
+ * Shepard sum of the viscosity control (its free-surface test), the face normal of the free particles
+ * beside a frictionless prescribed body (wall_n, FREESLIP), the
  * gradient of S with MUSCL and strength, the kernel and its floor. */
 static inline int csph_terms_gradient(int mask) {
-  if (!(mask & (CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_VISC))) return 0;
-  return mask & (CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_VISC | CSPH_T_VISCCTL | CSPH_T_WENDLAND | CSPH_T_CORE |
+  if (!(mask & (CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_VISC | CSPH_T_FREESLIP))) return 0;
+  return mask & (CSPH_T_TKC | CSPH_T_MUSCL | CSPH_T_VISC | CSPH_T_VISCCTL | CSPH_T_WENDLAND | CSPH_T_CORE | CSPH_T_FREESLIP |
                  ((mask & CSPH_T_MUSCL) ? CSPH_T_STRENGTH | CSPH_T_TWOSHOCK : 0));
 }
 
