@@ -5,7 +5,8 @@ wall at z = 0 (a rigid-wall boundary: the mirror images cut by the open interfac
 E = 117 GPa, nu = 0.35, rho = 8930 kg/m^3 (LinearElastic: K = E / (3 (1 - 2 nu))), von Mises yield
 Y0 = 0.3 GPa with linear hardening 0.3 GPa; run to 80 us, when the rod is at rest. n particles
 per radius. ``wall="anvil"``: on an anvil of prescribed particles at rest instead of the wall (a
-million times denser than copper, without strength so that it is frictionless, ANVIL_LAYERS thick).
+million times denser than copper, without strength so that it is frictionless, ANVIL_LAYERS rod spacings
+thick, on a lattice of ANVIL_SPACING times the rod's spacing).
 Usage: python run.py [--n 10] [--scheme tkc-muscl] [--wall anvil]; python run.py --table (README.md).
 """
 
@@ -23,7 +24,8 @@ Y0, HARDENING = 0.3e9, 0.3e9
 T_END = 80e-6
 SAMPLES = 8  # the length and foot radius every 10 us
 ANVIL_DENSITY = 1.0e6 * RHO  # its impedance a million times the rod's: rigid up to 1e-6
-ANVIL_LAYERS = 4             # anvil particles through its thickness, more than the kernel's reach
+ANVIL_LAYERS = 4             # the anvil's thickness in the rod's spacings, more than the kernel's reach
+ANVIL_SPACING = 0.5          # the anvil's lattice spacing over the rod's (README, "On an anvil")
 
 
 def copper():
@@ -51,7 +53,7 @@ def scene(n, scheme, h_mode="evolve", wall="rigid"):
     sc.add_block(copper(), lo=(0.0, 0.0), hi=(RADIUS, LENGTH), dx=dx, rho=RHO, e=0.0, v=(0.0, -SPEED))
     sc.set_boundary(0, hi="free", bounds=(0.0, 4.0 * RADIUS))
     if wall == "anvil":
-        sc.add_block(anvil(), lo=(0.0, -ANVIL_LAYERS * dx), hi=(4.0 * RADIUS, 0.0), dx=dx,
+        sc.add_block(anvil(), lo=(0.0, -ANVIL_LAYERS * dx), hi=(4.0 * RADIUS, 0.0), dx=ANVIL_SPACING * dx,
                      rho=ANVIL_DENSITY, e=0.0)
         sc.set_boundary(1, "free", "free", bounds=(-ANVIL_LAYERS * dx, 2.0 * LENGTH))
     else:

@@ -52,25 +52,19 @@ def anvil():
     return ROD.run(6, "tkc-muscl", threads=1, wall="anvil")
 
 
-def test_a_frictionless_anvil_of_prescribed_particles_is_near_the_wall(result, anvil):
-    """The anvil (a prescribed fluid: frictionless, term FREESLIP) against the rigid wall at 6 per
-    radius: length +0.60 %, foot -3.35 % (cases/copper_rod_rz/README.md, 'On an anvil'); without
-    the frictionless rule the foot was 12.3 % short and the length +1.65 %. The work the anvil does
-    closes the energy balance to round-off, and the loop is compiled."""
+def test_an_anvil_of_prescribed_particles_gives_the_wall_impact(result, anvil):
+    """Issue 16's target: the anvil (a prescribed fluid: frictionless, the term FREESLIP; its lattice
+    at half the rod's spacing) gives the rigid wall's final length and foot radius within 1 % at 6
+    per radius (measured +0.40 %, +0.75 %, cases/copper_rod_rz/README.md, 'On an anvil'); without
+    the frictionless rule the foot was 12.3 % short (the anvil at the rod's spacing; -15.4 % at half
+    of it, an anvil of a solid of 1e-6 times copper's shear modulus). The anvil's work closes the
+    energy balance to round-off, and the loop is compiled."""
     a, w = anvil.metrics, result.metrics
     assert anvil.sim.core.pair_loop() == {"terms": "muscl tkc strength contact plastic freeslip", "compiled": True}
     assert a["length"] == pytest.approx(w["length"], rel=0.01)
-    assert a["foot radius"] == pytest.approx(w["foot radius"], rel=0.04)
+    assert a["foot radius"] == pytest.approx(w["foot radius"], rel=0.01)
     assert a["loose"] == 0
     assert abs(anvil.sim.drift()["energy"]) < 1e-12
-
-
-@pytest.mark.xfail(strict=True, reason="issue 16: the anvil's foot is 3.4 % short of the wall's at 6 per "
-                                        "radius (cases/copper_rod_rz/README.md, 'On an anvil')")
-def test_an_anvil_of_prescribed_particles_gives_the_wall_impact(result, anvil):
-    """Issue 16's target: final length and foot radius within 1 % of the rigid wall's."""
-    assert anvil.metrics["length"] == pytest.approx(result.metrics["length"], rel=0.01)
-    assert anvil.metrics["foot radius"] == pytest.approx(result.metrics["foot radius"], rel=0.01)
 
 
 def test_the_anvil_is_checked():
