@@ -114,6 +114,36 @@ def test_an_anvil_of_prescribed_particles_acts_as_the_rigid_wall(scheme):
     assert abs(anvil.errors["energy drift"]) < 1e-12
 
 
+def _slide(anvil_shear_modulus):
+    """A 2D elastic block (20 x 6 particles) sliding at 10 m/s along an anvil of prescribed particles
+    at rest (a million times denser, its shear modulus given) while pressed onto it at 1 m/s, for
+    20 us: the simulation and the block's mean velocity."""
+    dx, rho, c0 = 1e-3, 8930.0, 3940.0
+    scene = cs.Scene(dim=2, scheme=cases.scheme("tkc-muscl"))
+    block = cs.LinearElastic(rho0=rho, c0=c0, shear_modulus=45e9, name="block")
+    scene.add_block(block, lo=(0.0, 0.0), hi=(20 * dx, 6 * dx), dx=dx, rho=rho, e=0.0, v=(10.0, -1.0))
+    body = cs.LinearElastic(rho0=1e6 * rho, c0=c0, shear_modulus=anvil_shear_modulus, name="anvil body")
+    scene.add_block(cs.Prescribed(body, name="anvil"), lo=(-10 * dx, -4 * dx), hi=(40 * dx, 0.0), dx=dx,
+                    rho=1e6 * rho, e=0.0)
+    sim = cs.Simulation(scene, threads=1)
+    sim.run(20e-6)
+    return sim, sim.v[:, sim.mat == 0].mean(axis=1)
+
+
+def test_a_block_slides_freely_along_an_anvil_without_strength():
+    """A prescribed body without strength is frictionless (docs/boundaries.md, term FREESLIP): the
+    block keeps its tangential velocity (measured +0.46 % in 20 us) and the anvil's work closes the
+    balance. An anvil of a solid of 1e-6 times the block's shear modulus keeps its particles' own
+    velocity in the pairs: the oblique pairs of the sliding block with its particles at rest stop it
+    (measured -0.31 m/s), the lattice friction the frictionless rule removes."""
+    sim, v = _slide(0.0)
+    assert sim.core.pair_loop()["terms"] == "muscl tkc strength contact freeslip"
+    assert v[0] == pytest.approx(10.0, rel=0.01)
+    assert abs(sim.drift()["energy"]) < 1e-12
+    _, v_rough = _slide(45e3)
+    assert v_rough[0] < 1.0
+
+
 def test_a_piston_that_stops_between_runs():
     """set_velocity between runs: the piston stops where it is, the gas's energy then stays, and
     the balance with the work still closes."""
