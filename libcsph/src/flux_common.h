@@ -111,7 +111,7 @@ void csph_flux_view_init(csph_sim *sim, csph_flux_view *fv);
 
 /* The loops of each geometry and clone (flux_loop.inc, gradient_loop.inc): lists of the compiled
  * variants, each with its term mask, in increasing mask order and ended by mask -1 (a list, not a
- * table indexed by mask: with 15 term bits that would be 2^15 mostly empty entries per loop and
+ * table indexed by mask: with 16 term bits that would be 2^16 mostly empty entries per loop and
  * clone), and the generic loops with the mask as a
  * run-time value; the axisymmetric geometry has its own pair loops and the 2D gradient pre-pass
  * (flux_rz.c). */

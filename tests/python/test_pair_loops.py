@@ -59,6 +59,6 @@ def test_info_lists_the_compiled_variants(tmp_path):
     done = subprocess.run([sys.executable, "-m", "pycsph.cli", "info"], capture_output=True, text=True, check=True,
                           cwd=tmp_path)
     counts = {g: _core.pair_variants(g) for g in (1, 2, 3, 4)}
-    assert all(n > 0 for n in counts.values()) and counts[4] == 12  # r-z: first-order and TKC-MUSCL gas and solids (these with and without the limiter of yielded pairs), the fluid shock scheme, viscous TKC-MUSCL with and without the control
+    assert all(n > 0 for n in counts.values()) and counts[4] == 14  # r-z: first-order and TKC-MUSCL gas and solids (these with and without the limiter of yielded pairs), the fluid shock scheme, viscous TKC-MUSCL with and without the control, TKC-MUSCL solids on a frictionless anvil (FREESLIP)
     assert (f"compiled pair-loop variants: 1D {counts[1]}, 2D {counts[2]}, 3D {counts[3]}, "
             f"r-z {counts[4]}") in done.stdout
