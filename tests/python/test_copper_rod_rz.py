@@ -47,13 +47,24 @@ def test_no_particle_leaves_and_the_energy_balance_is_the_measured_one(result):
     assert m["energy balance"] == pytest.approx(-0.1213, abs=0.005)
 
 
-@pytest.mark.xfail(strict=True, reason="issue 16: the anvil's foot is 12 % short of the wall's at 6 per "
-                                        "radius (cases/copper_rod_rz/README.md, 'On an anvil')")
-def test_an_anvil_of_prescribed_particles_gives_the_wall_impact(result):
-    """Issue 16's target: final length and foot radius within 1 % of the rigid wall's."""
-    anvil = ROD.run(6, "tkc-muscl", threads=1, wall="anvil").metrics
-    assert anvil["length"] == pytest.approx(result.metrics["length"], rel=0.01)
-    assert anvil["foot radius"] == pytest.approx(result.metrics["foot radius"], rel=0.01)
+@pytest.fixture(scope="module")
+def anvil():
+    return ROD.run(6, "tkc-muscl", threads=1, wall="anvil")
+
+
+def test_an_anvil_of_prescribed_particles_gives_the_wall_impact(result, anvil):
+    """Issue 16's target: the anvil (a prescribed fluid: frictionless, the term FREESLIP; its lattice
+    at half the rod's spacing) gives the rigid wall's final length and foot radius within 1 % at 6
+    per radius (measured +0.40 %, +0.75 %, cases/copper_rod_rz/README.md, 'On an anvil'); without
+    the frictionless rule the foot was 12.3 % short (the anvil at the rod's spacing; -15.4 % at half
+    of it, an anvil of a solid of 1e-6 times copper's shear modulus). The anvil's work closes the
+    energy balance to round-off, and the loop is compiled."""
+    a, w = anvil.metrics, result.metrics
+    assert anvil.sim.core.pair_loop() == {"terms": "muscl tkc strength contact plastic freeslip", "compiled": True}
+    assert a["length"] == pytest.approx(w["length"], rel=0.01)
+    assert a["foot radius"] == pytest.approx(w["foot radius"], rel=0.01)
+    assert a["loose"] == 0
+    assert abs(anvil.sim.drift()["energy"]) < 1e-12
 
 
 def test_the_anvil_is_checked():
