@@ -73,6 +73,17 @@ def shape(sim, n):
     return z.max() + 0.5 * dx, np.hypot(x, y)[z < 1.5 * dx].max() + 0.5 * dx
 
 
+def foot_by_azimuth(sim, n, sectors=12):
+    """The foot radius (as :func:`shape`) of each of ``sectors`` equal azimuthal sectors from 0 to 90
+    degrees, in m: whether the foot is wider at the symmetry planes or between them."""
+    dx = RADIUS / n
+    x, y, z = sim.x
+    low = z < 1.5 * dx
+    r, phi = np.hypot(x, y)[low], np.arctan2(y, x)[low]
+    sector = np.minimum((phi / (0.5 * np.pi) * sectors).astype(int), sectors - 1)
+    return np.array([r[sector == k].max() + 0.5 * dx if np.any(sector == k) else np.nan for k in range(sectors)])
+
+
 @dataclasses.dataclass
 class Rod3dRun(ROD.RodRun):
     """A finished run: ``history`` the (t, length, foot radius) samples."""
