@@ -18,6 +18,7 @@ import pathlib
 import numpy as np
 import pytest
 
+import pycsph as cs
 from pycsph import cases
 
 pytestmark = pytest.mark.slow
@@ -34,6 +35,21 @@ def test_rings_fill_the_quarter_cylinder():
     # the outermost ring lies half a spacing inside the surface at every azimuth: no lattice corners
     outer = r > ROD.RADIUS * (1.0 - 1.0 / 6.0)
     assert np.allclose(r[outer], ROD.RADIUS * (1.0 - 0.5 / 6.0), rtol=1e-12)
+
+
+def test_the_quarter_has_one_image_per_mirror_at_the_corners():
+    # The ghosts of the planes x = 0, y = 0 and the wall z = 0 are composed per axis (ghosts of ghosts
+    # at the corners): each particle within the lists' reach of a set of the three gets exactly one
+    # image for each nonempty subset of them, none twice (the axis column of the rings lies within
+    # reach of both planes; docs/theory/bending.md, "The 3D rod at 16 per radius"). The reach is
+    # boundaries.c's: (kappa + skin) (h_a + h_max) / 2, kappa = 2.
+    sim = cs.Simulation(ROD.scene(6, "tkc-muscl"), threads=1, progress=False)
+    x, h = sim.x, sim.field("h")
+    skin = sim.core.config()["skin"]
+    near = x < (2.0 + skin) * 0.5 * (h + h.max())
+    expected = sum(int(np.all(near[[k for k in range(3) if mask >> k & 1]], axis=0).sum()) for mask in range(1, 8))
+    assert near[0].sum() > 0 and np.all(near[:2], axis=0).sum() > 0 and np.all(near, axis=0).sum() > 0
+    assert sim.stats()["ghosts"] == expected
 
 
 @pytest.fixture(scope="module")
