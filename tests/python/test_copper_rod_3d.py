@@ -74,3 +74,13 @@ def test_final_shape_at_the_measured_values(result):
     assert m["foot radius"] == pytest.approx(5.768e-3, rel=0.13)
     assert m["max eps_p"] > 0.4
     assert m["energy balance"] == pytest.approx(-0.1223, abs=0.01)
+
+
+def test_the_foot_by_azimuth_covers_the_quarter(result):
+    # every 22.5-degree sector has particles at the wall (the outer ring's 5 particles at 4 per radius),
+    # the widest sector's foot is the foot, and on rings the sectors differ by little (by 7.5-degree
+    # sector 0.9 % at 16 per radius at 50 us, README)
+    feet = ROD.foot_by_azimuth(result.sim, 4, sectors=4)
+    assert np.all(np.isfinite(feet))
+    assert feet.max() == pytest.approx(result.metrics["foot radius"], rel=1e-12)
+    assert feet.min() > 0.9 * feet.max()
