@@ -14,7 +14,8 @@ rho), rho, p, the deviatoric stress, eps_p, v, its support (the particles and mi
 then its kernel correction, its own images within the support, its nearest real neighbours and the
 lowest thermal energies of the rod. ``--report FILE`` prints the report of a written --out file again.
 
-Usage: python trace.py [--n 10] [--lattice cubic] [--t-end 80] [--restart FILE] [--out stop.npz]
+If the run ends without a stop, its shape, balance and foot by azimuth are printed. Usage: python
+trace.py [--n 10] [--lattice cubic] [--t-end 80] [--restart FILE] [--dt-max S] [--out stop.npz]
 [--checkpoints DIR] [--report FILE] (docs/theory/bending.md, "The 3D rod at 10 per radius", "The 3D
 rod at 16 per radius").
 """
@@ -137,6 +138,7 @@ def main():
     ap.add_argument("--every", type=float, default=10.0, help="checkpoint interval (us)")
     ap.add_argument("--checkpoints", default=None, help="directory for the checkpoints (none if not given)")
     ap.add_argument("--restart", default=None)
+    ap.add_argument("--dt-max", type=float, default=None, help="cap on the step (s)")
     ap.add_argument("--out", default="stop.npz")
     ap.add_argument("--report", default=None, help="print the report of a written --out file and stop")
     args = ap.parse_args()
@@ -155,7 +157,7 @@ def main():
     watch = -100.0
     try:
         while sim.t < t_end * (1 - 1e-12):
-            sim.run(t_end, max_steps=1)
+            sim.run(t_end, max_steps=1, dt_max=args.dt_max)
             kept.append(snapshot(sim))
             s = kept[-1]
             th = thermal(s["rho"], s["e"], s["S"])
@@ -173,6 +175,11 @@ def main():
         print("stopped:", err, flush=True)
     print(f"t = {sim.t * 1e6:.3f} us, step {sim.step}, wall {time.time() - start:.0f} s")
     pid = -1
+    if error is None:
+        length, foot = ROD3.shape(sim, args.n)
+        print(f"length {length * 1e3:.3f} mm, foot {foot * 1e3:.3f} mm, balance {ROD.energy_balance(sim):+.2%}, "
+              f"loose {ROD.loose(sim.x, ROD.RADIUS / args.n)}, max eps_p {float(sim.field('eps_p').max()):.2f}; "
+              f"foot by 7.5-degree sector (mm) {np.round(ROD3.foot_by_azimuth(sim, args.n) * 1e3, 3)}")
     if error is not None:
         import re
         pid = int(re.search(r"particle (\d+)", str(error)).group(1))
