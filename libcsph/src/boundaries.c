@@ -79,45 +79,6 @@ int csph_boundary_ghosts(csph_sim *sim) {
 /* (-1)^(set bits) of an axis mask: the sign a mirror gives a component (csph_fields_mirror). */
 static const double parity_sign[8] = {1.0, -1.0, -1.0, 1.0, -1.0, 1.0, 1.0, -1.0};
 
-/* Whether the neighbour loops of the scene (flux_loop.inc, gradient_loop.inc for its terms and
- * geometry, and the artificial stress of the ghosts) read state field f of a neighbour. The plain
- * fluid loops read x, v, h, vol, Z, p and c_s of it (11 of the 16 state rows in 3D); the mass and
- * the density only in r-z (the area weights) and with conduction or the two-shock solver, e with
- * conduction, the global id for the canonical orientation (METHOD 3.7: every variant but the plain
- * fluid's), the material for the limiters, interfaces, walls and conduction (none of the first-order
- * solid's pairs), c_s for a fluid (a solid's wave speed is C^l), C^t never (Z^t is), eps_p for TKC
- * and the limiter of yielded pairs. */
-static int ghost_read(const csph_sim *sim, int f) {
-  const int t = sim->terms, rz = sim->cfg.geometry == CSPH_GEOM_RZ;
-  switch (f) {
-    case CSPH_F_M: return rz || (t & CSPH_T_CONDUCT);
-    case CSPH_F_RHO: return rz || (t & (CSPH_T_CONDUCT | CSPH_T_TWOSHOCK));
-    case CSPH_F_E_INT: return (t & CSPH_T_CONDUCT) != 0;
-    case CSPH_F_ID: return (t & (CSPH_T_STRENGTH | CSPH_T_TKC | CSPH_T_VISC | CSPH_T_MUSCL | CSPH_T_TWOSHOCK)) != 0;
-    case CSPH_F_MAT:
-      return (t & ~(CSPH_T_STRENGTH | CSPH_T_ARTSTRESS | CSPH_T_WENDLAND | CSPH_T_CORE | CSPH_T_BGPRESS)) != 0;
-    case CSPH_F_CS: return !(t & CSPH_T_STRENGTH);
-    case CSPH_F_CT: return 0;
-    case CSPH_F_EPS_P: return (t & (CSPH_T_TKC | CSPH_T_PLASTIC)) != 0;
-    default: return 1;
-  }
-}
-
-/* What csph_boundary_fill does with one row of the ghosts. */
-enum { ROW_SKIP, ROW_COPY, ROW_POISON };
-
-static int row_action(const csph_sim *sim, int f, int what) {
-  const int halo = csph_fields_halo(f);
-  if (!sim->field[f] || halo == CSPH_HALO_NONE) return ROW_SKIP;
-  if (halo != CSPH_HALO_STATE || ghost_read(sim, f)) return (halo & what) ? ROW_COPY : ROW_SKIP;
-  /* a state row no loop of the scene reads of a ghost: not copied at each right-hand side, but set at
-   * each build (with the reference rows) so that it never holds another particle's value: a real row NaN
-   * (a loop that came to read it would fail the rates' check), an integer one (mat, id: constant
-   * between builds but for a write, and read by the errors that name a ghost's owner) copied */
-  if (!(what & CSPH_HALO_REFERENCE)) return ROW_SKIP;
-  return csph_fields_type(f) == CSPH_TYPE_REAL ? ROW_POISON : ROW_COPY;
-}
-
 void csph_boundary_fill(csph_sim *sim, int what) {
   const csph_config *cfg = &sim->cfg;
   const int64_t n = sim->n, ng = sim->ng, st = sim->stride, g0 = sim->nimport; /* the imports are filled */
@@ -126,17 +87,12 @@ void csph_boundary_fill(csph_sim *sim, int what) {
    * barrier between */
 #pragma omp parallel num_threads(csph_team(sim->ctx, sim->n))
   for (int f = 0; f < CSPH_NFIELDS; ++f) {
-    const int action = row_action(sim, f, what);
-    if (action == ROW_SKIP) continue;
+    if (!(csph_fields_halo(f) & what) || !sim->field[f]) continue;
     const size_t es = csph_fields_elem_size(f);
     for (int c = 0; c < csph_fields_ncomp(sim, f); ++c) {
       char *row = (char *)sim->field[f] + (size_t)c * (size_t)st * es;
       const unsigned mirror = csph_fields_mirror(sim, f, c);
-      if (action == ROW_POISON) {
-        double *q = (double *)row;
-#pragma omp for schedule(static) nowait
-        for (int64_t g = g0; g < ng; ++g) q[n + g] = NAN;
-      } else if (mirror == CSPH_MIRROR_POINT) { /* a position: reflected about the wall, shifted by the period */
+      if (mirror == CSPH_MIRROR_POINT) { /* a position: reflected about the wall, shifted by the period */
         double *q = (double *)row;
 #pragma omp for schedule(static) nowait
         for (int64_t g = g0; g < ng; ++g) q[n + g] = ghost_coord(cfg, c, gh[g].op[c], q[gh[g].src]);

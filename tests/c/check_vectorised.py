@@ -6,7 +6,8 @@ Recompiles the build's own command for flux_2d.c and flux_rz.c of the v3 clone (
 folder's compile_commands.json) with -fopt-info-vec-optimized, counts the "loop vectorized" notes
 at the lane loop of flux_loop.inc (one per variant) and compares them with the variant lists of
 csph_variants.h. The viscous variants (term VISC) are not expected to vectorise yet (their wall
-branch); every other one must. Exits 77 (skipped) without a dispatch build or with another compiler.
+branch), nor the r-z ones against a frictionless prescribed body (term FREESLIP: the slip
+velocities chosen by which side of the pair is prescribed); every other one must. Exits 77 (skipped) without a dispatch build or with another compiler.
 
     python3 check_vectorised.py BUILD_ROOT SOURCE_ROOT
 """
@@ -30,9 +31,9 @@ def lane_loop_line(source_root):
     return lane + 1  # 1-based
 
 
-def visc_bit(source_root):
+def term_bit(source_root, name):
     terms = open(os.path.join(source_root, "libcsph", "src", "terms.def")).read()
-    return 1 << int(re.search(r"CSPH_TERM\(VISC,\s*(\d+)", terms).group(1))
+    return 1 << int(re.search(r"CSPH_TERM\(%s,\s*(\d+)" % name, terms).group(1))
 
 
 def variants(build_root, name):
@@ -67,14 +68,15 @@ def main():
     if "Free Software Foundation" not in version or "clang" in version:
         print("not gcc: its vectoriser's notes are what this test reads; skipped")
         return SKIP
-    line, visc = lane_loop_line(source_root), visc_bit(source_root)
+    line = lane_loop_line(source_root)
+    exempt = term_bit(source_root, "VISC") | term_bit(source_root, "FREESLIP")
     failed = False
     for source, listname in (("flux_2d.c", "CSPH_FLUX_VARIANTS"), ("flux_rz.c", "CSPH_FLUX_VARIANTS_RZ")):
         masks = variants(build_root, listname)
-        expected = sum(1 for m in masks if not m & visc)
+        expected = sum(1 for m in masks if not m & exempt)
         got = vectorised_notes(entries[source], line)
         print(f"{source}: {got} lane loops vectorised of {len(masks)} variants "
-              f"({expected} without viscosity must be)")
+              f"({expected} without viscosity or FREESLIP must be)")
         failed |= got < expected
     if failed:
         print("a pair-loop variant's lane loop is no longer vectorised: look for a branch or a && / || "

@@ -24,11 +24,13 @@ def result():
     return LAME.run(20, "tkc-muscl", threads=1)
 
 
+@pytest.mark.slow  # the r-z strength run: 2 s in the release build, over two minutes under the sanitizers
 def test_radial_stress_within_two_percent(result):
     assert result.sim.core.pair_loop()["compiled"]
     assert result.errors["sigma_rr interior, exact P"] < 0.02
 
 
+@pytest.mark.slow
 def test_hoop_stress_and_contact_pressure_at_the_measured_accuracy(result):
     assert result.errors["sigma_tt interior, exact P"] < HEADROOM * 0.0285
     assert abs(result.metrics["P error"]) < HEADROOM * 0.0180

@@ -16,7 +16,9 @@ from pycsph import cases
 pipe = cases.load("poiseuille_pipe_rz")
 
 
-@pytest.mark.parametrize("ratio, control, bound", [(0.1, "off", 0.005), (1.0, "on", 0.004)])
+# (the run with the control is marked slow: 6 s in the release build, 50 s under the sanitizers)
+@pytest.mark.parametrize("ratio, control, bound", [(0.1, "off", 0.005),
+                                                   pytest.param(1.0, "on", 0.004, marks=pytest.mark.slow)])
 def test_start_up_pipe_flow(ratio, control, bound):
     run = pipe.run(20, "tkc-muscl", t_end=0.1125, threads=1, ratio=ratio, control=control)
     assert [t for t, _, _ in run.samples] == [0.0225, 0.045, 0.1125]

@@ -13,6 +13,7 @@ SEDOV = cases.load("sedov_2d", pathlib.Path(__file__).resolve().parents[2] / "ca
 HEADROOM = 1.1
 
 
+@pytest.mark.slow  # a minute under the sanitizers; the 3D octant below drives the same two-shock loops
 def test_two_shock_scheme_keeps_the_core_behind_the_shock():
     # measured at n = 20: radius by the density peak -2.89 %, by the outer half height +2.07 %,
     # no particle beyond the shock, the gas ahead within 0.28 % (n = 40: -1.65 %, +0.23 %, 0, 0.13 %)

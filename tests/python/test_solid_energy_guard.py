@@ -23,6 +23,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2] / "cases"
 BEAM = cases.load("beam_2d", ROOT)
 
 
+@pytest.mark.slow  # 5 s in the release build, 35 s under the sanitizers
 def test_bent_plate_with_van_leer_swings_without_gaining_energy():
     sim = cs.Simulation(BEAM.scene(6, limiter="vanleer"), threads=1, progress=False)
     kinetic0 = sim.stats()["kinetic"]

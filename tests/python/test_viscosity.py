@@ -41,9 +41,12 @@ def shear_wave(ratio, scheme, ny=32, amp=1e-6, control="off", dim=2):
 # nu_eff / nu measured (docs/theory/viscosity.md): csph-rk2 1.004 (eta_num/eta = 0.01), 1.988 (1);
 # tkc-muscl 0.995, 1.008. The physical term reads within 0.6 % at 32 particles a wavelength,
 # first-order CSPH adds the estimate eta_num to within 1.2 %, MUSCL removes all but about 1.5 %.
-@pytest.mark.parametrize("scheme, ratio, expected", [("csph-rk2", 0.1, 1.1), ("csph-rk2", 1.0, 2.0),
-                                                     ("tkc-muscl", 0.1, 1.0), ("tkc-muscl", 1.0, 1.0)])
-@pytest.mark.parametrize("dim", [2, 3])
+# (the 3D TKC-MUSCL runs are marked slow: 5 s in the release build, one to two minutes under the
+# sanitizers, whose 3D viscous TKC-MUSCL loop test_conservation_and_heating drives as well)
+@pytest.mark.parametrize("dim, scheme, ratio, expected", [
+    pytest.param(dim, scheme, ratio, expected, marks=[pytest.mark.slow] if (dim, scheme) == (3, "tkc-muscl") else [])
+    for dim in (2, 3)
+    for scheme, ratio, expected in [("csph-rk2", 0.1, 1.1), ("csph-rk2", 1.0, 2.0), ("tkc-muscl", 0.1, 1.0), ("tkc-muscl", 1.0, 1.0)]])
 def test_shear_wave_decay(scheme, ratio, expected, dim):
     # 3D (8 x 32 x 8): csph-rk2 1.0975 / 1.9924, tkc-muscl 0.9957 / 1.0078 (the 3D estimate of
     # METHOD 6.2 read as well as in 2D)
